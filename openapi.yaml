@@ -1,0 +1,853 @@
+openapi: 3.1.0
+info:
+  title: chainsight
+  version: 0.1.0
+  summary: From a photo of a modular robot to its kinematic model.
+  description: |
+    The inventory of module types (with their full geometry) and fabricated modules (serials)
+    with the AprilTags stuck on them.
+
+    Units: metres, radians, kilograms. Frame conventions are in `docs/kinematics.md`.
+
+    Errors are `application/problem+json` (RFC 9457). The `type` member is one of the
+    relative URIs listed under `ProblemType`, stable across versions.
+
+    Concurrency: every stored module and module type has a `version`, sent as the `ETag`
+    `"<version>"`. Writes that change an existing resource need `If-Match: "<version>"`
+    (or, for modules, `version` in the body); a stale one gets 412, a missing one 428.
+  license:
+    name: MIT OR Apache-2.0
+servers:
+  - url: http://127.0.0.1:8080
+tags:
+  - name: health
+  - name: module-types
+  - name: modules
+  - name: tags
+paths:
+  /healthz:
+    get:
+      tags: [health]
+      operationId: live
+      summary: Liveness probe
+      responses:
+        "200":
+          description: The process serves requests.
+          content:
+            application/json:
+              schema:
+                $ref: "#/components/schemas/Health"
+  /readyz:
+    get:
+      tags: [health]
+      operationId: ready
+      summary: Readiness probe (the database answers)
+      responses:
+        "200":
+          description: Ready.
+          content:
+            application/json:
+              schema:
+                $ref: "#/components/schemas/Health"
+        "503":
+          $ref: "#/components/responses/Problem"
+  /openapi.yaml:
+    get:
+      tags: [health]
+      operationId: openapi
+      summary: This document
+      responses:
+        "200":
+          description: The OpenAPI document.
+          content:
+            application/yaml:
+              schema:
+                type: string
+  /v1/module-types:
+    get:
+      tags: [module-types]
+      operationId: listModuleTypes
+      summary: List module types with their full geometry
+      responses:
+        "200":
+          description: Every module type, ordered by code.
+          content:
+            application/json:
+              schema:
+                type: object
+                additionalProperties: false
+                required: [items]
+                properties:
+                  items:
+                    type: array
+                    items:
+                      $ref: "#/components/schemas/ModuleType"
+    post:
+      tags: [module-types]
+      operationId: createModuleType
+      summary: Create a module type
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              $ref: "#/components/schemas/ModuleTypeSpec"
+      responses:
+        "201":
+          description: Created.
+          headers:
+            ETag:
+              $ref: "#/components/headers/ETag"
+            Location:
+              $ref: "#/components/headers/Location"
+          content:
+            application/json:
+              schema:
+                $ref: "#/components/schemas/ModuleType"
+        "400":
+          $ref: "#/components/responses/Problem"
+        "409":
+          $ref: "#/components/responses/Problem"
+        "413":
+          $ref: "#/components/responses/Problem"
+        "415":
+          $ref: "#/components/responses/Problem"
+        "422":
+          $ref: "#/components/responses/Problem"
+  /v1/module-types/{code}:
+    parameters:
+      - $ref: "#/components/parameters/TypeCode"
+    get:
+      tags: [module-types]
+      operationId: getModuleType
+      summary: One module type with its full geometry
+      responses:
+        "200":
+          description: The module type.
+          headers:
+            ETag:
+              $ref: "#/components/headers/ETag"
+          content:
+            application/json:
+              schema:
+                $ref: "#/components/schemas/ModuleType"
+        "404":
+          $ref: "#/components/responses/Problem"
+    put:
+      tags: [module-types]
+      operationId: replaceModuleType
+      summary: Replace a module type
+      description: |
+        Needs `If-Match`. Tag slots that have tags assigned cannot be removed (409).
+      parameters:
+        - $ref: "#/components/parameters/IfMatch"
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              $ref: "#/components/schemas/ModuleTypeSpec"
+      responses:
+        "200":
+          description: Replaced.
+          headers:
+            ETag:
+              $ref: "#/components/headers/ETag"
+          content:
+            application/json:
+              schema:
+                $ref: "#/components/schemas/ModuleType"
+        "400":
+          $ref: "#/components/responses/Problem"
+        "404":
+          $ref: "#/components/responses/Problem"
+        "409":
+          $ref: "#/components/responses/Problem"
+        "412":
+          $ref: "#/components/responses/Problem"
+        "415":
+          $ref: "#/components/responses/Problem"
+        "422":
+          $ref: "#/components/responses/Problem"
+        "428":
+          $ref: "#/components/responses/Problem"
+    delete:
+      tags: [module-types]
+      operationId: deleteModuleType
+      summary: Delete a module type no serial uses
+      parameters:
+        - $ref: "#/components/parameters/IfMatchOptional"
+      responses:
+        "204":
+          description: Deleted.
+        "404":
+          $ref: "#/components/responses/Problem"
+        "409":
+          $ref: "#/components/responses/Problem"
+        "412":
+          $ref: "#/components/responses/Problem"
+  /v1/modules:
+    get:
+      tags: [modules]
+      operationId: listModules
+      summary: List modules, oldest first, with filters and cursor pagination
+      parameters:
+        - name: type
+          in: query
+          description: Only modules of this type code.
+          schema:
+            type: string
+        - name: status
+          in: query
+          schema:
+            $ref: "#/components/schemas/Status"
+        - name: limit
+          in: query
+          description: Page size (default 50).
+          schema:
+            type: integer
+            minimum: 1
+            maximum: 500
+        - name: cursor
+          in: query
+          description: The `next_cursor` of the previous page.
+          schema:
+            type: string
+      responses:
+        "200":
+          description: One page.
+          content:
+            application/json:
+              schema:
+                $ref: "#/components/schemas/ModulePage"
+        "400":
+          $ref: "#/components/responses/Problem"
+    post:
+      tags: [modules]
+      operationId: createModule
+      summary: Register a fabricated module and assign its tags
+      description: |
+        Every tag slot of the type gets a tag: the ID given in `tags`, or else the lowest free
+        ID of the family. All or nothing: on any error nothing is stored.
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              $ref: "#/components/schemas/NewModule"
+      responses:
+        "201":
+          description: Created.
+          headers:
+            ETag:
+              $ref: "#/components/headers/ETag"
+            Location:
+              $ref: "#/components/headers/Location"
+          content:
+            application/json:
+              schema:
+                $ref: "#/components/schemas/Module"
+        "400":
+          $ref: "#/components/responses/Problem"
+        "409":
+          $ref: "#/components/responses/Problem"
+        "413":
+          $ref: "#/components/responses/Problem"
+        "415":
+          $ref: "#/components/responses/Problem"
+        "422":
+          $ref: "#/components/responses/Problem"
+  /v1/modules/{serial}:
+    parameters:
+      - $ref: "#/components/parameters/Serial"
+    get:
+      tags: [modules]
+      operationId: getModule
+      summary: One module with its tags
+      responses:
+        "200":
+          description: The module.
+          headers:
+            ETag:
+              $ref: "#/components/headers/ETag"
+          content:
+            application/json:
+              schema:
+                $ref: "#/components/schemas/Module"
+        "404":
+          $ref: "#/components/responses/Problem"
+    patch:
+      tags: [modules]
+      operationId: updateModule
+      summary: Change a module's bus ID, status or notes
+      description: Needs `If-Match` or `version` in the body.
+      parameters:
+        - $ref: "#/components/parameters/IfMatchOptional"
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              $ref: "#/components/schemas/ModulePatch"
+          application/merge-patch+json:
+            schema:
+              $ref: "#/components/schemas/ModulePatch"
+      responses:
+        "200":
+          description: Updated.
+          headers:
+            ETag:
+              $ref: "#/components/headers/ETag"
+          content:
+            application/json:
+              schema:
+                $ref: "#/components/schemas/Module"
+        "400":
+          $ref: "#/components/responses/Problem"
+        "404":
+          $ref: "#/components/responses/Problem"
+        "409":
+          $ref: "#/components/responses/Problem"
+        "412":
+          $ref: "#/components/responses/Problem"
+        "415":
+          $ref: "#/components/responses/Problem"
+        "422":
+          $ref: "#/components/responses/Problem"
+        "428":
+          $ref: "#/components/responses/Problem"
+    delete:
+      tags: [modules]
+      operationId: deleteModule
+      summary: Delete a module and free its tag IDs
+      parameters:
+        - $ref: "#/components/parameters/IfMatchOptional"
+      responses:
+        "204":
+          description: Deleted.
+        "400":
+          $ref: "#/components/responses/Problem"
+        "404":
+          $ref: "#/components/responses/Problem"
+        "412":
+          $ref: "#/components/responses/Problem"
+  /v1/modules/{serial}/retire:
+    parameters:
+      - $ref: "#/components/parameters/Serial"
+    post:
+      tags: [modules]
+      operationId: retireModule
+      summary: Mark a module retired (its tags stay assigned)
+      parameters:
+        - $ref: "#/components/parameters/IfMatchOptional"
+      responses:
+        "200":
+          description: Retired.
+          headers:
+            ETag:
+              $ref: "#/components/headers/ETag"
+          content:
+            application/json:
+              schema:
+                $ref: "#/components/schemas/Module"
+        "400":
+          $ref: "#/components/responses/Problem"
+        "404":
+          $ref: "#/components/responses/Problem"
+        "412":
+          $ref: "#/components/responses/Problem"
+  /v1/tags/{family}/{tag_id}:
+    get:
+      tags: [tags]
+      operationId: lookupTag
+      summary: Which module, type and slot a tag belongs to
+      parameters:
+        - name: family
+          in: path
+          required: true
+          schema:
+            type: string
+          example: tag36h11
+        - name: tag_id
+          in: path
+          required: true
+          schema:
+            type: integer
+            minimum: 0
+      responses:
+        "200":
+          description: The tag's module and slot.
+          content:
+            application/json:
+              schema:
+                $ref: "#/components/schemas/TagLookup"
+        "400":
+          $ref: "#/components/responses/Problem"
+        "404":
+          $ref: "#/components/responses/Problem"
+components:
+  parameters:
+    TypeCode:
+      name: code
+      in: path
+      required: true
+      description: Module type code, case-sensitive (`T` and `t` differ).
+      schema:
+        type: string
+    Serial:
+      name: serial
+      in: path
+      required: true
+      schema:
+        type: string
+    IfMatch:
+      name: If-Match
+      in: header
+      required: true
+      description: The ETag (`"<version>"`) the write is based on.
+      schema:
+        type: string
+        example: '"1"'
+    IfMatchOptional:
+      name: If-Match
+      in: header
+      required: false
+      description: When given, the write happens only if the stored version matches.
+      schema:
+        type: string
+        example: '"1"'
+  headers:
+    ETag:
+      description: The stored version, quoted.
+      schema:
+        type: string
+    Location:
+      description: URL of the created resource.
+      schema:
+        type: string
+  responses:
+    Problem:
+      description: Problem details (RFC 9457).
+      content:
+        application/problem+json:
+          schema:
+            $ref: "#/components/schemas/Problem"
+  schemas:
+    Health:
+      type: object
+      additionalProperties: false
+      required: [status]
+      properties:
+        status:
+          type: string
+          enum: [ok, ready]
+    ProblemType:
+      type: string
+      description: |
+        - `/problems/validation` (422): the body parsed but a field is wrong; see `errors`.
+        - `/problems/malformed-body` (400): the body is not JSON.
+        - `/problems/bad-query`, `/problems/bad-path`, `/problems/bad-header` (400).
+        - `/problems/unsupported-media-type` (415), `/problems/payload-too-large` (413).
+        - `/problems/not-found` (404): no such resource; `/problems/no-route` (404): no such URL.
+        - `/problems/method-not-allowed` (405).
+        - `/problems/conflict` (409): a unique or reference conflict; `field` names it.
+        - `/problems/stale-version` (412): `current_version` is the stored one.
+        - `/problems/precondition-required` (428): send `If-Match`.
+        - `/problems/unavailable` (503), `/problems/internal` (500).
+      enum:
+        - /problems/validation
+        - /problems/malformed-body
+        - /problems/bad-query
+        - /problems/bad-path
+        - /problems/bad-header
+        - /problems/unsupported-media-type
+        - /problems/payload-too-large
+        - /problems/not-found
+        - /problems/no-route
+        - /problems/method-not-allowed
+        - /problems/conflict
+        - /problems/stale-version
+        - /problems/precondition-required
+        - /problems/unavailable
+        - /problems/internal
+    Problem:
+      type: object
+      additionalProperties: false
+      required: [type, title, status, detail]
+      properties:
+        type:
+          $ref: "#/components/schemas/ProblemType"
+        title:
+          type: string
+        status:
+          type: integer
+        detail:
+          type: string
+        errors:
+          description: With `/problems/validation`, every bad field.
+          type: array
+          items:
+            type: object
+            additionalProperties: false
+            required: [pointer, detail]
+            properties:
+              pointer:
+                description: JSON Pointer (RFC 6901) into the request body.
+                type: string
+              detail:
+                type: string
+        field:
+          description: With `/problems/conflict`, the request field at fault.
+          type: string
+        current_version:
+          description: With `/problems/stale-version`, the stored version.
+          type: integer
+    Vec3:
+      type: array
+      items:
+        type: number
+      minItems: 3
+      maxItems: 3
+    Pose:
+      type: object
+      description: Translation, then fixed-axis roll, pitch, yaw (as URDF's origin).
+      additionalProperties: false
+      required: [xyz, rpy]
+      properties:
+        xyz:
+          $ref: "#/components/schemas/Vec3"
+        rpy:
+          $ref: "#/components/schemas/Vec3"
+    Shape:
+      oneOf:
+        - type: object
+          additionalProperties: false
+          required: [box]
+          properties:
+            box:
+              type: object
+              additionalProperties: false
+              required: [size]
+              properties:
+                size:
+                  $ref: "#/components/schemas/Vec3"
+        - type: object
+          additionalProperties: false
+          required: [cylinder]
+          properties:
+            cylinder:
+              type: object
+              description: Axis along the local z.
+              additionalProperties: false
+              required: [radius, length]
+              properties:
+                radius:
+                  type: number
+                length:
+                  type: number
+        - type: object
+          additionalProperties: false
+          required: [sphere]
+          properties:
+            sphere:
+              type: object
+              additionalProperties: false
+              required: [radius]
+              properties:
+                radius:
+                  type: number
+    Link:
+      type: object
+      additionalProperties: false
+      required: [name, inertial]
+      properties:
+        name:
+          type: string
+        inertial:
+          type: object
+          additionalProperties: false
+          required: [mass, inertia]
+          properties:
+            mass:
+              type: number
+            origin:
+              $ref: "#/components/schemas/Pose"
+            inertia:
+              type: object
+              additionalProperties: false
+              required: [ixx, iyy, izz]
+              properties:
+                ixx: { type: number }
+                iyy: { type: number }
+                izz: { type: number }
+                ixy: { type: number }
+                ixz: { type: number }
+                iyz: { type: number }
+        visuals:
+          type: array
+          items:
+            type: object
+            additionalProperties: false
+            required: [shape]
+            properties:
+              origin:
+                $ref: "#/components/schemas/Pose"
+              shape:
+                $ref: "#/components/schemas/Shape"
+              color:
+                type: array
+                items:
+                  type: number
+                minItems: 4
+                maxItems: 4
+    Interface:
+      type: object
+      description: A mounting flange; z points base to tip for an upright install, x at pin hole 0.
+      additionalProperties: false
+      required: [link, origin, size]
+      properties:
+        link:
+          type: string
+        origin:
+          $ref: "#/components/schemas/Pose"
+        size:
+          type: string
+          description: Interface size class (`large`, `small` in the default catalog).
+    Output:
+      type: object
+      additionalProperties: false
+      required: [name, link, origin, size]
+      properties:
+        name:
+          type: string
+        link:
+          type: string
+        origin:
+          $ref: "#/components/schemas/Pose"
+        size:
+          type: string
+    Joint:
+      type: object
+      description: |
+        Revolute joint. Both link frames sit on the axis and coincide at angle 0; `axis` is in
+        the parent link's frame; `zero` is the angle at which the encoder reads 0.
+      additionalProperties: false
+      required: [parent, child, axis, lower, upper, velocity, effort]
+      properties:
+        parent:
+          type: string
+        child:
+          type: string
+        axis:
+          $ref: "#/components/schemas/Vec3"
+        zero:
+          type: number
+        lower:
+          type: number
+        upper:
+          type: number
+        velocity:
+          type: number
+        effort:
+          type: number
+    TagSlot:
+      type: object
+      description: |
+        A tag's place on a link: origin at the tag centre, x right and y up as the tag reads
+        upright, z out of the face. `size` is the edge of the black square, in metres.
+      additionalProperties: false
+      required: [name, link, origin, size]
+      properties:
+        name:
+          type: string
+        link:
+          type: string
+        origin:
+          $ref: "#/components/schemas/Pose"
+        size:
+          type: number
+    ModuleTypeFields:
+      type: object
+      required: [code, name, kind, links, input, tag_slots]
+      properties:
+        code:
+          type: string
+          pattern: "^[A-Za-z][A-Za-z_]{0,15}$"
+        name:
+          type: string
+        kind:
+          type: string
+          enum: [joint, tool, link, adapter]
+        description:
+          type: string
+        links:
+          type: array
+          items:
+            $ref: "#/components/schemas/Link"
+        input:
+          $ref: "#/components/schemas/Interface"
+        outputs:
+          type: array
+          items:
+            $ref: "#/components/schemas/Output"
+        joint:
+          $ref: "#/components/schemas/Joint"
+        tool_frame:
+          type: object
+          additionalProperties: false
+          required: [link, origin]
+          properties:
+            link:
+              type: string
+            origin:
+              $ref: "#/components/schemas/Pose"
+        tag_slots:
+          type: array
+          items:
+            $ref: "#/components/schemas/TagSlot"
+    ModuleTypeSpec:
+      description: A module type as a client writes it.
+      allOf:
+        - $ref: "#/components/schemas/ModuleTypeFields"
+      unevaluatedProperties: false
+    ModuleType:
+      description: A stored module type.
+      allOf:
+        - $ref: "#/components/schemas/ModuleTypeFields"
+      unevaluatedProperties: false
+      type: object
+      required: [version, created_at, updated_at, outputs]
+      properties:
+        version:
+          type: integer
+        created_at:
+          type: string
+          format: date-time
+        updated_at:
+          type: string
+          format: date-time
+    Status:
+      type: string
+      enum: [active, damaged, retired]
+    ModuleTag:
+      type: object
+      additionalProperties: false
+      required: [family, tag_id, slot]
+      properties:
+        family:
+          type: string
+        tag_id:
+          type: integer
+          minimum: 0
+        slot:
+          type: string
+    Module:
+      type: object
+      additionalProperties: false
+      required: [serial, type, bus_id, status, notes, version, created_at, updated_at, tags]
+      properties:
+        serial:
+          type: string
+        type:
+          type: string
+        bus_id:
+          description: Field-bus address, unique across the inventory.
+          type: [integer, "null"]
+        status:
+          $ref: "#/components/schemas/Status"
+        notes:
+          type: string
+        version:
+          type: integer
+        created_at:
+          type: string
+          format: date-time
+        updated_at:
+          type: string
+          format: date-time
+        tags:
+          type: array
+          items:
+            $ref: "#/components/schemas/ModuleTag"
+    NewModule:
+      type: object
+      additionalProperties: false
+      required: [serial, type]
+      properties:
+        serial:
+          type: string
+          pattern: "^[A-Za-z0-9._-]{1,64}$"
+        type:
+          type: string
+        bus_id:
+          type: [integer, "null"]
+          minimum: 0
+        status:
+          $ref: "#/components/schemas/Status"
+        notes:
+          type: string
+        family:
+          type: string
+          default: tag36h11
+        tags:
+          description: Explicit tag IDs for some slots; the others get the lowest free IDs.
+          type: array
+          items:
+            type: object
+            additionalProperties: false
+            required: [slot, tag_id]
+            properties:
+              slot:
+                type: string
+              tag_id:
+                type: integer
+                minimum: 0
+    ModulePatch:
+      type: object
+      additionalProperties: false
+      properties:
+        bus_id:
+          type: [integer, "null"]
+        status:
+          $ref: "#/components/schemas/Status"
+        notes:
+          type: string
+        version:
+          description: The version this edit is based on (alternative to `If-Match`).
+          type: integer
+    ModulePage:
+      type: object
+      additionalProperties: false
+      required: [items, next_cursor]
+      properties:
+        items:
+          type: array
+          items:
+            $ref: "#/components/schemas/Module"
+        next_cursor:
+          type: [string, "null"]
+    TagLookup:
+      type: object
+      additionalProperties: false
+      required: [family, tag_id, module, type, slot]
+      properties:
+        family:
+          type: string
+        tag_id:
+          type: integer
+        module:
+          $ref: "#/components/schemas/Module"
+        type:
+          type: object
+          additionalProperties: false
+          required: [code, name, kind]
+          properties:
+            code:
+              type: string
+            name:
+              type: string
+            kind:
+              type: string
+              enum: [joint, tool, link, adapter]
+        slot:
+          $ref: "#/components/schemas/TagSlot"

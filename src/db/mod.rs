@@ -1,0 +1,131 @@
+//! SQLite storage of the inventory: connection, migrations, seeding and queries.
+
+pub mod module_types;
+pub mod modules;
+pub mod tags;
+
+use std::path::Path;
+use std::str::FromStr;
+use std::time::Duration;
+
+use sqlx::sqlite::{SqliteConnectOptions, SqliteJournalMode, SqlitePoolOptions, SqliteSynchronous};
+use sqlx::{Sqlite, SqlitePool, Transaction};
+
+use crate::catalog::{DefaultCatalog, DemoInventory, FieldError};
+
+/// What a storage operation can fail with, in terms a caller can act on.
+#[derive(Debug, thiserror::Error)]
+pub enum Error {
+    #[error("{0} not found")]
+    NotFound(String),
+    /// A uniqueness or reference conflict; `field` names the request field at fault.
+    #[error("{detail}")]
+    Conflict { field: String, detail: String },
+    /// The client's version is stale.
+    #[error("version {expected} was expected, the stored version is {current}")]
+    VersionMismatch { expected: i64, current: i64 },
+    #[error("invalid input")]
+    Invalid(Vec<FieldError>),
+    #[error(transparent)]
+    Sqlx(#[from] sqlx::Error),
+}
+
+pub type Result<T> = std::result::Result<T, Error>;
+
+/// Opens (creating if missing) and migrates the database at `path`.
+pub async fn connect(path: &Path) -> anyhow::Result<SqlitePool> {
+    let options = SqliteConnectOptions::from_str("sqlite://")?
+        .filename(path)
+        .create_if_missing(true)
+        .journal_mode(SqliteJournalMode::Wal)
+        .synchronous(SqliteSynchronous::Normal)
+        .foreign_keys(true)
+        .busy_timeout(Duration::from_secs(5));
+    let pool = SqlitePoolOptions::new()
+        .max_connections(8)
+        .connect_with(options)
+        .await?;
+    sqlx::migrate!("./migrations").run(&pool).await?;
+    Ok(pool)
+}
+
+const SEEDED_KEY: &str = "default_catalog_seeded_at";
+
+/// Seeds the default catalog (and, if asked, the demo inventory) once, on a new database.
+/// A database that was seeded before is left alone, whatever the user has done to it since.
+pub async fn seed_once(pool: &SqlitePool, with_demo: bool) -> anyhow::Result<bool> {
+    let mut tx = pool.begin().await?;
+    let seeded: Option<String> = sqlx::query_scalar("SELECT value FROM meta WHERE key = ?")
+        .bind(SEEDED_KEY)
+        .fetch_optional(&mut *tx)
+        .await?;
+    if seeded.is_some() {
+        return Ok(false);
+    }
+    let catalog = DefaultCatalog::load()?;
+    for size in &catalog.interface_sizes {
+        sqlx::query("INSERT OR IGNORE INTO interface_sizes (name, diameter_m) VALUES (?, ?)")
+            .bind(&size.name)
+            .bind(size.diameter)
+            .execute(&mut *tx)
+            .await?;
+    }
+    for family in &catalog.tag_families {
+        sqlx::query("INSERT OR IGNORE INTO tag_families (name, id_count) VALUES (?, ?)")
+            .bind(&family.name)
+            .bind(family.ids)
+            .execute(&mut *tx)
+            .await?;
+    }
+    for spec in &catalog.module_types {
+        module_types::insert(&mut tx, spec)
+            .await
+            .map_err(|e| anyhow::anyhow!("default module type {}: {e:?}", spec.code))?;
+    }
+    if with_demo {
+        let demo = DemoInventory::load()?;
+        for module in &demo.modules {
+            let new = modules::NewModule {
+                serial: module.serial.clone(),
+                type_code: module.type_code.clone(),
+                bus_id: Some(module.bus_id),
+                status: modules::Status::Active,
+                notes: "demo inventory".into(),
+                family: Some(demo.family.clone()),
+                tags: Vec::new(),
+            };
+            modules::insert(&mut tx, &new)
+                .await
+                .map_err(|e| anyhow::anyhow!("demo module {}: {e:?}", module.serial))?;
+        }
+    }
+    sqlx::query("INSERT INTO meta (key, value) VALUES (?, strftime('%Y-%m-%dT%H:%M:%fZ', 'now'))")
+        .bind(SEEDED_KEY)
+        .execute(&mut *tx)
+        .await?;
+    tx.commit().await?;
+    Ok(true)
+}
+
+/// The interface size classes known to the catalog.
+pub async fn interface_sizes(tx: &mut Transaction<'_, Sqlite>) -> Result<Vec<String>> {
+    Ok(
+        sqlx::query_scalar("SELECT name FROM interface_sizes ORDER BY name")
+            .fetch_all(&mut **tx)
+            .await?,
+    )
+}
+
+/// Maps a constraint violation to a conflict naming `field`; other errors pass through.
+pub(crate) fn conflict_on(
+    err: sqlx::Error,
+    field: impl FnOnce(&str) -> Option<(String, String)>,
+) -> Error {
+    if let Some(db) = err.as_database_error()
+        && (db.is_unique_violation() || db.is_foreign_key_violation())
+        && let Some((field, detail)) = field(db.message())
+    {
+        return Error::Conflict { field, detail };
+    }
+    Error::Sqlx(err)
+}

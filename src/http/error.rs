@@ -1,0 +1,181 @@
+//! The one error type of the HTTP layer, rendered as RFC 9457 problem details.
+//!
+//! Every `type` below is stable and listed in `openapi.yaml` (`ProblemType`).
+
+use axum::extract::rejection::{PathRejection, QueryRejection};
+use axum::http::{HeaderValue, StatusCode, header};
+use axum::response::{IntoResponse, Response};
+use serde_json::json;
+
+use crate::catalog::FieldError;
+use crate::db;
+
+#[derive(Debug, thiserror::Error)]
+pub enum ApiError {
+    /// The body parsed but its content is wrong; each error names a field.
+    #[error("the request body is invalid")]
+    Validation(Vec<FieldError>),
+    /// The body is not well-formed JSON.
+    #[error("{0}")]
+    MalformedBody(String),
+    #[error("{0}")]
+    BadQuery(String),
+    #[error("{0}")]
+    BadPath(String),
+    #[error("{0}")]
+    BadHeader(String),
+    #[error("{0}")]
+    UnsupportedMediaType(String),
+    #[error("{0}")]
+    PayloadTooLarge(String),
+    #[error("{0}")]
+    NotFound(String),
+    #[error("no route for {0}")]
+    NoRoute(String),
+    #[error("method {0} is not allowed here")]
+    MethodNotAllowed(String),
+    #[error("{detail}")]
+    Conflict { field: String, detail: String },
+    #[error("version {expected} was expected, the stored version is {current}")]
+    StaleVersion { expected: i64, current: i64 },
+    #[error("this write needs the version it is based on: send If-Match: \"<version>\"")]
+    PreconditionRequired,
+    #[error("{0}")]
+    Unavailable(String),
+    #[error("internal error")]
+    Internal(#[source] anyhow::Error),
+}
+
+impl ApiError {
+    fn parts(&self) -> (StatusCode, &'static str, &'static str) {
+        use ApiError::*;
+        match self {
+            Validation(_) => (
+                StatusCode::UNPROCESSABLE_ENTITY,
+                "validation",
+                "Invalid request body",
+            ),
+            MalformedBody(_) => (
+                StatusCode::BAD_REQUEST,
+                "malformed-body",
+                "Malformed request body",
+            ),
+            BadQuery(_) => (
+                StatusCode::BAD_REQUEST,
+                "bad-query",
+                "Invalid query parameter",
+            ),
+            BadPath(_) => (
+                StatusCode::BAD_REQUEST,
+                "bad-path",
+                "Invalid path parameter",
+            ),
+            BadHeader(_) => (StatusCode::BAD_REQUEST, "bad-header", "Invalid header"),
+            UnsupportedMediaType(_) => (
+                StatusCode::UNSUPPORTED_MEDIA_TYPE,
+                "unsupported-media-type",
+                "Unsupported media type",
+            ),
+            PayloadTooLarge(_) => (
+                StatusCode::PAYLOAD_TOO_LARGE,
+                "payload-too-large",
+                "Payload too large",
+            ),
+            NotFound(_) => (StatusCode::NOT_FOUND, "not-found", "Resource not found"),
+            NoRoute(_) => (StatusCode::NOT_FOUND, "no-route", "No such route"),
+            MethodNotAllowed(_) => (
+                StatusCode::METHOD_NOT_ALLOWED,
+                "method-not-allowed",
+                "Method not allowed",
+            ),
+            Conflict { .. } => (
+                StatusCode::CONFLICT,
+                "conflict",
+                "Conflict with stored data",
+            ),
+            StaleVersion { .. } => (
+                StatusCode::PRECONDITION_FAILED,
+                "stale-version",
+                "Stale version",
+            ),
+            PreconditionRequired => (
+                StatusCode::PRECONDITION_REQUIRED,
+                "precondition-required",
+                "Precondition required",
+            ),
+            Unavailable(_) => (
+                StatusCode::SERVICE_UNAVAILABLE,
+                "unavailable",
+                "Service unavailable",
+            ),
+            Internal(_) => (
+                StatusCode::INTERNAL_SERVER_ERROR,
+                "internal",
+                "Internal server error",
+            ),
+        }
+    }
+}
+
+/// Problem `type` URIs are relative references under `/problems/`.
+pub const PROBLEM_BASE: &str = "/problems/";
+
+impl IntoResponse for ApiError {
+    fn into_response(self) -> Response {
+        let (status, slug, title) = self.parts();
+        if let ApiError::Internal(err) = &self {
+            tracing::error!(error = ?err, "internal error");
+        }
+        let mut body = json!({
+            "type": format!("{PROBLEM_BASE}{slug}"),
+            "title": title,
+            "status": status.as_u16(),
+            "detail": self.to_string(),
+        });
+        match &self {
+            ApiError::Validation(errors) => {
+                if let Some(first) = errors.first() {
+                    body["detail"] = json!(format!("{}: {}", first.pointer, first.detail));
+                }
+                body["errors"] = json!(errors);
+            }
+            ApiError::Conflict { field, .. } => body["field"] = json!(field),
+            ApiError::StaleVersion { current, .. } => body["current_version"] = json!(current),
+            _ => {}
+        }
+        let mut response = (status, axum::Json(body)).into_response();
+        response.headers_mut().insert(
+            header::CONTENT_TYPE,
+            HeaderValue::from_static("application/problem+json"),
+        );
+        response
+    }
+}
+
+impl From<db::Error> for ApiError {
+    fn from(err: db::Error) -> Self {
+        match err {
+            db::Error::NotFound(what) => ApiError::NotFound(format!("{what} not found")),
+            db::Error::Conflict { field, detail } => ApiError::Conflict { field, detail },
+            db::Error::VersionMismatch { expected, current } => {
+                ApiError::StaleVersion { expected, current }
+            }
+            db::Error::Invalid(errors) => ApiError::Validation(errors),
+            db::Error::Sqlx(e) => ApiError::Internal(e.into()),
+        }
+    }
+}
+
+impl From<PathRejection> for ApiError {
+    fn from(rejection: PathRejection) -> Self {
+        ApiError::BadPath(rejection.body_text())
+    }
+}
+
+impl From<QueryRejection> for ApiError {
+    fn from(rejection: QueryRejection) -> Self {
+        ApiError::BadQuery(rejection.body_text())
+    }
+}
+
+pub type ApiResult<T> = Result<T, ApiError>;

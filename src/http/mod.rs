@@ -1,0 +1,108 @@
+//! The HTTP layer: a thin shell of handlers over the catalog and the database.
+
+pub mod error;
+pub mod extract;
+mod health;
+mod module_types;
+mod modules;
+mod tags;
+
+use std::sync::Arc;
+
+use axum::Router;
+use axum::extract::DefaultBodyLimit;
+use axum::handler::Handler;
+use axum::http::{Method, Uri, header};
+use axum::response::{IntoResponse, Response};
+use axum::routing::{MethodFilter, on};
+use sqlx::SqlitePool;
+use tower_http::catch_panic::CatchPanicLayer;
+use tower_http::trace::TraceLayer;
+
+use crate::settings::Settings;
+use error::ApiError;
+
+#[derive(Clone)]
+pub struct AppState {
+    pub pool: SqlitePool,
+    pub settings: Arc<Settings>,
+}
+
+/// A router that remembers what it routes, so tests can hold it against `openapi.yaml`.
+struct Api {
+    router: Router<AppState>,
+    routes: Vec<(Method, &'static str)>,
+}
+
+impl Api {
+    fn new() -> Self {
+        Self {
+            router: Router::new(),
+            routes: Vec::new(),
+        }
+    }
+
+    fn route<H, T>(mut self, method: Method, path: &'static str, handler: H) -> Self
+    where
+        H: Handler<T, AppState>,
+        T: 'static,
+    {
+        let filter = MethodFilter::try_from(method.clone()).expect("a standard HTTP method");
+        self.router = self.router.route(path, on(filter, handler));
+        self.routes.push((method, path));
+        self
+    }
+}
+
+fn api() -> Api {
+    use Method as M;
+    Api::new()
+        .route(M::GET, "/healthz", health::live)
+        .route(M::GET, "/readyz", health::ready)
+        .route(M::GET, "/openapi.yaml", openapi)
+        .route(M::GET, "/v1/module-types", module_types::list)
+        .route(M::POST, "/v1/module-types", module_types::create)
+        .route(M::GET, "/v1/module-types/{code}", module_types::get)
+        .route(M::PUT, "/v1/module-types/{code}", module_types::replace)
+        .route(M::DELETE, "/v1/module-types/{code}", module_types::delete)
+        .route(M::GET, "/v1/modules", modules::list)
+        .route(M::POST, "/v1/modules", modules::create)
+        .route(M::GET, "/v1/modules/{serial}", modules::get)
+        .route(M::PATCH, "/v1/modules/{serial}", modules::update)
+        .route(M::DELETE, "/v1/modules/{serial}", modules::delete)
+        .route(M::POST, "/v1/modules/{serial}/retire", modules::retire)
+        .route(M::GET, "/v1/tags/{family}/{tag_id}", tags::lookup)
+}
+
+/// Every (method, path template) the service routes.
+pub fn route_table() -> Vec<(Method, &'static str)> {
+    api().routes
+}
+
+pub fn router(state: AppState) -> Router {
+    let max_json = state.settings.max_json_bytes;
+    api()
+        .router
+        .fallback(no_route)
+        .method_not_allowed_fallback(method_not_allowed)
+        .layer(DefaultBodyLimit::max(max_json))
+        .layer(CatchPanicLayer::custom(|_| {
+            ApiError::Internal(anyhow::anyhow!("a handler panicked")).into_response()
+        }))
+        .layer(TraceLayer::new_for_http())
+        .with_state(state)
+}
+
+async fn no_route(uri: Uri) -> ApiError {
+    ApiError::NoRoute(uri.path().to_string())
+}
+
+async fn method_not_allowed(method: Method) -> ApiError {
+    ApiError::MethodNotAllowed(method.to_string())
+}
+
+pub const OPENAPI_YAML: &str = include_str!("../../openapi.yaml");
+
+async fn openapi() -> Response {
+    ([(header::CONTENT_TYPE, "application/yaml")], OPENAPI_YAML).into_response()
+}

@@ -1,0 +1,42 @@
+//! chainsight: from a photo of a modular robot to its kinematic model.
+//!
+//! The pure core (`catalog`, and the pipeline stages as they arrive) knows nothing of HTTP or
+//! SQL; `db` stores the inventory and `http` serves it.
+
+pub mod catalog;
+pub mod db;
+pub mod http;
+pub mod settings;
+
+use std::future::Future;
+use std::sync::Arc;
+
+use tokio::net::TcpListener;
+
+pub use settings::Settings;
+
+/// Opens, migrates and (once) seeds the database, giving the state the handlers share.
+pub async fn prepare(settings: Settings) -> anyhow::Result<http::AppState> {
+    let pool = db::connect(&settings.database).await?;
+    if db::seed_once(&pool, settings.seed_demo).await? {
+        tracing::info!(database = %settings.database.display(), "seeded the default catalog");
+    }
+    Ok(http::AppState {
+        pool,
+        settings: Arc::new(settings),
+    })
+}
+
+/// Serves the API on `listener` until `shutdown` completes, then finishes in-flight requests.
+pub async fn serve(
+    listener: TcpListener,
+    state: http::AppState,
+    shutdown: impl Future<Output = ()> + Send + 'static,
+) -> anyhow::Result<()> {
+    let pool = state.pool.clone();
+    axum::serve(listener, http::router(state))
+        .with_graceful_shutdown(shutdown)
+        .await?;
+    pool.close().await;
+    Ok(())
+}

@@ -1,0 +1,56 @@
+use clap::{Parser, Subcommand};
+use tracing_subscriber::EnvFilter;
+
+use chainsight::Settings;
+
+/// chainsight: turns a photo of a modular robot into its kinematic model.
+#[derive(Parser)]
+#[command(version, about)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Start the HTTP service.
+    Serve(Settings),
+}
+
+async fn shutdown_signal() {
+    let ctrl_c = async {
+        let _ = tokio::signal::ctrl_c().await;
+    };
+    #[cfg(unix)]
+    let terminate = async {
+        match tokio::signal::unix::signal(tokio::signal::unix::SignalKind::terminate()) {
+            Ok(mut signal) => {
+                signal.recv().await;
+            }
+            Err(_) => std::future::pending::<()>().await,
+        }
+    };
+    #[cfg(not(unix))]
+    let terminate = std::future::pending::<()>();
+    tokio::select! {
+        () = ctrl_c => {},
+        () = terminate => {},
+    }
+    tracing::info!("shutting down");
+}
+
+#[tokio::main]
+async fn main() -> anyhow::Result<()> {
+    let cli = Cli::parse();
+    match cli.command {
+        Command::Serve(settings) => {
+            tracing_subscriber::fmt()
+                .with_env_filter(EnvFilter::try_new(&settings.log)?)
+                .init();
+            let listener = tokio::net::TcpListener::bind(settings.listen).await?;
+            tracing::info!(address = %listener.local_addr()?, "listening");
+            let state = chainsight::prepare(settings).await?;
+            chainsight::serve(listener, state, shutdown_signal()).await
+        }
+    }
+}

@@ -1,0 +1,53 @@
+//! Service configuration, from flags and `CHAINSIGHT_*` environment variables.
+
+use std::net::SocketAddr;
+use std::path::PathBuf;
+
+#[derive(Debug, Clone, clap::Args)]
+pub struct Settings {
+    /// Address and port to listen on.
+    #[arg(long, env = "CHAINSIGHT_LISTEN", default_value = "127.0.0.1:8080")]
+    pub listen: SocketAddr,
+
+    /// SQLite database file; created, migrated and seeded on first start.
+    #[arg(long, env = "CHAINSIGHT_DATABASE", default_value = "./chainsight.db")]
+    pub database: PathBuf,
+
+    /// Seed the demo inventory (three or more serials of every default type) into a new
+    /// database. The default catalog of module types is always seeded.
+    #[arg(
+        long,
+        env = "CHAINSIGHT_SEED_DEMO",
+        default_value_t = true,
+        action = clap::ArgAction::Set,
+        value_name = "BOOL"
+    )]
+    pub seed_demo: bool,
+
+    /// Largest JSON request body accepted, in bytes.
+    #[arg(long, env = "CHAINSIGHT_MAX_JSON_BYTES", default_value_t = 1 << 20)]
+    pub max_json_bytes: usize,
+
+    /// Page size of list endpoints when the request gives no `limit`.
+    #[arg(long, env = "CHAINSIGHT_DEFAULT_PAGE_SIZE", default_value_t = 50)]
+    pub default_page_size: u32,
+
+    /// Log filter (tracing's EnvFilter syntax).
+    #[arg(long, env = "CHAINSIGHT_LOG", default_value = "info,sqlx=warn")]
+    pub log: String,
+}
+
+impl Settings {
+    /// Settings for a service on `database`, everything else at its default.
+    pub fn for_database(database: PathBuf) -> Self {
+        use clap::Parser;
+        #[derive(clap::Parser)]
+        struct Wrapper {
+            #[command(flatten)]
+            settings: Settings,
+        }
+        let mut settings = Wrapper::parse_from(["chainsight"]).settings;
+        settings.database = database;
+        settings
+    }
+}

@@ -1,0 +1,329 @@
+//! A real chainsight server on 127.0.0.1 port 0 over a fresh SQLite file, and a client whose
+//! every JSON answer is checked against `openapi.yaml`.
+
+use std::net::SocketAddr;
+use std::path::PathBuf;
+use std::sync::{Arc, OnceLock};
+
+use chainsight::Settings;
+use reqwest::StatusCode;
+use reqwest::header::HeaderMap;
+use serde_json::{Value, json};
+use tempfile::TempDir;
+use tokio::sync::oneshot;
+use tokio::task::JoinHandle;
+
+pub struct TestApp {
+    pub base: String,
+    pub db_path: PathBuf,
+    client: reqwest::Client,
+    dir: Option<TempDir>,
+    shutdown: Option<oneshot::Sender<()>>,
+    server: Option<JoinHandle<anyhow::Result<()>>>,
+}
+
+pub struct Reply {
+    pub status: StatusCode,
+    pub headers: HeaderMap,
+    pub body: Value,
+}
+
+impl Reply {
+    pub fn header(&self, name: &str) -> Option<&str> {
+        self.headers.get(name).and_then(|v| v.to_str().ok())
+    }
+
+    /// The problem `type` of an error answer.
+    pub fn problem_type(&self) -> &str {
+        assert_eq!(
+            self.header("content-type"),
+            Some("application/problem+json"),
+            "an error answer is problem+json: {}",
+            self.body
+        );
+        self.body["type"].as_str().unwrap_or("")
+    }
+
+    pub fn pointers(&self) -> Vec<String> {
+        self.body["errors"]
+            .as_array()
+            .map(|errors| {
+                errors
+                    .iter()
+                    .map(|e| e["pointer"].as_str().unwrap_or("").to_string())
+                    .collect()
+            })
+            .unwrap_or_default()
+    }
+}
+
+pub async fn spawn_app() -> TestApp {
+    spawn_app_with(|_| {}).await
+}
+
+pub async fn spawn_app_with(configure: impl FnOnce(&mut Settings)) -> TestApp {
+    let dir = tempfile::tempdir().expect("a temporary directory");
+    let db_path = dir.path().join("chainsight.db");
+    let mut app = start(db_path, configure).await;
+    app.dir = Some(dir);
+    app
+}
+
+async fn start(db_path: PathBuf, configure: impl FnOnce(&mut Settings)) -> TestApp {
+    let mut settings = Settings::for_database(db_path.clone());
+    configure(&mut settings);
+    let listener = tokio::net::TcpListener::bind("127.0.0.1:0")
+        .await
+        .expect("bind port 0");
+    let addr: SocketAddr = listener.local_addr().unwrap();
+    let state = chainsight::prepare(settings)
+        .await
+        .expect("the service starts");
+    let (tx, rx) = oneshot::channel::<()>();
+    let server = tokio::spawn(chainsight::serve(listener, state, async {
+        let _ = rx.await;
+    }));
+    TestApp {
+        base: format!("http://{addr}"),
+        db_path,
+        client: reqwest::Client::new(),
+        dir: None,
+        shutdown: Some(tx),
+        server: Some(server),
+    }
+}
+
+impl TestApp {
+    /// Shuts the server down gracefully and starts a new one on the same database file.
+    pub async fn restart(mut self) -> TestApp {
+        self.stop().await;
+        let mut next = start(self.db_path.clone(), |_| {}).await;
+        next.dir = self.dir.take();
+        next
+    }
+
+    pub async fn stop(&mut self) {
+        if let Some(tx) = self.shutdown.take() {
+            let _ = tx.send(());
+        }
+        if let Some(server) = self.server.take() {
+            server
+                .await
+                .expect("the server task")
+                .expect("the server shuts down cleanly");
+        }
+    }
+
+    pub async fn get(&self, path: &str) -> Reply {
+        self.send(reqwest::Method::GET, path, None, &[]).await
+    }
+
+    pub async fn post(&self, path: &str, body: Value) -> Reply {
+        self.send(reqwest::Method::POST, path, Some(body), &[])
+            .await
+    }
+
+    pub async fn send(
+        &self,
+        method: reqwest::Method,
+        path: &str,
+        body: Option<Value>,
+        headers: &[(&str, &str)],
+    ) -> Reply {
+        let mut request = self
+            .client
+            .request(method.clone(), format!("{}{path}", self.base));
+        if let Some(body) = body {
+            request = request.json(&body);
+        }
+        for (name, value) in headers {
+            request = request.header(*name, *value);
+        }
+        self.finish(method, path, request).await
+    }
+
+    /// Sends raw bytes with the given content type.
+    pub async fn send_raw(
+        &self,
+        method: reqwest::Method,
+        path: &str,
+        content_type: &str,
+        body: Vec<u8>,
+    ) -> Reply {
+        let request = self
+            .client
+            .request(method.clone(), format!("{}{path}", self.base))
+            .header("content-type", content_type)
+            .body(body);
+        self.finish(method, path, request).await
+    }
+
+    async fn finish(
+        &self,
+        method: reqwest::Method,
+        path: &str,
+        request: reqwest::RequestBuilder,
+    ) -> Reply {
+        let response = request.send().await.expect("the server answers");
+        let status = response.status();
+        let headers = response.headers().clone();
+        let bytes = response.bytes().await.expect("a body");
+        let body = if bytes.is_empty() {
+            Value::Null
+        } else {
+            serde_json::from_slice(&bytes)
+                .unwrap_or_else(|_| Value::String(String::from_utf8_lossy(&bytes).into()))
+        };
+        let reply = Reply {
+            status,
+            headers,
+            body,
+        };
+        spec().check(&method, path, &reply);
+        reply
+    }
+
+    /// Row counts straight from the SQLite file, to check that a failed write changed nothing.
+    pub async fn row_counts(&self) -> Value {
+        let pool = sqlx::SqlitePool::connect(&format!("sqlite://{}", self.db_path.display()))
+            .await
+            .expect("open the database file");
+        let mut counts = serde_json::Map::new();
+        for table in ["module_types", "tag_slots", "modules", "tags"] {
+            let sql = format!("SELECT count(*) FROM {table}");
+            let n: i64 = sqlx::query_scalar(sqlx::AssertSqlSafe(sql))
+                .fetch_one(&pool)
+                .await
+                .unwrap();
+            counts.insert(table.into(), json!(n));
+        }
+        pool.close().await;
+        Value::Object(counts)
+    }
+}
+
+impl Drop for TestApp {
+    fn drop(&mut self) {
+        if let Some(tx) = self.shutdown.take() {
+            let _ = tx.send(());
+        }
+    }
+}
+
+/// `openapi.yaml`, parsed once, able to check an answer against its operation.
+pub struct Spec {
+    pub doc: Value,
+}
+
+pub fn spec() -> Arc<Spec> {
+    static SPEC: OnceLock<Arc<Spec>> = OnceLock::new();
+    SPEC.get_or_init(|| {
+        let text =
+            std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/openapi.yaml")).unwrap();
+        let doc: Value = serde_yaml_ng::from_str(&text).expect("openapi.yaml is YAML");
+        Arc::new(Spec { doc })
+    })
+    .clone()
+}
+
+/// Does `path` (a concrete URL path) fit the template `template` (`/v1/modules/{serial}`)?
+pub fn path_matches(template: &str, path: &str) -> bool {
+    let t: Vec<&str> = template.split('/').collect();
+    let p: Vec<&str> = path.split('/').collect();
+    t.len() == p.len()
+        && t.iter()
+            .zip(&p)
+            .all(|(t, p)| (t.starts_with('{') && !p.is_empty()) || t == p)
+}
+
+impl Spec {
+    pub fn operations(&self) -> Vec<(String, String)> {
+        let mut out = Vec::new();
+        for (path, item) in self.doc["paths"].as_object().unwrap() {
+            for method in ["get", "put", "post", "delete", "patch"] {
+                if item.get(method).is_some() {
+                    out.push((method.to_uppercase(), path.clone()));
+                }
+            }
+        }
+        out
+    }
+
+    /// Panics unless the spec documents this answer and its body fits the documented schema.
+    pub fn check(&self, method: &reqwest::Method, url_path: &str, reply: &Reply) {
+        let path = url_path.split('?').next().unwrap();
+        let paths = self.doc["paths"].as_object().unwrap();
+        let Some((template, item)) = paths.iter().find(|(t, _)| path_matches(t, path)) else {
+            assert_eq!(
+                reply.status, 404,
+                "{path} is not in openapi.yaml yet answered {}",
+                reply.status
+            );
+            assert_eq!(reply.body["type"], "/problems/no-route");
+            return;
+        };
+        let Some(operation) = item.get(method.as_str().to_lowercase()) else {
+            assert_eq!(
+                reply.status, 405,
+                "{method} {template} is not in openapi.yaml"
+            );
+            return;
+        };
+        let status = reply.status.as_u16().to_string();
+        let response = operation["responses"].get(&status).unwrap_or_else(|| {
+            panic!(
+                "{method} {template} answered {status}, which openapi.yaml does not list: {}",
+                reply.body
+            )
+        });
+        let response = self.resolve(response);
+        let Some(content) = response.get("content") else {
+            assert!(
+                reply.body.is_null(),
+                "{method} {template} {status} documents no body"
+            );
+            return;
+        };
+        let content_type = reply
+            .header("content-type")
+            .unwrap_or("")
+            .split(';')
+            .next()
+            .unwrap()
+            .to_string();
+        let media = content.get(&content_type).unwrap_or_else(|| {
+            panic!("{method} {template} {status}: content type {content_type} not documented")
+        });
+        if !content_type.ends_with("json") {
+            return;
+        }
+        let schema = json!({
+            "$schema": "https://json-schema.org/draft/2020-12/schema",
+            "components": self.doc["components"],
+            "allOf": [media["schema"]],
+        });
+        let validator = jsonschema::validator_for(&schema).expect("the schema compiles");
+        let errors: Vec<String> = validator
+            .iter_errors(&reply.body)
+            .map(|e| format!("{} at {}", e, e.instance_path()))
+            .collect();
+        assert!(
+            errors.is_empty(),
+            "{method} {template} {status}: the body does not fit openapi.yaml:\n{}\nbody: {}",
+            errors.join("\n"),
+            reply.body
+        );
+    }
+
+    fn resolve<'a>(&'a self, value: &'a Value) -> &'a Value {
+        match value.get("$ref").and_then(Value::as_str) {
+            Some(reference) => {
+                let pointer = reference.trim_start_matches('#');
+                self.doc
+                    .pointer(pointer)
+                    .unwrap_or_else(|| panic!("dangling $ref {reference}"))
+            }
+            None => value,
+        }
+    }
+}

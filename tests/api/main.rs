@@ -1,0 +1,9 @@
+//! The service driven over HTTP: one test binary, one real server per test.
+
+mod helpers;
+
+mod errors;
+mod inventory_seed;
+mod module_types;
+mod modules;
+mod openapi;
