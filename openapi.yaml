@@ -24,6 +24,7 @@ tags:
   - name: module-types
   - name: modules
   - name: tags
+  - name: robots
 paths:
   /healthz:
     get:
@@ -384,6 +385,58 @@ paths:
         "400":
           $ref: "#/components/responses/Problem"
         "404":
+          $ref: "#/components/responses/Problem"
+  /v1/robots/describe:
+    post:
+      tags: [robots]
+      operationId: describeRobot
+      summary: Validate an assembly and describe it as JSON, URDF or Xacro
+      description: |
+        Give the assembly as a chain string in the paper's notation (`chain`) or in JSON form
+        (`modules`). The notation, with chainsight's extensions:
+
+            chain  := module ( "-" chain | branch+ )?
+            branch := "[" ( port ":" )? chain "]"
+            module := code "'"? angle? ( "{" serial "}" )?
+            angle  := digits | "(" "-" digits ")"
+
+        `T'` is an inverted install, the base module has no angle, an omitted angle is 0, and a
+        module with several children lists each as a branch naming the parent's port
+        (`Hub0[output:T0-G0][side:T90-G0]`). The answer's `chain` is canonical: every angle
+        written, in (−180, 180], ports written only where a module has several children.
+        Serials, given in the chain or in `serials`, must exist in the inventory with the type
+        the chain says; their bus IDs are carried into the output.
+      parameters:
+        - name: format
+          in: query
+          description: "`json` (default), `urdf` or `xacro`. Without it, `Accept: application/xml` gives URDF."
+          schema:
+            type: string
+            enum: [json, urdf, xacro]
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              $ref: "#/components/schemas/DescribeRequest"
+      responses:
+        "200":
+          description: The validated model.
+          content:
+            application/json:
+              schema:
+                $ref: "#/components/schemas/RobotDescription"
+            application/xml:
+              schema:
+                type: string
+                description: The URDF or Xacro document.
+        "400":
+          $ref: "#/components/responses/Problem"
+        "413":
+          $ref: "#/components/responses/Problem"
+        "415":
+          $ref: "#/components/responses/Problem"
+        "422":
           $ref: "#/components/responses/Problem"
 components:
   parameters:
@@ -851,3 +904,143 @@ components:
               enum: [joint, tool, link, adapter]
         slot:
           $ref: "#/components/schemas/TagSlot"
+    AssemblyModule:
+      type: object
+      additionalProperties: false
+      required: [type]
+      properties:
+        type:
+          type: string
+        inverted:
+          type: boolean
+          default: false
+        serial:
+          type: string
+        mount:
+          description: Absent on the base module only.
+          type: object
+          additionalProperties: false
+          required: [parent]
+          properties:
+            parent:
+              description: Index of the parent module, earlier in the list.
+              type: integer
+              minimum: 0
+            port:
+              description: The parent's output port; by default its next free one.
+              type: string
+            angle:
+              description: Connection angle in degrees.
+              type: integer
+              default: 0
+    DescribeRequest:
+      type: object
+      additionalProperties: false
+      properties:
+        chain:
+          type: string
+          example: I-T0-T0-A-i0-t180-g90
+        modules:
+          type: array
+          items:
+            $ref: "#/components/schemas/AssemblyModule"
+        joints:
+          description: |
+            Joint angles in radians: a list in the order of the joint modules in the canonical
+            chain, or an object from joint name or serial to angle. Missing joints are 0.
+          oneOf:
+            - type: array
+              items:
+                type: number
+            - type: object
+              additionalProperties:
+                type: number
+        serials:
+          description: One serial (or null) per module, in the order the modules are written.
+          type: array
+          items:
+            type: [string, "null"]
+        name:
+          description: The URDF robot name (default `chainsight_robot`).
+          type: string
+          pattern: "^[A-Za-z0-9_-]{1,64}$"
+    RobotDescription:
+      type: object
+      additionalProperties: false
+      required: [name, chain, modules, joint_states, warnings]
+      properties:
+        name:
+          type: string
+        chain:
+          description: The canonical chain string.
+          type: string
+        modules:
+          type: array
+          items:
+            type: object
+            additionalProperties: false
+            required: [index, type, kind, inverted, serial, bus_id, parent, port, connection_angle, joint, links]
+            properties:
+              index:
+                type: integer
+              type:
+                type: string
+              kind:
+                type: string
+                enum: [joint, tool, link, adapter]
+              inverted:
+                type: boolean
+              serial:
+                type: [string, "null"]
+              bus_id:
+                type: [integer, "null"]
+              parent:
+                type: [integer, "null"]
+              port:
+                type: [string, "null"]
+              connection_angle:
+                description: Degrees; one of the interface's allowed angles.
+                type: [integer, "null"]
+              joint:
+                oneOf:
+                  - type: "null"
+                  - type: object
+                    additionalProperties: false
+                    required: [name, angle, lower, upper, axis]
+                    properties:
+                      name:
+                        type: string
+                      angle:
+                        type: number
+                      lower:
+                        type: number
+                      upper:
+                        type: number
+                      axis:
+                        $ref: "#/components/schemas/Vec3"
+              links:
+                type: array
+                items:
+                  type: object
+                  additionalProperties: false
+                  required: [name, link, pose]
+                  properties:
+                    name:
+                      description: The URDF link name.
+                      type: string
+                    link:
+                      description: The link's name in the module type.
+                      type: string
+                    pose:
+                      $ref: "#/components/schemas/Pose"
+              tool_frame:
+                $ref: "#/components/schemas/Pose"
+        joint_states:
+          description: URDF joint name to angle in radians.
+          type: object
+          additionalProperties:
+            type: number
+        warnings:
+          type: array
+          items:
+            type: string

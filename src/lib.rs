@@ -5,7 +5,9 @@
 
 pub mod catalog;
 pub mod db;
+pub mod describe;
 pub mod http;
+pub mod model;
 pub mod settings;
 
 use std::future::Future;

@@ -14,6 +14,28 @@ pub struct InterfaceSize {
     pub name: String,
     /// Flange diameter in metres.
     pub diameter: f64,
+    /// Pin holes around the flange: the allowed connection angles are multiples of
+    /// 360° / `pin_holes`.
+    pub pin_holes: u32,
+}
+
+impl InterfaceSize {
+    /// The connection angles this interface allows, in degrees, canonical (−180, 180].
+    pub fn allowed_angles(&self) -> Vec<i32> {
+        let pins = self.pin_holes.max(1);
+        let mut angles: Vec<i32> = (0..pins)
+            .filter(|k| (360 * k) % pins == 0)
+            .map(|k| normalize_degrees((360 * k / pins) as i32))
+            .collect();
+        angles.sort();
+        angles
+    }
+}
+
+/// An angle in whole degrees brought into (−180, 180].
+pub fn normalize_degrees(angle: i32) -> i32 {
+    let a = angle.rem_euclid(360);
+    if a > 180 { a - 360 } else { a }
 }
 
 /// A tag family the inventory can assign IDs from.

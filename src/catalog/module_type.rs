@@ -50,11 +50,43 @@ impl Pose {
         )
     }
 
+    /// The pose of an isometry, with `-0` written as `0`.
+    pub fn from_isometry(iso: &Isometry3<f64>) -> Self {
+        let t = iso.translation.vector;
+        let [r, p, y] = rpy_of(&iso.rotation);
+        let clean = |v: f64| v + 0.0;
+        Pose {
+            xyz: [clean(t.x), clean(t.y), clean(t.z)],
+            rpy: [clean(r), clean(p), clean(y)],
+        }
+    }
+
     pub fn is_finite(&self) -> bool {
         self.xyz
             .iter()
             .chain(self.rpy.iter())
             .all(|v| v.is_finite())
+    }
+}
+
+/// Roll, pitch, yaw of a rotation (R = Rz(yaw) · Ry(pitch) · Rx(roll)).
+///
+/// Written out because chains of quarter turns often land exactly on pitch = ±90°, where
+/// roll and yaw are not separable: there the formulas that split them read round-off noise as
+/// an angle. At that singularity yaw is set to 0 and the roll carries the whole turn.
+pub fn rpy_of(rotation: &UnitQuaternion<f64>) -> [f64; 3] {
+    let m = rotation.to_rotation_matrix();
+    let m = m.matrix();
+    let cos_pitch = m[(2, 1)].hypot(m[(2, 2)]);
+    let pitch = (-m[(2, 0)]).atan2(cos_pitch);
+    if cos_pitch < 1e-9 {
+        [(-m[(1, 2)]).atan2(m[(1, 1)]), pitch, 0.0]
+    } else {
+        [
+            m[(2, 1)].atan2(m[(2, 2)]),
+            pitch,
+            m[(1, 0)].atan2(m[(0, 0)]),
+        ]
     }
 }
 
@@ -216,5 +248,30 @@ impl ModuleTypeSpec {
 
     pub fn tag_slot(&self, name: &str) -> Option<&TagSlot> {
         self.tag_slots.iter().find(|s| s.name == name)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::f64::consts::FRAC_PI_2;
+
+    #[test]
+    fn rpy_round_trips_including_gimbal_lock() {
+        let cases = [
+            [0.3, -0.2, 1.1],
+            [0.0, FRAC_PI_2, 0.0],
+            [0.7, FRAC_PI_2, -0.4],
+            [-2.0, -FRAC_PI_2, 0.9],
+            [3.0, FRAC_PI_2 - 1e-4, -3.0],
+        ];
+        for [r, p, y] in cases {
+            let q = UnitQuaternion::from_euler_angles(r, p, y);
+            // Noise as composing quarter turns leaves it.
+            let noisy = q * UnitQuaternion::from_euler_angles(1e-17, -1e-17, 1e-17);
+            let [r2, p2, y2] = rpy_of(&noisy);
+            let back = UnitQuaternion::from_euler_angles(r2, p2, y2);
+            assert!(back.angle_to(&q) < 1e-9, "{r} {p} {y} -> {r2} {p2} {y2}");
+        }
     }
 }

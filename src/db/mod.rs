@@ -64,11 +64,14 @@ pub async fn seed_once(pool: &SqlitePool, with_demo: bool) -> anyhow::Result<boo
     }
     let catalog = DefaultCatalog::load()?;
     for size in &catalog.interface_sizes {
-        sqlx::query("INSERT OR IGNORE INTO interface_sizes (name, diameter_m) VALUES (?, ?)")
-            .bind(&size.name)
-            .bind(size.diameter)
-            .execute(&mut *tx)
-            .await?;
+        sqlx::query(
+            "INSERT OR IGNORE INTO interface_sizes (name, diameter_m, pin_holes) VALUES (?, ?, ?)",
+        )
+        .bind(&size.name)
+        .bind(size.diameter)
+        .bind(size.pin_holes)
+        .execute(&mut *tx)
+        .await?;
     }
     for family in &catalog.tag_families {
         sqlx::query("INSERT OR IGNORE INTO tag_families (name, id_count) VALUES (?, ?)")
@@ -128,4 +131,22 @@ pub(crate) fn conflict_on(
         return Error::Conflict { field, detail };
     }
     Error::Sqlx(err)
+}
+
+/// The catalog as the robot model needs it: every module type and interface size.
+pub async fn load_catalog(pool: &SqlitePool) -> Result<crate::model::Catalog> {
+    let types = module_types::list(pool).await?.into_iter().map(|r| r.spec);
+    let rows = sqlx::query_as::<_, (String, f64, u32)>(
+        "SELECT name, diameter_m, pin_holes FROM interface_sizes",
+    )
+    .fetch_all(pool)
+    .await?;
+    let sizes = rows.into_iter().map(
+        |(name, diameter, pin_holes)| crate::catalog::InterfaceSize {
+            name,
+            diameter,
+            pin_holes,
+        },
+    );
+    Ok(crate::model::Catalog::new(types, sizes))
 }

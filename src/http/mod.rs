@@ -5,6 +5,7 @@ pub mod extract;
 mod health;
 mod module_types;
 mod modules;
+mod robots;
 mod tags;
 
 use std::sync::Arc;
@@ -72,6 +73,7 @@ fn api() -> Api {
         .route(M::DELETE, "/v1/modules/{serial}", modules::delete)
         .route(M::POST, "/v1/modules/{serial}/retire", modules::retire)
         .route(M::GET, "/v1/tags/{family}/{tag_id}", tags::lookup)
+        .route(M::POST, "/v1/robots/describe", robots::describe)
 }
 
 /// Every (method, path template) the service routes.

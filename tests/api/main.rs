@@ -7,3 +7,4 @@ mod inventory_seed;
 mod module_types;
 mod modules;
 mod openapi;
+mod robots;
