@@ -25,6 +25,7 @@ tags:
   - name: modules
   - name: tags
   - name: robots
+  - name: labels
 paths:
   /healthz:
     get:
@@ -356,6 +357,50 @@ paths:
         "404":
           $ref: "#/components/responses/Problem"
         "412":
+          $ref: "#/components/responses/Problem"
+  /v1/modules/{serial}/labels.svg:
+    parameters:
+      - $ref: "#/components/parameters/Serial"
+    get:
+      tags: [labels]
+      operationId: moduleLabels
+      summary: Print-ready labels for every tag of one module
+      description: |
+        An SVG in millimetres (A4 wide): each tag with its white quiet border, its black square
+        exactly the slot's size when printed at 100 %, the serial, slot, family and ID beside
+        it, and crop marks at its corners.
+      responses:
+        "200":
+          description: The label sheet.
+          content:
+            image/svg+xml:
+              schema:
+                type: string
+        "404":
+          $ref: "#/components/responses/Problem"
+  /v1/labels.svg:
+    get:
+      tags: [labels]
+      operationId: labelSheet
+      summary: One label sheet for several modules
+      parameters:
+        - name: serials
+          in: query
+          required: true
+          description: Comma-separated serials (1 to 200).
+          schema:
+            type: string
+          example: T-001,T-002,I-001
+      responses:
+        "200":
+          description: The label sheet.
+          content:
+            image/svg+xml:
+              schema:
+                type: string
+        "400":
+          $ref: "#/components/responses/Problem"
+        "404":
           $ref: "#/components/responses/Problem"
   /v1/tags/{family}/{tag_id}:
     get:

@@ -7,8 +7,10 @@ pub mod catalog;
 pub mod db;
 pub mod describe;
 pub mod http;
+pub mod labels;
 pub mod model;
 pub mod settings;
+pub mod tagfamily;
 
 use std::future::Future;
 use std::sync::Arc;

@@ -3,6 +3,7 @@
 pub mod error;
 pub mod extract;
 mod health;
+mod labels;
 mod module_types;
 mod modules;
 mod robots;
@@ -72,6 +73,12 @@ fn api() -> Api {
         .route(M::PATCH, "/v1/modules/{serial}", modules::update)
         .route(M::DELETE, "/v1/modules/{serial}", modules::delete)
         .route(M::POST, "/v1/modules/{serial}/retire", modules::retire)
+        .route(
+            M::GET,
+            "/v1/modules/{serial}/labels.svg",
+            labels::module_labels,
+        )
+        .route(M::GET, "/v1/labels.svg", labels::sheet)
         .route(M::GET, "/v1/tags/{family}/{tag_id}", tags::lookup)
         .route(M::POST, "/v1/robots/describe", robots::describe)
 }

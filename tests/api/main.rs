@@ -4,6 +4,7 @@ mod helpers;
 
 mod errors;
 mod inventory_seed;
+mod labels;
 mod module_types;
 mod modules;
 mod openapi;
