@@ -3,12 +3,15 @@
 //! The pure core (`catalog`, and the pipeline stages as they arrive) knows nothing of HTTP or
 //! SQL; `db` stores the inventory and `http` serves it.
 
+pub mod camera;
 pub mod catalog;
 pub mod db;
 pub mod describe;
 pub mod http;
 pub mod labels;
 pub mod model;
+pub mod render;
+pub mod scenes;
 pub mod settings;
 pub mod tagfamily;
 

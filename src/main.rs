@@ -15,6 +15,8 @@ struct Cli {
 enum Command {
     /// Start the HTTP service.
     Serve(Settings),
+    /// Render a synthetic scene of a robot with its ground truth.
+    Render(Box<chainsight::scenes::RenderArgs>),
 }
 
 async fn shutdown_signal() {
@@ -51,6 +53,11 @@ async fn main() -> anyhow::Result<()> {
             tracing::info!(address = %listener.local_addr()?, "listening");
             let state = chainsight::prepare(settings).await?;
             chainsight::serve(listener, state, shutdown_signal()).await
+        }
+        Command::Render(args) => {
+            let (image, truth) = chainsight::scenes::run(*args).await?;
+            println!("wrote {} and {}", image.display(), truth.display());
+            Ok(())
         }
     }
 }

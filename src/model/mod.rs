@@ -3,6 +3,7 @@
 
 pub mod kinematics;
 pub mod notation;
+pub mod random;
 pub mod robot;
 
 pub use kinematics::Kinematics;

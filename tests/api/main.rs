@@ -9,3 +9,4 @@ mod module_types;
 mod modules;
 mod openapi;
 mod robots;
+mod scenes;
