@@ -2,6 +2,7 @@
 
 mod helpers;
 
+mod detection;
 mod errors;
 mod inventory_seed;
 mod labels;

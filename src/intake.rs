@@ -1,0 +1,356 @@
+//! Intake: from request bytes to an upright 8-bit gray image, checking format and size before
+//! decoding, applying the EXIF orientation (and turning the camera with the image).
+
+use std::io::Cursor;
+
+use image::GrayImage;
+use serde::Serialize;
+
+use crate::camera::Camera;
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Format {
+    Jpeg,
+    Png,
+}
+
+#[derive(Debug, Clone, Copy)]
+pub struct Limits {
+    pub max_bytes: usize,
+    pub max_pixels: u64,
+}
+
+#[derive(Debug, thiserror::Error, PartialEq)]
+pub enum IntakeError {
+    #[error("the body is empty")]
+    Empty,
+    #[error("the image is {size} bytes, over the limit of {limit}")]
+    TooManyBytes { size: usize, limit: usize },
+    #[error("not a JPEG or PNG image")]
+    UnsupportedFormat,
+    #[error("the image is {width} × {height} = {pixels} pixels, over the limit of {limit}")]
+    TooManyPixels {
+        width: u64,
+        height: u64,
+        pixels: u64,
+        limit: u64,
+    },
+    #[error("the image cannot be decoded: {0}")]
+    Corrupt(String),
+}
+
+/// EXIF orientation as a transform from the stored image to the upright one: transpose first
+/// (when `swap`), then mirror x and/or y in the upright image.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+pub struct Orientation {
+    /// The EXIF value, 1 to 8.
+    pub exif: u16,
+    #[serde(skip)]
+    swap: bool,
+    #[serde(skip)]
+    flip_x: bool,
+    #[serde(skip)]
+    flip_y: bool,
+}
+
+impl Orientation {
+    pub fn from_exif(value: u16) -> Orientation {
+        let (swap, flip_x, flip_y) = match value {
+            2 => (false, true, false),
+            3 => (false, true, true),
+            4 => (false, false, true),
+            5 => (true, false, false),
+            6 => (true, true, false),
+            7 => (true, true, true),
+            8 => (true, false, true),
+            _ => (false, false, false),
+        };
+        Orientation {
+            exif: if (1..=8).contains(&value) { value } else { 1 },
+            swap,
+            flip_x,
+            flip_y,
+        }
+    }
+
+    pub fn upright_size(&self, width: u32, height: u32) -> (u32, u32) {
+        if self.swap {
+            (height, width)
+        } else {
+            (width, height)
+        }
+    }
+
+    /// The stored pixel shown at upright pixel (i, j).
+    fn source(&self, i: u32, j: u32, up_w: u32, up_h: u32) -> (u32, u32) {
+        let i = if self.flip_x { up_w - 1 - i } else { i };
+        let j = if self.flip_y { up_h - 1 - j } else { j };
+        if self.swap { (j, i) } else { (i, j) }
+    }
+
+    /// Turns a stored image upright.
+    pub fn apply(&self, stored: &GrayImage) -> GrayImage {
+        if self.exif == 1 {
+            return stored.clone();
+        }
+        let (w, h) = self.upright_size(stored.width(), stored.height());
+        GrayImage::from_fn(w, h, |i, j| {
+            let (x, y) = self.source(i, j, w, h);
+            *stored.get_pixel(x, y)
+        })
+    }
+
+    /// The camera of the upright image, given the camera of the stored one: focal lengths and
+    /// principal point move with the axes, tangential distortion turns with them.
+    pub fn camera(&self, stored: &Camera) -> Camera {
+        let mut c = *stored;
+        if self.swap {
+            c = Camera {
+                width: c.height,
+                height: c.width,
+                fx: c.fy,
+                fy: c.fx,
+                cx: c.cy,
+                cy: c.cx,
+                distortion: [
+                    c.distortion[0],
+                    c.distortion[1],
+                    c.distortion[3],
+                    c.distortion[2],
+                    c.distortion[4],
+                ],
+            };
+        }
+        if self.flip_x {
+            c.cx = f64::from(c.width) - c.cx;
+            c.distortion[3] = -c.distortion[3];
+        }
+        if self.flip_y {
+            c.cy = f64::from(c.height) - c.cy;
+            c.distortion[2] = -c.distortion[2];
+        }
+        c
+    }
+}
+
+/// What EXIF says that matters here.
+#[derive(Debug, Clone, Default)]
+pub struct ExifInfo {
+    pub orientation: Option<u16>,
+    /// Focal length in 35 mm film terms, mm.
+    pub focal_35mm: Option<f64>,
+}
+
+fn read_exif(bytes: &[u8]) -> ExifInfo {
+    let Ok(exif) = exif::Reader::new().read_from_container(&mut Cursor::new(bytes)) else {
+        return ExifInfo::default();
+    };
+    let orientation = exif
+        .get_field(exif::Tag::Orientation, exif::In::PRIMARY)
+        .and_then(|f| f.value.get_uint(0))
+        .and_then(|v| u16::try_from(v).ok());
+    let focal_35mm = exif
+        .get_field(exif::Tag::FocalLengthIn35mmFilm, exif::In::PRIMARY)
+        .and_then(|f| f.value.get_uint(0))
+        .filter(|v| *v > 0)
+        .map(f64::from);
+    ExifInfo {
+        orientation,
+        focal_35mm,
+    }
+}
+
+/// A decoded, upright image.
+pub struct Intake {
+    pub format: Format,
+    /// Upright.
+    pub gray: GrayImage,
+    /// The stored image's size, before orientation.
+    pub stored_size: (u32, u32),
+    pub orientation: Orientation,
+    pub exif: ExifInfo,
+}
+
+pub fn sniff(bytes: &[u8]) -> Option<Format> {
+    if bytes.starts_with(&[0xFF, 0xD8, 0xFF]) {
+        Some(Format::Jpeg)
+    } else if bytes.starts_with(&[0x89, b'P', b'N', b'G', 0x0D, 0x0A, 0x1A, 0x0A]) {
+        Some(Format::Png)
+    } else {
+        None
+    }
+}
+
+/// The image's size from its header alone.
+fn header_size(bytes: &[u8], format: Format) -> Result<(u32, u32), IntakeError> {
+    match format {
+        Format::Jpeg => {
+            let mut decoder =
+                zune_jpeg::JpegDecoder::new(zune_core::bytestream::ZCursor::new(bytes));
+            decoder
+                .decode_headers()
+                .map_err(|e| IntakeError::Corrupt(format!("{e:?}")))?;
+            let info = decoder
+                .info()
+                .ok_or_else(|| IntakeError::Corrupt("no frame header".into()))?;
+            Ok((u32::from(info.width), u32::from(info.height)))
+        }
+        Format::Png => {
+            // IHDR is the first chunk: width and height are big-endian at bytes 16..24.
+            if bytes.len() < 24 || &bytes[12..16] != b"IHDR" {
+                return Err(IntakeError::Corrupt("a PNG without its IHDR header".into()));
+            }
+            let w = u32::from_be_bytes([bytes[16], bytes[17], bytes[18], bytes[19]]);
+            let h = u32::from_be_bytes([bytes[20], bytes[21], bytes[22], bytes[23]]);
+            Ok((w, h))
+        }
+    }
+}
+
+fn decode_gray(bytes: &[u8], format: Format, size: (u32, u32)) -> Result<GrayImage, IntakeError> {
+    match format {
+        Format::Jpeg => {
+            let options = zune_core::options::DecoderOptions::default()
+                .jpeg_set_out_colorspace(zune_core::colorspace::ColorSpace::Luma)
+                .set_max_width(size.0 as usize + 1)
+                .set_max_height(size.1 as usize + 1);
+            let mut decoder = zune_jpeg::JpegDecoder::new_with_options(
+                zune_core::bytestream::ZCursor::new(bytes),
+                options,
+            );
+            let pixels = decoder
+                .decode()
+                .map_err(|e| IntakeError::Corrupt(format!("{e:?}")))?;
+            let info = decoder
+                .info()
+                .ok_or_else(|| IntakeError::Corrupt("no frame header".into()))?;
+            GrayImage::from_raw(u32::from(info.width), u32::from(info.height), pixels).ok_or_else(
+                || IntakeError::Corrupt("the decoded size does not match the header".into()),
+            )
+        }
+        Format::Png => {
+            let image = image::load_from_memory_with_format(bytes, image::ImageFormat::Png)
+                .map_err(|e| IntakeError::Corrupt(e.to_string()))?;
+            Ok(image.into_luma8())
+        }
+    }
+}
+
+/// Checks and decodes an uploaded image.
+pub fn intake(bytes: &[u8], limits: Limits) -> Result<Intake, IntakeError> {
+    if bytes.is_empty() {
+        return Err(IntakeError::Empty);
+    }
+    if bytes.len() > limits.max_bytes {
+        return Err(IntakeError::TooManyBytes {
+            size: bytes.len(),
+            limit: limits.max_bytes,
+        });
+    }
+    let format = sniff(bytes).ok_or(IntakeError::UnsupportedFormat)?;
+    let (w, h) = header_size(bytes, format)?;
+    let pixels = u64::from(w) * u64::from(h);
+    if pixels > limits.max_pixels {
+        return Err(IntakeError::TooManyPixels {
+            width: w.into(),
+            height: h.into(),
+            pixels,
+            limit: limits.max_pixels,
+        });
+    }
+    if pixels == 0 {
+        return Err(IntakeError::Corrupt("the image has no pixels".into()));
+    }
+    // The decoders are fuzzed, but a panic must never escape a request: contain it.
+    let stored = std::panic::catch_unwind(|| decode_gray(bytes, format, (w, h)))
+        .map_err(|_| IntakeError::Corrupt("the decoder gave up on this file".into()))??;
+    let exif = read_exif(bytes);
+    let orientation = Orientation::from_exif(exif.orientation.unwrap_or(1));
+    let gray = orientation.apply(&stored);
+    Ok(Intake {
+        format,
+        gray,
+        stored_size: (stored.width(), stored.height()),
+        orientation,
+        exif,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn orientation_moves_pixels_and_camera_together() {
+        let stored = GrayImage::from_fn(5, 3, |x, y| image::Luma([(10 * y + x) as u8]));
+        let mut camera = Camera::with_fov(5, 3, 1.0);
+        camera.cx = 1.7;
+        camera.cy = 1.2;
+        camera.fy = camera.fx * 1.1;
+        camera.distortion = [0.1, -0.02, 0.003, -0.004, 0.001];
+        for value in 1..=8 {
+            let o = Orientation::from_exif(value);
+            let upright = o.apply(&stored);
+            let up_cam = o.camera(&camera);
+            assert_eq!(
+                (upright.width(), upright.height()),
+                (up_cam.width, up_cam.height)
+            );
+            // A point seen by the stored camera and, in its own axes, by the upright one (the
+            // upright camera's x and y are the stored ones swapped and mirrored as the image is)
+            // shows the same content in both images.
+            let p = nalgebra::Point3::new(0.13, -0.07, 1.0);
+            let (mut x, mut y) = if o.swap { (p.y, p.x) } else { (p.x, p.y) };
+            if o.flip_x {
+                x = -x;
+            }
+            if o.flip_y {
+                y = -y;
+            }
+            let a = camera.project(&p).unwrap();
+            let b = up_cam.project(&nalgebra::Point3::new(x, y, p.z)).unwrap();
+            let (i, j) = (b.x.floor() as u32, b.y.floor() as u32);
+            let (si, sj) = o.source(i, j, upright.width(), upright.height());
+            assert_eq!(
+                (si, sj),
+                (a.x.floor() as u32, a.y.floor() as u32),
+                "orientation {value}"
+            );
+            assert_eq!(upright.get_pixel(i, j), stored.get_pixel(si, sj));
+        }
+    }
+
+    #[test]
+    fn bad_bytes_are_named() {
+        let limits = Limits {
+            max_bytes: 1000,
+            max_pixels: 1000,
+        };
+        assert_eq!(intake(b"", limits).err(), Some(IntakeError::Empty));
+        assert_eq!(
+            intake(b"hello, world", limits).err(),
+            Some(IntakeError::UnsupportedFormat)
+        );
+        assert!(matches!(
+            intake(&[0u8; 2000], limits),
+            Err(IntakeError::TooManyBytes { .. })
+        ));
+        let mut png = vec![0x89, b'P', b'N', b'G', 0x0D, 0x0A, 0x1A, 0x0A, 0, 0, 0, 13];
+        png.extend_from_slice(b"IHDR");
+        png.extend_from_slice(&100_000u32.to_be_bytes());
+        png.extend_from_slice(&100_000u32.to_be_bytes());
+        png.extend_from_slice(&[8, 0, 0, 0, 0, 0, 0, 0, 0]);
+        assert!(matches!(
+            intake(&png, limits),
+            Err(IntakeError::TooManyPixels {
+                pixels: 10_000_000_000,
+                ..
+            })
+        ));
+        assert!(matches!(
+            intake(&[0xFF, 0xD8, 0xFF, 0xE0, 0, 4], limits),
+            Err(IntakeError::Corrupt(_))
+        ));
+    }
+}

@@ -1,0 +1,78 @@
+//! Detection on real photos, against the C library's expected output.
+
+use chainsight::detect::{AprilTagDetector, DetectorConfig, TagDetector};
+
+fn expected(path: &std::path::Path) -> Vec<(u32, [[f64; 2]; 4])> {
+    std::fs::read_to_string(path)
+        .unwrap()
+        .lines()
+        .filter(|l| !l.trim().is_empty())
+        .map(|line| {
+            let cleaned: String = line
+                .chars()
+                .map(|c| if "(),".contains(c) { ' ' } else { c })
+                .collect();
+            let v: Vec<f64> = cleaned
+                .split_whitespace()
+                .map(|t| t.parse().unwrap())
+                .collect();
+            (
+                v[0] as u32,
+                [[v[1], v[2]], [v[3], v[4]], [v[5], v[6]], [v[7], v[8]]],
+            )
+        })
+        .collect()
+}
+
+#[test]
+fn every_expected_tag_of_the_real_photos_is_found_within_a_fifth_of_a_pixel() {
+    let dir =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/data/apriltag-photos");
+    // The library's own test settings; it corrects up to two bits, as by default.
+    let config = DetectorConfig {
+        decimate: 1.0,
+        refine_edges: false,
+        max_hamming: 2,
+        ..DetectorConfig::default()
+    };
+    let mut detector = AprilTagDetector::new(config).unwrap();
+    let mut photos = 0;
+    let mut tags = 0;
+    for entry in std::fs::read_dir(&dir).unwrap() {
+        let path = entry.unwrap().path();
+        if path.extension().is_none_or(|e| e != "jpg") {
+            continue;
+        }
+        let bytes = std::fs::read(&path).unwrap();
+        let limits = chainsight::intake::Limits {
+            max_bytes: 1 << 26,
+            max_pixels: 1 << 26,
+        };
+        let gray = chainsight::intake::intake(&bytes, limits).unwrap().gray;
+        let found = detector.detect(&gray);
+        for (id, corners) in expected(&path.with_extension("txt")) {
+            let best = found
+                .iter()
+                .filter(|d| d.id == id)
+                .map(|d| {
+                    (0..4)
+                        .map(|k| {
+                            ((d.corners[k][0] - corners[k][0]).powi(2)
+                                + (d.corners[k][1] - corners[k][1]).powi(2))
+                            .sqrt()
+                        })
+                        .fold(0.0, f64::max)
+                })
+                .fold(f64::MAX, f64::min);
+            assert!(
+                best < 0.2,
+                "{}: tag {id} at {corners:?}: nearest detection {best} px off",
+                path.display()
+            );
+            tags += 1;
+        }
+        photos += 1;
+    }
+    assert_eq!(photos, 3);
+    assert_eq!(tags, 47);
+}
