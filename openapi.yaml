@@ -26,6 +26,7 @@ tags:
   - name: tags
   - name: robots
   - name: labels
+  - name: detections
 paths:
   /healthz:
     get:
@@ -483,6 +484,127 @@ paths:
           $ref: "#/components/responses/Problem"
         "422":
           $ref: "#/components/responses/Problem"
+  /v1/detections:
+    post:
+      tags: [detections]
+      operationId: detectTags
+      summary: Tags in a photo, looked up in the inventory, and the pose of every link they are on
+      description: |
+        Send the image as the body (`image/jpeg` or `image/png`, options as query parameters),
+        or as `multipart/form-data` with an `image` part and an optional `options` part (JSON,
+        the same names as the query parameters, `DetectionOptions`).
+
+        Camera intrinsics (`fx`, `fy`, `cx`, `cy`, distortion `k1 k2 p1 p2 k3`) are those of
+        the image as stored; chainsight turns the image upright by its EXIF orientation and the
+        camera with it. Without intrinsics, a JPEG whose EXIF gives the 35 mm focal length gets
+        an estimated camera (flagged `estimate`); otherwise the answer has the tags but no
+        poses, and `poses_unavailable` says why.
+
+        Corners are pixels of the upright image, the centre of the top-left pixel at
+        (0.5, 0.5), in the order bottom-left, bottom-right, top-right, top-left of the upright
+        tag. Link poses are in the camera frame (x right, y down, z forward), metres and URDF
+        roll-pitch-yaw.
+      parameters:
+        - name: fx
+          in: query
+          schema:
+            type: number
+        - name: fy
+          in: query
+          schema:
+            type: number
+        - name: cx
+          in: query
+          schema:
+            type: number
+        - name: cy
+          in: query
+          schema:
+            type: number
+        - name: k1
+          in: query
+          schema:
+            type: number
+        - name: k2
+          in: query
+          schema:
+            type: number
+        - name: p1
+          in: query
+          schema:
+            type: number
+        - name: p2
+          in: query
+          schema:
+            type: number
+        - name: k3
+          in: query
+          schema:
+            type: number
+        - name: family
+          in: query
+          schema:
+            type: string
+            default: tag36h11
+        - name: decimate
+          in: query
+          schema:
+            type: number
+            minimum: 1
+            maximum: 8
+            default: 2
+        - name: sigma
+          in: query
+          schema:
+            type: number
+        - name: refine_edges
+          in: query
+          schema:
+            type: boolean
+        - name: sharpening
+          in: query
+          schema:
+            type: number
+        - name: max_hamming
+          in: query
+          schema:
+            type: integer
+      requestBody:
+        required: true
+        content:
+          image/jpeg:
+            schema:
+              type: string
+              format: binary
+          image/png:
+            schema:
+              type: string
+              format: binary
+          multipart/form-data:
+            schema:
+              type: object
+              required: [image]
+              properties:
+                image:
+                  type: string
+                  format: binary
+                options:
+                  $ref: "#/components/schemas/DetectionOptions"
+      responses:
+        "200":
+          description: What was found.
+          content:
+            application/json:
+              schema:
+                $ref: "#/components/schemas/DetectionAnswer"
+        "400":
+          $ref: "#/components/responses/Problem"
+        "413":
+          $ref: "#/components/responses/Problem"
+        "415":
+          $ref: "#/components/responses/Problem"
+        "422":
+          $ref: "#/components/responses/Problem"
 components:
   parameters:
     TypeCode:
@@ -546,6 +668,8 @@ components:
         - `/problems/malformed-body` (400): the body is not JSON.
         - `/problems/bad-query`, `/problems/bad-path`, `/problems/bad-header` (400).
         - `/problems/unsupported-media-type` (415), `/problems/payload-too-large` (413).
+        - `/problems/unprocessable-image` (422): a JPEG or PNG that cannot be used (empty,
+          truncated, corrupt, or more pixels than the limit; the numbers are in `detail`).
         - `/problems/not-found` (404): no such resource; `/problems/no-route` (404): no such URL.
         - `/problems/method-not-allowed` (405).
         - `/problems/conflict` (409): a unique or reference conflict; `field` names it.
@@ -560,6 +684,7 @@ components:
         - /problems/bad-header
         - /problems/unsupported-media-type
         - /problems/payload-too-large
+        - /problems/unprocessable-image
         - /problems/not-found
         - /problems/no-route
         - /problems/method-not-allowed
@@ -1089,3 +1214,182 @@ components:
           type: array
           items:
             type: string
+    Corners:
+      description: Pixels; bottom-left, bottom-right, top-right, top-left of the upright tag.
+      type: array
+      minItems: 4
+      maxItems: 4
+      items:
+        type: array
+        minItems: 2
+        maxItems: 2
+        items:
+          type: number
+    DetectionOptions:
+      type: object
+      additionalProperties: false
+      properties:
+        fx:
+          type: number
+        fy:
+          type: number
+        cx:
+          type: number
+        cy:
+          type: number
+        k1:
+          type: number
+        k2:
+          type: number
+        p1:
+          type: number
+        p2:
+          type: number
+        k3:
+          type: number
+        family:
+          type: string
+        decimate:
+          type: number
+        sigma:
+          type: number
+        refine_edges:
+          type: boolean
+        sharpening:
+          type: number
+        max_hamming:
+          type: integer
+    DetectionAnswer:
+      type: object
+      additionalProperties: false
+      required: [image, camera, poses_unavailable, tags, rejected, links, warnings, timings_ms]
+      properties:
+        image:
+          type: object
+          additionalProperties: false
+          required: [format, width, height, orientation]
+          properties:
+            format:
+              type: string
+              enum: [jpeg, png]
+            width:
+              type: integer
+            height:
+              type: integer
+            orientation:
+              description: The EXIF orientation applied (1 = as stored).
+              type: integer
+        camera:
+          description: The camera of the upright image, and where it came from.
+          oneOf:
+            - type: "null"
+            - type: object
+              additionalProperties: false
+              required: [source, estimate, width, height, fx, fy, cx, cy, distortion]
+              properties:
+                source:
+                  type: string
+                  enum: [request, exif]
+                estimate:
+                  type: boolean
+                width:
+                  type: integer
+                height:
+                  type: integer
+                fx:
+                  type: number
+                fy:
+                  type: number
+                cx:
+                  type: number
+                cy:
+                  type: number
+                distortion:
+                  type: array
+                  items:
+                    type: number
+        poses_unavailable:
+          type: [string, "null"]
+        tags:
+          type: array
+          items:
+            type: object
+            additionalProperties: false
+            required: [family, id, hamming, decision_margin, corners, center, serial, type, link, slot, module_status, bus_id]
+            properties:
+              family:
+                type: string
+              id:
+                type: integer
+              hamming:
+                type: integer
+              decision_margin:
+                type: number
+              corners:
+                $ref: "#/components/schemas/Corners"
+              center:
+                type: array
+                items:
+                  type: number
+              serial:
+                type: string
+              type:
+                type: string
+              link:
+                type: string
+              slot:
+                type: string
+              module_status:
+                $ref: "#/components/schemas/Status"
+              bus_id:
+                type: [integer, "null"]
+        rejected:
+          type: array
+          items:
+            type: object
+            additionalProperties: false
+            required: [family, id, corners, reason]
+            properties:
+              family:
+                type: string
+              id:
+                type: integer
+              corners:
+                $ref: "#/components/schemas/Corners"
+              reason:
+                type: string
+        links:
+          type: array
+          items:
+            type: object
+            additionalProperties: false
+            required: [serial, type, link, pose, rms_px, tags, ambiguous, alternative_rms_px]
+            properties:
+              serial:
+                type: string
+              type:
+                type: string
+              link:
+                type: string
+              pose:
+                $ref: "#/components/schemas/Pose"
+              rms_px:
+                description: Reprojection RMS of the link's tag corners, pixels.
+                type: number
+              tags:
+                type: array
+                items:
+                  type: integer
+              ambiguous:
+                description: Another, clearly different pose explains the corners nearly as well.
+                type: boolean
+              alternative_rms_px:
+                type: [number, "null"]
+        warnings:
+          type: array
+          items:
+            type: string
+        timings_ms:
+          type: object
+          additionalProperties:
+            type: number

@@ -84,6 +84,9 @@ impl DetectorConfig {
     }
 }
 
+/// Images narrower or lower than this have no room for a tag.
+pub const MIN_SIDE: usize = 16;
+
 /// Something that finds tags in a gray image.
 pub trait TagDetector {
     fn detect(&mut self, image: &GrayImage) -> Vec<Detection>;
@@ -122,6 +125,10 @@ impl AprilTagDetector {
 impl TagDetector for AprilTagDetector {
     fn detect(&mut self, gray: &GrayImage) -> Vec<Detection> {
         let (w, h) = (gray.width() as usize, gray.height() as usize);
+        // No tag fits in fewer pixels, and the C library crashes on tiny images.
+        if w < MIN_SIDE || h < MIN_SIDE {
+            return Vec::new();
+        }
         let Ok(mut image) = apriltag::Image::zeros_with_alignment(w, h, 96) else {
             return Vec::new();
         };

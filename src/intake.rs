@@ -182,6 +182,13 @@ pub fn sniff(bytes: &[u8]) -> Option<Format> {
     }
 }
 
+/// Whether a JPEG ends with its end-of-image marker (FF D9), allowing some trailing bytes:
+/// the marker cannot occur inside entropy-coded data, so a truncated file lacks it.
+fn has_end_marker(bytes: &[u8]) -> bool {
+    let tail = &bytes[bytes.len().saturating_sub(4096)..];
+    tail.windows(2).any(|w| w == [0xFF, 0xD9])
+}
+
 /// The image's size from its header alone.
 fn header_size(bytes: &[u8], format: Format) -> Result<(u32, u32), IntakeError> {
     match format {
@@ -249,6 +256,11 @@ pub fn intake(bytes: &[u8], limits: Limits) -> Result<Intake, IntakeError> {
         });
     }
     let format = sniff(bytes).ok_or(IntakeError::UnsupportedFormat)?;
+    if format == Format::Jpeg && !has_end_marker(bytes) {
+        return Err(IntakeError::Corrupt(
+            "the JPEG is truncated: it has no end-of-image marker".into(),
+        ));
+    }
     let (w, h) = header_size(bytes, format)?;
     let pixels = u64::from(w) * u64::from(h);
     if pixels > limits.max_pixels {

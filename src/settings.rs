@@ -28,6 +28,18 @@ pub struct Settings {
     #[arg(long, env = "CHAINSIGHT_MAX_JSON_BYTES", default_value_t = 1 << 20)]
     pub max_json_bytes: usize,
 
+    /// Largest image upload accepted, in bytes.
+    #[arg(long, env = "CHAINSIGHT_MAX_IMAGE_BYTES", default_value_t = 40 << 20)]
+    pub max_image_bytes: usize,
+
+    /// Largest image accepted, in pixels (checked from the header before decoding).
+    #[arg(
+        long,
+        env = "CHAINSIGHT_MAX_IMAGE_PIXELS",
+        default_value_t = 50_000_000
+    )]
+    pub max_image_pixels: u64,
+
     /// Page size of list endpoints when the request gives no `limit`.
     #[arg(long, env = "CHAINSIGHT_DEFAULT_PAGE_SIZE", default_value_t = 50)]
     pub default_page_size: u32,

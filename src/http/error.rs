@@ -28,6 +28,9 @@ pub enum ApiError {
     UnsupportedMediaType(String),
     #[error("{0}")]
     PayloadTooLarge(String),
+    /// The content is in a supported format but cannot be used (corrupt, too many pixels).
+    #[error("{0}")]
+    Unprocessable(String),
     #[error("{0}")]
     NotFound(String),
     #[error("no route for {0}")]
@@ -80,6 +83,11 @@ impl ApiError {
                 StatusCode::PAYLOAD_TOO_LARGE,
                 "payload-too-large",
                 "Payload too large",
+            ),
+            Unprocessable(_) => (
+                StatusCode::UNPROCESSABLE_ENTITY,
+                "unprocessable-image",
+                "Unprocessable image",
             ),
             NotFound(_) => (StatusCode::NOT_FOUND, "not-found", "Resource not found"),
             NoRoute(_) => (StatusCode::NOT_FOUND, "no-route", "No such route"),

@@ -1,5 +1,6 @@
 //! The HTTP layer: a thin shell of handlers over the catalog and the database.
 
+mod detections;
 pub mod error;
 pub mod extract;
 mod health;
@@ -44,19 +45,38 @@ impl Api {
         }
     }
 
-    fn route<H, T>(mut self, method: Method, path: &'static str, handler: H) -> Self
+    fn route<H, T>(self, method: Method, path: &'static str, handler: H) -> Self
+    where
+        H: Handler<T, AppState>,
+        T: 'static,
+    {
+        self.route_limited(method, path, handler, None)
+    }
+
+    /// A route with its own body limit (image uploads are larger than JSON bodies).
+    fn route_limited<H, T>(
+        mut self,
+        method: Method,
+        path: &'static str,
+        handler: H,
+        limit: Option<usize>,
+    ) -> Self
     where
         H: Handler<T, AppState>,
         T: 'static,
     {
         let filter = MethodFilter::try_from(method.clone()).expect("a standard HTTP method");
-        self.router = self.router.route(path, on(filter, handler));
+        let mut method_router = on(filter, handler);
+        if let Some(limit) = limit {
+            method_router = method_router.layer(DefaultBodyLimit::max(limit));
+        }
+        self.router = self.router.route(path, method_router);
         self.routes.push((method, path));
         self
     }
 }
 
-fn api() -> Api {
+fn api(image_limit: usize) -> Api {
     use Method as M;
     Api::new()
         .route(M::GET, "/healthz", health::live)
@@ -81,16 +101,22 @@ fn api() -> Api {
         .route(M::GET, "/v1/labels.svg", labels::sheet)
         .route(M::GET, "/v1/tags/{family}/{tag_id}", tags::lookup)
         .route(M::POST, "/v1/robots/describe", robots::describe)
+        .route_limited(
+            M::POST,
+            "/v1/detections",
+            detections::detect,
+            Some(image_limit),
+        )
 }
 
 /// Every (method, path template) the service routes.
 pub fn route_table() -> Vec<(Method, &'static str)> {
-    api().routes
+    api(0).routes
 }
 
 pub fn router(state: AppState) -> Router {
     let max_json = state.settings.max_json_bytes;
-    api()
+    api(state.settings.max_image_bytes)
         .router
         .fallback(no_route)
         .method_not_allowed_fallback(method_not_allowed)

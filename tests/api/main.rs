@@ -3,6 +3,7 @@
 mod helpers;
 
 mod detection;
+mod detections;
 mod errors;
 mod inventory_seed;
 mod labels;

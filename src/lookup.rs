@@ -1,0 +1,83 @@
+//! Look up: every detected tag resolved through the inventory to serial, type, link and slot,
+//! or rejected with the reason.
+
+use std::collections::HashMap;
+
+use serde::Serialize;
+
+use crate::catalog::TagSlot;
+use crate::db::modules::Status;
+use crate::db::tags::Resolved;
+use crate::detect::Detection;
+
+/// A detection the inventory knows.
+#[derive(Debug, Clone, Serialize)]
+pub struct LocatedTag {
+    #[serde(flatten)]
+    pub detection: Detection,
+    pub serial: String,
+    #[serde(rename = "type")]
+    pub type_code: String,
+    pub link: String,
+    pub slot: String,
+    pub module_status: Status,
+    pub bus_id: Option<i64>,
+    #[serde(skip)]
+    pub slot_geometry: TagSlot,
+}
+
+#[derive(Debug, Clone, Serialize)]
+pub struct RejectedTag {
+    pub family: String,
+    pub id: u32,
+    pub corners: [[f64; 2]; 4],
+    pub reason: String,
+}
+
+impl RejectedTag {
+    pub fn new(d: &Detection, reason: impl Into<String>) -> Self {
+        RejectedTag {
+            family: d.family.clone(),
+            id: d.id,
+            corners: d.corners,
+            reason: reason.into(),
+        }
+    }
+}
+
+/// Splits detections into those the inventory places and those it does not: unknown IDs, and
+/// IDs seen more than once (a tag exists once, so at most one of them is real).
+pub fn lookup(
+    detections: &[Detection],
+    resolved: &HashMap<u32, Resolved>,
+) -> (Vec<LocatedTag>, Vec<RejectedTag>) {
+    let mut count: HashMap<(&str, u32), usize> = HashMap::new();
+    for d in detections {
+        *count.entry((d.family.as_str(), d.id)).or_default() += 1;
+    }
+    let mut located = Vec::new();
+    let mut rejected = Vec::new();
+    for d in detections {
+        if count[&(d.family.as_str(), d.id)] > 1 {
+            rejected.push(RejectedTag::new(
+                d,
+                "the same ID was detected more than once",
+            ));
+            continue;
+        }
+        match resolved.get(&d.id) {
+            None => rejected.push(RejectedTag::new(d, "not in the inventory")),
+            Some(r) => located.push(LocatedTag {
+                detection: d.clone(),
+                serial: r.serial.clone(),
+                type_code: r.type_code.clone(),
+                link: r.slot.link.clone(),
+                slot: r.slot.name.clone(),
+                module_status: r.status,
+                bus_id: r.bus_id,
+                slot_geometry: r.slot.clone(),
+            }),
+        }
+    }
+    (located, rejected)
+}

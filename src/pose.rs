@@ -1,0 +1,394 @@
+//! Pose: each tag's pose with both solutions of the planar ambiguity, and each rigid link's
+//! pose from all its visible tags at once (Levenberg–Marquardt on the reprojection error of
+//! every corner through the full camera model, distortion included).
+
+use nalgebra::{
+    Isometry3, Matrix3, Matrix6, Point2, Point3, Rotation3, SMatrix, SVector, Translation3,
+    UnitQuaternion, Vector3, Vector6,
+};
+
+use crate::camera::Camera;
+use crate::render::square_corners;
+
+/// One tag seen on a link: its detected corners and where it sits on the link.
+#[derive(Debug, Clone)]
+pub struct TagObservation {
+    pub corners: [[f64; 2]; 4],
+    /// Edge of the black square, metres.
+    pub size: f64,
+    /// The slot's pose on the link (T_link_tag).
+    pub slot: Isometry3<f64>,
+}
+
+/// The two poses of a single tag that explain its corners (T_camera_tag), best first.
+#[derive(Debug, Clone)]
+pub struct TagPoses {
+    pub best: Isometry3<f64>,
+    pub best_rms: f64,
+    pub other: Isometry3<f64>,
+    pub other_rms: f64,
+}
+
+#[derive(Debug, Clone)]
+pub struct LinkPose {
+    /// T_camera_link.
+    pub pose: Isometry3<f64>,
+    /// Reprojection RMS over every corner used, pixels.
+    pub rms: f64,
+    /// Per observation: RMS of its corners under `pose`, pixels.
+    pub tag_rms: Vec<f64>,
+    /// Indices of the observations left out because they disagree with the rest.
+    pub outliers: Vec<usize>,
+    /// A clearly different pose explains the corners nearly as well.
+    pub ambiguous: bool,
+    /// The RMS of that other pose, when ambiguous.
+    pub alternative_rms: Option<f64>,
+}
+
+/// A tag whose corners are this far (RMS, pixels) from the link's pose, and several times
+/// worse than the link's typical tag, disagrees with its link.
+const OUTLIER_RMS: f64 = 3.0;
+/// Two solutions whose rotations differ by less than this are the same solution.
+const DISTINCT_ANGLE: f64 = 0.09;
+
+fn project(camera: &Camera, pose: &Isometry3<f64>, p: &Point3<f64>) -> Option<Point2<f64>> {
+    camera.project(&(pose * p))
+}
+
+/// How much a tag's corners can be trusted: 1 for a square seen face-on, falling toward 0 as
+/// it is seen edge-on (the detector's corners degrade with foreshortening).
+fn compactness(corners: &[[f64; 2]; 4]) -> f64 {
+    let area = (0..4)
+        .map(|k| corners[k][0] * corners[(k + 1) % 4][1] - corners[(k + 1) % 4][0] * corners[k][1])
+        .sum::<f64>()
+        .abs()
+        / 2.0;
+    let mean_edge = (0..4)
+        .map(|k| {
+            (corners[k][0] - corners[(k + 1) % 4][0]).hypot(corners[k][1] - corners[(k + 1) % 4][1])
+        })
+        .sum::<f64>()
+        / 4.0;
+    if mean_edge <= 0.0 {
+        0.0
+    } else {
+        (area / (mean_edge * mean_edge)).clamp(0.0, 1.0)
+    }
+}
+
+/// Residuals weighted for the solver: foreshortened tags count less, and a Cauchy weight
+/// (scale 1 px) keeps a few bad corners from pulling the pose.
+fn weighted(camera: &Camera, pose: &Isometry3<f64>, tags: &[&TagObservation]) -> Vec<f64> {
+    let mut out = residuals(camera, pose, tags);
+    for (t, tag) in tags.iter().enumerate() {
+        let trust = compactness(&tag.corners).powi(2);
+        for k in 0..4 {
+            let (i, j) = (t * 8 + 2 * k, t * 8 + 2 * k + 1);
+            let e2 = out[i] * out[i] + out[j] * out[j];
+            // Scaling a residual by sqrt(w) makes its square the Cauchy cost's local weight.
+            let w = (trust / (1.0 + e2)).sqrt();
+            out[i] *= w;
+            out[j] *= w;
+        }
+    }
+    out
+}
+
+/// Residuals of every corner of `tags` under `pose` (T_camera_link); far ones for points
+/// behind the camera, so the solver backs away from them.
+fn residuals(camera: &Camera, pose: &Isometry3<f64>, tags: &[&TagObservation]) -> Vec<f64> {
+    let mut out = Vec::with_capacity(tags.len() * 8);
+    for tag in tags {
+        let model = square_corners(tag.size);
+        for (k, corner) in model.iter().enumerate() {
+            match project(camera, &(pose * tag.slot), corner) {
+                Some(p) => {
+                    out.push(p.x - tag.corners[k][0]);
+                    out.push(p.y - tag.corners[k][1]);
+                }
+                None => {
+                    out.push(1e4);
+                    out.push(1e4);
+                }
+            }
+        }
+    }
+    out
+}
+
+fn rms(r: &[f64]) -> f64 {
+    if r.is_empty() {
+        0.0
+    } else {
+        (r.iter().map(|v| v * v).sum::<f64>() / (r.len() / 2) as f64).sqrt()
+    }
+}
+
+fn perturb(pose: &Isometry3<f64>, d: &Vector6<f64>) -> Isometry3<f64> {
+    let rotation = UnitQuaternion::from_scaled_axis(Vector3::new(d[0], d[1], d[2])) * pose.rotation;
+    Isometry3::from_parts(
+        Translation3::from(pose.translation.vector + Vector3::new(d[3], d[4], d[5])),
+        rotation,
+    )
+}
+
+/// Levenberg–Marquardt over the 6 pose parameters (left rotation perturbation, translation),
+/// with a forward-difference Jacobian (the residual is cheap and smooth), on the weighted
+/// residuals; the RMS it returns is the plain one, in pixels.
+pub fn refine(
+    camera: &Camera,
+    start: Isometry3<f64>,
+    tags: &[&TagObservation],
+) -> (Isometry3<f64>, f64) {
+    let mut pose = start;
+    let mut r = weighted(camera, &pose, tags);
+    let mut cost: f64 = r.iter().map(|v| v * v).sum();
+    let mut lambda = 1e-3;
+    for _ in 0..60 {
+        let n = r.len();
+        let mut jt_j = Matrix6::<f64>::zeros();
+        let mut jt_r = Vector6::<f64>::zeros();
+        let mut columns: Vec<Vec<f64>> = Vec::with_capacity(6);
+        for k in 0..6 {
+            let h = if k < 3 {
+                1e-7
+            } else {
+                1e-7 * pose.translation.vector.norm().max(0.1)
+            };
+            let mut d = Vector6::zeros();
+            d[k] = h;
+            let rk = weighted(camera, &perturb(&pose, &d), tags);
+            columns.push((0..n).map(|i| (rk[i] - r[i]) / h).collect());
+        }
+        for a in 0..6 {
+            jt_r[a] = (0..n).map(|i| columns[a][i] * r[i]).sum();
+            for b in a..6 {
+                let v: f64 = (0..n).map(|i| columns[a][i] * columns[b][i]).sum();
+                jt_j[(a, b)] = v;
+                jt_j[(b, a)] = v;
+            }
+        }
+        let mut improved = false;
+        for _ in 0..10 {
+            let mut damped = jt_j;
+            for k in 0..6 {
+                damped[(k, k)] += lambda * jt_j[(k, k)].max(1e-9);
+            }
+            let Some(step) = damped.lu().solve(&(-jt_r)) else {
+                break;
+            };
+            let candidate = perturb(&pose, &step);
+            let rc = weighted(camera, &candidate, tags);
+            let c: f64 = rc.iter().map(|v| v * v).sum();
+            if c < cost {
+                let converged = (cost - c) < 1e-12 * cost.max(1e-12) || step.norm() < 1e-12;
+                pose = candidate;
+                r = rc;
+                cost = c;
+                lambda = (lambda / 3.0).max(1e-9);
+                improved = !converged;
+                break;
+            }
+            lambda *= 8.0;
+        }
+        if !improved {
+            break;
+        }
+    }
+    (pose, rms(&residuals(camera, &pose, tags)))
+}
+
+/// The homography (8 unknowns, h33 = 1) from model plane points to normalized image points.
+fn homography(model: &[(f64, f64)], image: &[(f64, f64)]) -> Option<Matrix3<f64>> {
+    let mut a = SMatrix::<f64, 8, 8>::zeros();
+    let mut b = SVector::<f64, 8>::zeros();
+    for (k, ((x, y), (u, v))) in model.iter().zip(image).enumerate() {
+        let r = 2 * k;
+        let row1 = [*x, *y, 1.0, 0.0, 0.0, 0.0, -x * u, -y * u];
+        let row2 = [0.0, 0.0, 0.0, *x, *y, 1.0, -x * v, -y * v];
+        for c in 0..8 {
+            a[(r, c)] = row1[c];
+            a[(r + 1, c)] = row2[c];
+        }
+        b[r] = *u;
+        b[r + 1] = *v;
+    }
+    let h = a.lu().solve(&b)?;
+    Some(Matrix3::new(
+        h[0], h[1], h[2], h[3], h[4], h[5], h[6], h[7], 1.0,
+    ))
+}
+
+/// Both solutions of one tag's pose (T_camera_tag).
+pub fn tag_poses(camera: &Camera, corners: &[[f64; 2]; 4], size: f64) -> Option<TagPoses> {
+    let model = square_corners(size);
+    let plane: Vec<(f64, f64)> = model.iter().map(|p| (p.x, p.y)).collect();
+    let normalized: Vec<(f64, f64)> = corners
+        .iter()
+        .map(|c| {
+            let n = camera.pixel_to_normalized(Point2::new(c[0], c[1]));
+            (n.x, n.y)
+        })
+        .collect();
+    let h = homography(&plane, &normalized)?;
+    let (h1, h2, h3) = (
+        h.column(0).into_owned(),
+        h.column(1).into_owned(),
+        h.column(2).into_owned(),
+    );
+    let mut scale = 2.0 / (h1.norm() + h2.norm());
+    if (h3 * scale).z < 0.0 {
+        scale = -scale;
+    }
+    let (r1, r2) = (h1 * scale, h2 * scale);
+    let r = Matrix3::from_columns(&[r1, r2, r1.cross(&r2)]);
+    let rotation = Rotation3::from_matrix_eps(&r, 1e-12, 100, Rotation3::identity());
+    let first = Isometry3::from_parts(
+        Translation3::from(h3 * scale),
+        UnitQuaternion::from_rotation_matrix(&rotation),
+    );
+
+    // The other solution: the tag's normal mirrored about the line of sight (a half turn of
+    // the tag about that line, and a half turn about its own normal to keep the corner order).
+    let sight = nalgebra::Unit::new_normalize(first.translation.vector);
+    let half_turn = UnitQuaternion::from_axis_angle(&sight, std::f64::consts::PI);
+    let about_normal = UnitQuaternion::from_axis_angle(&Vector3::z_axis(), std::f64::consts::PI);
+    let second =
+        Isometry3::from_parts(first.translation, half_turn * first.rotation * about_normal);
+
+    let observation = TagObservation {
+        corners: *corners,
+        size,
+        slot: Isometry3::identity(),
+    };
+    let (a, a_rms) = refine(camera, first, &[&observation]);
+    let (b, b_rms) = refine(camera, second, &[&observation]);
+    Some(if a_rms <= b_rms {
+        TagPoses {
+            best: a,
+            best_rms: a_rms,
+            other: b,
+            other_rms: b_rms,
+        }
+    } else {
+        TagPoses {
+            best: b,
+            best_rms: b_rms,
+            other: a,
+            other_rms: a_rms,
+        }
+    })
+}
+
+/// A link's pose from all its tags: every tag's two solutions as starting points, each refined
+/// over all corners, the best kept; tags that disagree with the rest are left out.
+pub fn link_pose(camera: &Camera, tags: &[TagObservation]) -> Option<LinkPose> {
+    let mut kept: Vec<usize> = (0..tags.len()).collect();
+    let mut outliers = Vec::new();
+    let singles: Vec<Option<TagPoses>> = tags
+        .iter()
+        .map(|t| tag_poses(camera, &t.corners, t.size))
+        .collect();
+    loop {
+        let used: Vec<&TagObservation> = kept.iter().map(|i| &tags[*i]).collect();
+        let mut solutions: Vec<(Isometry3<f64>, f64)> = Vec::new();
+        for i in &kept {
+            let Some(single) = &singles[*i] else { continue };
+            for start in [single.best, single.other] {
+                solutions.push(refine(camera, start * tags[*i].slot.inverse(), &used));
+            }
+        }
+        solutions.sort_by(|a, b| a.1.total_cmp(&b.1));
+        let (pose, best_rms) = *solutions.first()?;
+        let tag_rms: Vec<f64> = tags
+            .iter()
+            .map(|t| rms(&residuals(camera, &pose, &[t])))
+            .collect();
+        if kept.len() > 1 {
+            let mut sorted: Vec<f64> = kept.iter().map(|i| tag_rms[*i]).collect();
+            sorted.sort_by(f64::total_cmp);
+            let median = sorted[sorted.len() / 2];
+            let worst = kept
+                .iter()
+                .copied()
+                .max_by(|a, b| tag_rms[*a].total_cmp(&tag_rms[*b]));
+            if let Some(worst) = worst
+                && tag_rms[worst] > OUTLIER_RMS.max(4.0 * median)
+            {
+                outliers.push(worst);
+                kept.retain(|i| *i != worst);
+                continue;
+            }
+        }
+        let alternative = solutions
+            .iter()
+            .find(|(p, _)| p.rotation.angle_to(&pose.rotation) > DISTINCT_ANGLE)
+            .map(|(_, r)| *r);
+        let ambiguous = alternative.is_some_and(|alt| alt <= (best_rms * 1.5).max(best_rms + 0.5));
+        return Some(LinkPose {
+            pose,
+            rms: best_rms,
+            tag_rms,
+            outliers,
+            ambiguous,
+            alternative_rms: alternative.filter(|_| ambiguous),
+        });
+    }
+}
+
+/// A link's estimated pose, with which tags gave it.
+#[derive(Debug, Clone)]
+pub struct LinkEstimate {
+    pub serial: String,
+    pub type_code: String,
+    pub link: String,
+    pub pose: LinkPose,
+    /// Indices into the located tags: those used, and those left out as disagreeing.
+    pub used: Vec<usize>,
+    /// With the RMS (pixels) of their corners under the link's pose.
+    pub disagreeing: Vec<(usize, f64)>,
+}
+
+/// Every link's pose from the located tags on it.
+pub fn estimate_links(camera: &Camera, located: &[crate::lookup::LocatedTag]) -> Vec<LinkEstimate> {
+    let mut groups: std::collections::BTreeMap<(String, String), Vec<usize>> = Default::default();
+    for (i, tag) in located.iter().enumerate() {
+        groups
+            .entry((tag.serial.clone(), tag.link.clone()))
+            .or_default()
+            .push(i);
+    }
+    let mut out = Vec::new();
+    for ((serial, link), members) in groups {
+        let observations: Vec<TagObservation> = members
+            .iter()
+            .map(|i| TagObservation {
+                corners: located[*i].detection.corners,
+                size: located[*i].slot_geometry.size,
+                slot: located[*i].slot_geometry.origin.isometry(),
+            })
+            .collect();
+        let Some(pose) = link_pose(camera, &observations) else {
+            continue;
+        };
+        let disagreeing: Vec<(usize, f64)> = pose
+            .outliers
+            .iter()
+            .map(|k| (members[*k], pose.tag_rms[*k]))
+            .collect();
+        let used = members
+            .iter()
+            .copied()
+            .filter(|i| !disagreeing.iter().any(|(d, _)| d == i))
+            .collect();
+        out.push(LinkEstimate {
+            serial,
+            type_code: located[members[0]].type_code.clone(),
+            link,
+            pose,
+            used,
+            disagreeing,
+        });
+    }
+    out
+}

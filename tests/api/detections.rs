@@ -1,0 +1,456 @@
+//! `POST /v1/detections` on rendered scenes: poses against the ground truth, EXIF
+//! orientations, bad and edge inputs.
+
+use std::io::Cursor;
+use std::path::Path;
+
+use chainsight::scenes::{BackgroundArg, RenderArgs, render_to_files};
+use nalgebra::{Isometry3, Translation3, UnitQuaternion};
+use reqwest::Method;
+use serde_json::Value;
+
+use crate::helpers::{Reply, TestApp, spawn_app};
+
+fn iso(pose: &Value) -> Isometry3<f64> {
+    let v = |k: &str, i: usize| pose[k][i].as_f64().unwrap();
+    Isometry3::from_parts(
+        Translation3::new(v("xyz", 0), v("xyz", 1), v("xyz", 2)),
+        UnitQuaternion::from_euler_angles(v("rpy", 0), v("rpy", 1), v("rpy", 2)),
+    )
+}
+
+/// Renders a clean scene into the app's own inventory; gives the PNG bytes and the truth.
+async fn scene(
+    app: &TestApp,
+    dir: &Path,
+    chain: &str,
+    seed: u64,
+    camera: &str,
+) -> (Vec<u8>, Value) {
+    let pool = sqlx::SqlitePool::connect(&format!("sqlite://{}", app.db_path.display()))
+        .await
+        .unwrap();
+    let out = dir.join(format!("scene{seed}.png"));
+    let args = RenderArgs {
+        database: app.db_path.clone(),
+        chain: Some(chain.into()),
+        random: false,
+        joints: None,
+        serials: None,
+        camera: Some(camera.into()),
+        seed,
+        supersample: None,
+        background: BackgroundArg::Texture,
+        light_gradient: 0.0,
+        noise: 0.0,
+        defocus: 0.0,
+        motion_blur: 0.0,
+        jpeg_quality: 95,
+        distractors: 2,
+        out: out.clone(),
+    };
+    let (image, json) = render_to_files(&pool, &args).await.unwrap();
+    pool.close().await;
+    (
+        std::fs::read(image).unwrap(),
+        serde_json::from_str(&std::fs::read_to_string(json).unwrap()).unwrap(),
+    )
+}
+
+fn intrinsics(truth: &Value) -> String {
+    let c = &truth["camera"];
+    format!(
+        "fx={}&fy={}&cx={}&cy={}",
+        c["fx"], c["fy"], c["cx"], c["cy"]
+    )
+}
+
+async fn detect(app: &TestApp, query: &str, content_type: &str, body: Vec<u8>) -> Reply {
+    app.send_raw(
+        Method::POST,
+        &format!("/v1/detections?{query}"),
+        content_type,
+        body,
+    )
+    .await
+}
+
+#[tokio::test]
+async fn link_poses_on_clean_renders_at_one_metre_are_within_2_mm_and_half_a_degree() {
+    let app = spawn_app().await;
+    let dir = tempfile::tempdir().unwrap();
+    let mut links_checked = 0;
+    for (seed, chain) in [
+        (1, "I-T'0-T'0-A0-t0-i0-g0"),
+        (2, "G'-I0-T'0-L0-T'0-T0-I'0-G0"),
+        (3, "I-T0-T0-A-i0-t180-g90"),
+    ] {
+        // A phone-like view: 8 MP, 60° across, the robot 1 m away.
+        let camera = r#"{"width": 3200, "height": 2400, "distance": 1.0, "hfov": 1.05}"#;
+        let (png, truth) = scene(&app, dir.path(), chain, seed, camera).await;
+        let reply = detect(
+            &app,
+            &format!("{}&decimate=1", intrinsics(&truth)),
+            "image/png",
+            png,
+        )
+        .await;
+        assert_eq!(reply.status, 200, "{}", reply.body);
+        assert!(reply.body["poses_unavailable"].is_null());
+        let links = reply.body["links"].as_array().unwrap();
+        assert!(links.len() >= 4, "seed {seed}: {} links", links.len());
+        for link in links {
+            let expected = truth["links"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .find(|l| l["serial"] == link["serial"] && l["link"] == link["link"])
+                .expect("a link of the scene");
+            let (a, b) = (iso(&link["pose"]), iso(&expected["pose"]));
+            let dt = (a.translation.vector - b.translation.vector).norm();
+            let dr = a.rotation.angle_to(&b.rotation).to_degrees();
+            assert!(
+                dt < 0.002 && dr < 0.5,
+                "seed {seed} {} {}: {:.2} mm, {dr:.3}° off ({} tags, rms {})",
+                link["serial"],
+                link["link"],
+                dt * 1000.0,
+                link["tags"].as_array().unwrap().len(),
+                link["rms_px"]
+            );
+            links_checked += 1;
+        }
+        // Nearly every visible tag big enough to decode was found (a visible black square can
+        // still have its quiet border hidden); the distractors are rejected.
+        let found: Vec<u64> = reply.body["tags"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|t| t["id"].as_u64().unwrap())
+            .collect();
+        let (mut expected_tags, mut found_tags) = (0, 0);
+        for tag in truth["tags"].as_array().unwrap() {
+            let id = tag["id"].as_u64().unwrap();
+            if tag["distractor"] == true {
+                if tag["visible"] == true && tag["pixels"].as_f64().unwrap() > 25.0 {
+                    let rejected = reply.body["rejected"].as_array().unwrap();
+                    let r = rejected
+                        .iter()
+                        .find(|r| r["id"] == id)
+                        .expect("the distractor is rejected");
+                    assert_eq!(r["reason"], "not in the inventory");
+                }
+            } else if tag["visible"] == true && tag["pixels"].as_f64().unwrap() > 40.0 {
+                expected_tags += 1;
+                found_tags += usize::from(found.contains(&id));
+            }
+        }
+        assert!(
+            found_tags * 10 >= expected_tags * 8,
+            "seed {seed}: {found_tags} of {expected_tags} visible tags found"
+        );
+    }
+    assert!(links_checked >= 15, "{links_checked} links checked");
+}
+
+/// A JPEG with an EXIF APP1 segment that says `orientation`.
+fn with_orientation(jpeg: &[u8], orientation: u16) -> Vec<u8> {
+    let mut tiff = Vec::new();
+    tiff.extend_from_slice(b"II*\0");
+    tiff.extend_from_slice(&8u32.to_le_bytes());
+    tiff.extend_from_slice(&1u16.to_le_bytes());
+    tiff.extend_from_slice(&0x0112u16.to_le_bytes());
+    tiff.extend_from_slice(&3u16.to_le_bytes());
+    tiff.extend_from_slice(&1u32.to_le_bytes());
+    tiff.extend_from_slice(&orientation.to_le_bytes());
+    tiff.extend_from_slice(&[0, 0]);
+    tiff.extend_from_slice(&0u32.to_le_bytes());
+    let mut app1 = b"Exif\0\0".to_vec();
+    app1.extend_from_slice(&tiff);
+    let mut out = jpeg[..2].to_vec();
+    out.extend_from_slice(&[0xFF, 0xE1]);
+    out.extend_from_slice(&((app1.len() + 2) as u16).to_be_bytes());
+    out.extend_from_slice(&app1);
+    out.extend_from_slice(&jpeg[2..]);
+    out
+}
+
+#[tokio::test]
+async fn every_exif_orientation_gives_the_same_tags_and_poses() {
+    let app = spawn_app().await;
+    let dir = tempfile::tempdir().unwrap();
+    let (png, truth) = scene(
+        &app,
+        dir.path(),
+        "I-T'0-T0-A0-i0-t0-g0",
+        5,
+        r#"{"width": 1280, "height": 960}"#,
+    )
+    .await;
+    let upright = image::load_from_memory(&png).unwrap().to_rgb8();
+    let (w, h) = (f64::from(upright.width()), f64::from(upright.height()));
+    let c = &truth["camera"];
+    let (fx, fy, cx, cy) = (
+        c["fx"].as_f64().unwrap(),
+        c["fy"].as_f64().unwrap(),
+        c["cx"].as_f64().unwrap(),
+        c["cy"].as_f64().unwrap(),
+    );
+    let mut answers = Vec::new();
+    for orientation in 1..=8u16 {
+        // The stored image is the upright one undone; so are its intrinsics.
+        use image::imageops::{flip_horizontal, flip_vertical, rotate90, rotate180, rotate270};
+        let (stored, query) = match orientation {
+            1 => (upright.clone(), format!("fx={fx}&fy={fy}&cx={cx}&cy={cy}")),
+            2 => (
+                flip_horizontal(&upright),
+                format!("fx={fx}&fy={fy}&cx={}&cy={cy}", w - cx),
+            ),
+            3 => (
+                rotate180(&upright),
+                format!("fx={fx}&fy={fy}&cx={}&cy={}", w - cx, h - cy),
+            ),
+            4 => (
+                flip_vertical(&upright),
+                format!("fx={fx}&fy={fy}&cx={cx}&cy={}", h - cy),
+            ),
+            5 => (
+                rotate270(&flip_horizontal(&upright)),
+                format!("fx={fy}&fy={fx}&cx={cy}&cy={cx}"),
+            ),
+            6 => (
+                rotate270(&upright),
+                format!("fx={fy}&fy={fx}&cx={cy}&cy={}", w - cx),
+            ),
+            7 => (
+                rotate90(&flip_horizontal(&upright)),
+                format!("fx={fy}&fy={fx}&cx={}&cy={}", h - cy, w - cx),
+            ),
+            _ => (
+                rotate90(&upright),
+                format!("fx={fy}&fy={fx}&cx={}&cy={cx}", h - cy),
+            ),
+        };
+        let mut jpeg = Vec::new();
+        image::codecs::jpeg::JpegEncoder::new_with_quality(Cursor::new(&mut jpeg), 98)
+            .encode_image(&stored)
+            .unwrap();
+        let reply = detect(
+            &app,
+            &format!("{query}&decimate=1"),
+            "image/jpeg",
+            with_orientation(&jpeg, orientation),
+        )
+        .await;
+        assert_eq!(reply.status, 200, "{}", reply.body);
+        assert_eq!(reply.body["image"]["orientation"], orientation);
+        assert_eq!(reply.body["image"]["width"], upright.width());
+        answers.push(reply.body);
+    }
+    let ids = |a: &Value| -> Vec<u64> {
+        let mut v: Vec<u64> = a["tags"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|t| t["id"].as_u64().unwrap())
+            .collect();
+        v.sort();
+        v
+    };
+    let reference = &answers[0];
+    assert!(ids(reference).len() >= 5);
+    for (n, answer) in answers.iter().enumerate() {
+        assert_eq!(ids(answer), ids(reference), "orientation {}", n + 1);
+        for tag in answer["tags"].as_array().unwrap() {
+            let same = reference["tags"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .find(|t| t["id"] == tag["id"])
+                .unwrap();
+            for k in 0..4 {
+                for d in 0..2 {
+                    let delta = (tag["corners"][k][d].as_f64().unwrap()
+                        - same["corners"][k][d].as_f64().unwrap())
+                    .abs();
+                    assert!(
+                        delta < 0.5,
+                        "orientation {}: tag {} corner {k} moved {delta} px",
+                        n + 1,
+                        tag["id"]
+                    );
+                }
+            }
+        }
+        for link in answer["links"].as_array().unwrap() {
+            let same = reference["links"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .find(|l| l["serial"] == link["serial"] && l["link"] == link["link"])
+                .unwrap();
+            let (a, b) = (iso(&link["pose"]), iso(&same["pose"]));
+            assert!(
+                (a.translation.vector - b.translation.vector).norm() < 0.003,
+                "orientation {}",
+                n + 1
+            );
+            assert!(
+                a.rotation.angle_to(&b.rotation) < 0.02,
+                "orientation {}",
+                n + 1
+            );
+        }
+    }
+}
+
+#[tokio::test]
+async fn bad_images_get_specific_errors_and_the_service_stays_healthy() {
+    let app = crate::helpers::spawn_app_with(|s| s.max_image_bytes = 200_000).await;
+    let dir = tempfile::tempdir().unwrap();
+    let (png, _) = scene(
+        &app,
+        dir.path(),
+        "I-T0",
+        9,
+        r#"{"width": 320, "height": 240}"#,
+    )
+    .await;
+    let mut jpeg = Vec::new();
+    image::load_from_memory(&png)
+        .unwrap()
+        .to_rgb8()
+        .write_to(&mut Cursor::new(&mut jpeg), image::ImageFormat::Jpeg)
+        .unwrap();
+
+    let mut huge_png = vec![0x89, b'P', b'N', b'G', 0x0D, 0x0A, 0x1A, 0x0A, 0, 0, 0, 13];
+    huge_png.extend_from_slice(b"IHDR");
+    huge_png.extend_from_slice(&100_000u32.to_be_bytes());
+    huge_png.extend_from_slice(&100_000u32.to_be_bytes());
+    huge_png.extend_from_slice(&[8, 0, 0, 0, 0, 0, 0, 0, 0]);
+    let cases: Vec<(&str, &str, Vec<u8>, u16, &str)> = vec![
+        (
+            "zero bytes",
+            "image/jpeg",
+            Vec::new(),
+            422,
+            "/problems/unprocessable-image",
+        ),
+        (
+            "a text file",
+            "image/jpeg",
+            b"this is not an image at all".to_vec(),
+            415,
+            "/problems/unsupported-media-type",
+        ),
+        (
+            "a truncated JPEG",
+            "image/jpeg",
+            jpeg[..jpeg.len() / 3].to_vec(),
+            422,
+            "/problems/unprocessable-image",
+        ),
+        (
+            "100000 x 100000 pixels",
+            "image/png",
+            huge_png,
+            422,
+            "/problems/unprocessable-image",
+        ),
+        (
+            "over the byte limit",
+            "image/jpeg",
+            vec![0xFF; 300_000],
+            413,
+            "/problems/payload-too-large",
+        ),
+        (
+            "a JSON body",
+            "application/json",
+            b"{}".to_vec(),
+            415,
+            "/problems/unsupported-media-type",
+        ),
+    ];
+    for (what, content_type, body, status, problem) in cases {
+        let reply = detect(&app, "", content_type, body).await;
+        assert_eq!(reply.status, status, "{what}: {}", reply.body);
+        assert_eq!(reply.problem_type(), problem, "{what}");
+        assert_eq!(
+            app.get("/healthz").await.status,
+            200,
+            "healthy after {what}"
+        );
+    }
+    let reply = detect(&app, "", "image/png", {
+        let mut p = vec![0x89, b'P', b'N', b'G', 0x0D, 0x0A, 0x1A, 0x0A, 0, 0, 0, 13];
+        p.extend_from_slice(b"IHDR");
+        p.extend_from_slice(&100_000u32.to_be_bytes());
+        p.extend_from_slice(&100_000u32.to_be_bytes());
+        p
+    })
+    .await;
+    assert!(
+        reply.body["detail"]
+            .as_str()
+            .unwrap()
+            .contains("10000000000 pixels"),
+        "{}",
+        reply.body
+    );
+    let reply = detect(&app, "decimate=0", "image/jpeg", jpeg.clone()).await;
+    assert_eq!(reply.status, 400);
+    let reply = detect(&app, "fx=-3", "image/jpeg", jpeg).await;
+    assert_eq!(reply.status, 400);
+}
+
+#[tokio::test]
+async fn a_one_pixel_image_and_a_photo_without_camera_information_still_answer() {
+    let app = spawn_app().await;
+    let mut one = Vec::new();
+    image::RgbImage::new(1, 1)
+        .write_to(&mut Cursor::new(&mut one), image::ImageFormat::Png)
+        .unwrap();
+    let reply = detect(&app, "", "image/png", one).await;
+    assert_eq!(reply.status, 200, "{}", reply.body);
+    assert_eq!(reply.body["tags"].as_array().unwrap().len(), 0);
+
+    let dir = tempfile::tempdir().unwrap();
+    let (png, _) = scene(
+        &app,
+        dir.path(),
+        "I-T'0-T'0-A0-t0-i0-g0",
+        1,
+        r#"{"width": 1280, "height": 960}"#,
+    )
+    .await;
+    // Multipart, no intrinsics: tags, no poses, and the reason.
+    let form = reqwest::multipart::Form::new()
+        .part(
+            "image",
+            reqwest::multipart::Part::bytes(png)
+                .mime_str("image/png")
+                .unwrap(),
+        )
+        .text("options", r#"{"decimate": 1.5}"#);
+    let response = reqwest::Client::new()
+        .post(format!("{}/v1/detections", app.base))
+        .multipart(form)
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(response.status(), 200);
+    let body: Value = response.json().await.unwrap();
+    assert!(body["tags"].as_array().unwrap().len() >= 5);
+    assert!(body["tags"][0]["serial"].is_string());
+    assert!(body["links"].as_array().unwrap().is_empty());
+    assert!(
+        body["poses_unavailable"]
+            .as_str()
+            .unwrap()
+            .contains("no camera information")
+    );
+    for stage in ["decode", "detect", "lookup"] {
+        assert!(body["timings_ms"][stage].is_number(), "{stage} timed");
+    }
+}
