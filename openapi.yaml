@@ -552,7 +552,7 @@ paths:
             type: number
             minimum: 1
             maximum: 8
-            default: 2
+            default: 1.5
         - name: sigma
           in: query
           schema:

@@ -37,7 +37,7 @@ impl Default for DetectorConfig {
     fn default() -> Self {
         DetectorConfig {
             family: "tag36h11".into(),
-            decimate: 2.0,
+            decimate: 1.5,
             sigma: 0.0,
             refine_edges: true,
             sharpening: 0.25,

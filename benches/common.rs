@@ -1,0 +1,64 @@
+// Each bench uses a different part of this module.
+#![allow(dead_code)]
+
+//! Scenes for the benchmarks, made without a database: the default catalog, tag IDs given in
+//! slot order.
+
+use chainsight::camera::Camera;
+use chainsight::catalog::DefaultCatalog;
+use chainsight::model::{Catalog, Robot, parse};
+use chainsight::render::{self, Nuisances, Scene, SceneTag, View};
+
+pub struct BenchScene {
+    pub jpeg: Vec<u8>,
+    pub truth: render::GroundTruth,
+    pub robot: Robot,
+    pub camera: Camera,
+}
+
+pub fn scene(chain: &str, width: u32, height: u32, distance: Option<f64>, seed: u64) -> BenchScene {
+    let catalog: Catalog = DefaultCatalog::load().unwrap().into();
+    let robot = Robot::from_assembly(&parse(chain).unwrap().assembly, &catalog).unwrap();
+    let mut tags = Vec::new();
+    let mut next = 0;
+    for (index, m) in robot.modules.iter().enumerate() {
+        for slot in &m.spec.tag_slots {
+            tags.push(SceneTag {
+                module: index,
+                slot: slot.name.clone(),
+                family: "tag36h11".into(),
+                id: next,
+            });
+            next += 1;
+        }
+    }
+    let angles: Vec<f64> = (0..robot.modules.len())
+        .map(|i| 0.35 * ((i as f64 + seed as f64) * 1.3).sin())
+        .collect();
+    let camera = Camera::with_fov(width, height, 1.0);
+    let view = View {
+        azimuth: 0.7 + seed as f64,
+        elevation: 0.45,
+        distance,
+    };
+    let camera_pose = render::place_camera(&robot, &angles, &camera, view);
+    let s = Scene {
+        robot: &robot,
+        angles,
+        tags,
+        camera,
+        camera_pose,
+        nuisances: Nuisances::default(),
+        distractor_ids: Vec::new(),
+        supersample: 2,
+        seed,
+    };
+    let rendered = render::render(&s, "bench.jpg").unwrap();
+    let jpeg = render::encode_jpeg(&rendered.image, 92).unwrap();
+    BenchScene {
+        jpeg,
+        truth: rendered.truth,
+        robot,
+        camera,
+    }
+}

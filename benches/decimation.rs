@@ -1,0 +1,81 @@
+//! The decimation sweep: tag recall and detection time against `decimate`, on rendered scenes
+//! whose tags span about 30 to 400 pixels. `cargo bench --bench decimation`
+
+mod common;
+
+use std::time::Instant;
+
+use chainsight::detect::{AprilTagDetector, DetectorConfig, TagDetector};
+use chainsight::intake::{Limits, intake};
+
+fn main() {
+    let limits = Limits {
+        max_bytes: 1 << 28,
+        max_pixels: 1 << 28,
+    };
+    // Near and far views of two robots on 12 MP and 3 MP images.
+    let mut scenes = Vec::new();
+    for (seed, (w, h, distance)) in [
+        (4000, 3000, 0.45),
+        (4000, 3000, 1.2),
+        (4000, 3000, 2.5),
+        (2000, 1500, 0.8),
+        (2000, 1500, 2.0),
+    ]
+    .into_iter()
+    .enumerate()
+    {
+        for chain in ["I-T'0-T'0-A0-t0-i0-g0", "G'-I0-T'0-L0-T'0-T0-I'0-G0"] {
+            let scene = common::scene(chain, w, h, Some(distance), seed as u64);
+            let gray = intake(&scene.jpeg, limits).unwrap().gray;
+            let visible: Vec<(u32, f64)> = scene
+                .truth
+                .tags
+                .iter()
+                .filter(|t| t.visible && t.pixels >= 30.0)
+                .map(|t| (t.id, t.pixels))
+                .collect();
+            scenes.push((gray, visible));
+        }
+    }
+    let sizes: Vec<f64> = scenes
+        .iter()
+        .flat_map(|s| s.1.iter().map(|v| v.1))
+        .collect();
+    println!(
+        "{} scenes, {} visible tags of {:.0} to {:.0} px",
+        scenes.len(),
+        sizes.len(),
+        sizes.iter().copied().fold(f64::MAX, f64::min),
+        sizes.iter().copied().fold(0.0, f64::max)
+    );
+    println!("| decimate | recall | recall, tags < 60 px | mean detect time per scene |");
+    println!("| --- | --- | --- | --- |");
+    for decimate in [1.0, 1.5, 2.0, 3.0, 4.0] {
+        let mut detector = AprilTagDetector::new(DetectorConfig {
+            decimate,
+            ..DetectorConfig::default()
+        })
+        .unwrap();
+        let (mut found, mut total, mut small_found, mut small_total) = (0, 0, 0, 0);
+        let start = Instant::now();
+        for (gray, visible) in &scenes {
+            let ids: Vec<u32> = detector.detect(gray).iter().map(|d| d.id).collect();
+            for (id, px) in visible {
+                total += 1;
+                let hit = ids.contains(id);
+                found += usize::from(hit);
+                if *px < 60.0 {
+                    small_total += 1;
+                    small_found += usize::from(hit);
+                }
+            }
+        }
+        let per_scene = start.elapsed().as_secs_f64() * 1000.0 / scenes.len() as f64;
+        println!(
+            "| {decimate} | {:.1} % | {:.1} % | {per_scene:.0} ms |",
+            100.0 * found as f64 / total as f64,
+            100.0 * small_found as f64 / small_total.max(1) as f64
+        );
+    }
+}

@@ -1,0 +1,63 @@
+//! Decode + detect + pose on a 1 MP and a 12 MP rendered scene, single thread, per stage.
+//! `cargo bench --bench pipeline`
+
+mod common;
+
+use chainsight::catalog::DefaultCatalog;
+use chainsight::db::modules::Status;
+use chainsight::detect::{AprilTagDetector, DetectorConfig, TagDetector};
+use chainsight::intake::{Limits, intake};
+use chainsight::lookup::LocatedTag;
+use chainsight::pose::estimate_links;
+use criterion::{Criterion, criterion_group, criterion_main};
+
+fn stages(c: &mut Criterion) {
+    let catalog = DefaultCatalog::load().unwrap();
+    let limits = Limits {
+        max_bytes: 1 << 28,
+        max_pixels: 1 << 28,
+    };
+    for (label, w, h) in [("1MP", 1152, 864), ("12MP", 4000, 3000)] {
+        let scene = common::scene("I-T'0-T'0-A0-t0-i0-g0", w, h, None, 1);
+        let gray = intake(&scene.jpeg, limits).unwrap().gray;
+        let mut detector = AprilTagDetector::new(DetectorConfig::default()).unwrap();
+        let detections = detector.detect(&gray);
+        // Located tags straight from the scene's truth (what lookup would give).
+        let located: Vec<LocatedTag> = detections
+            .iter()
+            .filter_map(|d| {
+                let t = scene.truth.tags.iter().find(|t| t.id == d.id)?;
+                let m = &scene.robot.modules[t.module?];
+                let slot = catalog
+                    .module_types
+                    .iter()
+                    .find(|x| x.code == m.code())?
+                    .tag_slot(t.slot.as_deref()?)?
+                    .clone();
+                Some(LocatedTag {
+                    detection: d.clone(),
+                    serial: format!("m{}", t.module?),
+                    type_code: m.code().into(),
+                    link: slot.link.clone(),
+                    slot: slot.name.clone(),
+                    module_status: Status::Active,
+                    bus_id: None,
+                    slot_geometry: slot,
+                })
+            })
+            .collect();
+        let mut group = c.benchmark_group(label);
+        group.sample_size(10);
+        group.bench_function("decode", |b| {
+            b.iter(|| intake(&scene.jpeg, limits).unwrap())
+        });
+        group.bench_function("detect", |b| b.iter(|| detector.detect(&gray)));
+        group.bench_function("pose", |b| {
+            b.iter(|| estimate_links(&scene.camera, &located))
+        });
+        group.finish();
+    }
+}
+
+criterion_group!(benches, stages);
+criterion_main!(benches);
