@@ -27,6 +27,7 @@ tags:
   - name: robots
   - name: labels
   - name: detections
+  - name: cameras
 paths:
   /healthz:
     get:
@@ -484,6 +485,130 @@ paths:
           $ref: "#/components/responses/Problem"
         "422":
           $ref: "#/components/responses/Problem"
+  /v1/cameras:
+    get:
+      tags: [cameras]
+      operationId: listCameras
+      summary: Stored camera profiles
+      responses:
+        "200":
+          description: Every profile, by name.
+          content:
+            application/json:
+              schema:
+                type: object
+                additionalProperties: false
+                required: [items]
+                properties:
+                  items:
+                    type: array
+                    items:
+                      $ref: "#/components/schemas/CameraRecord"
+    post:
+      tags: [cameras]
+      operationId: createCamera
+      summary: Store a camera profile
+      description: |
+        Intrinsics for images of `width` × `height` as stored (sensor orientation). A
+        detection with `camera=<name>` uses them, scaled for an image of the same shape.
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              $ref: "#/components/schemas/CameraProfile"
+      responses:
+        "201":
+          description: Created.
+          headers:
+            ETag:
+              $ref: "#/components/headers/ETag"
+            Location:
+              $ref: "#/components/headers/Location"
+          content:
+            application/json:
+              schema:
+                $ref: "#/components/schemas/CameraRecord"
+        "400":
+          $ref: "#/components/responses/Problem"
+        "409":
+          $ref: "#/components/responses/Problem"
+        "415":
+          $ref: "#/components/responses/Problem"
+        "422":
+          $ref: "#/components/responses/Problem"
+  /v1/cameras/{name}:
+    parameters:
+      - name: name
+        in: path
+        required: true
+        schema:
+          type: string
+    get:
+      tags: [cameras]
+      operationId: getCamera
+      summary: One camera profile
+      responses:
+        "200":
+          description: The profile.
+          headers:
+            ETag:
+              $ref: "#/components/headers/ETag"
+          content:
+            application/json:
+              schema:
+                $ref: "#/components/schemas/CameraRecord"
+        "404":
+          $ref: "#/components/responses/Problem"
+    put:
+      tags: [cameras]
+      operationId: replaceCamera
+      summary: Replace a camera profile (needs If-Match)
+      parameters:
+        - $ref: "#/components/parameters/IfMatch"
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              $ref: "#/components/schemas/CameraProfile"
+      responses:
+        "200":
+          description: Replaced.
+          headers:
+            ETag:
+              $ref: "#/components/headers/ETag"
+          content:
+            application/json:
+              schema:
+                $ref: "#/components/schemas/CameraRecord"
+        "400":
+          $ref: "#/components/responses/Problem"
+        "404":
+          $ref: "#/components/responses/Problem"
+        "412":
+          $ref: "#/components/responses/Problem"
+        "415":
+          $ref: "#/components/responses/Problem"
+        "422":
+          $ref: "#/components/responses/Problem"
+        "428":
+          $ref: "#/components/responses/Problem"
+    delete:
+      tags: [cameras]
+      operationId: deleteCamera
+      summary: Delete a camera profile
+      parameters:
+        - $ref: "#/components/parameters/IfMatchOptional"
+      responses:
+        "204":
+          description: Deleted.
+        "400":
+          $ref: "#/components/responses/Problem"
+        "404":
+          $ref: "#/components/responses/Problem"
+        "412":
+          $ref: "#/components/responses/Problem"
   /v1/detections:
     post:
       tags: [detections]
@@ -541,6 +666,11 @@ paths:
           in: query
           schema:
             type: number
+        - name: camera
+          in: query
+          description: A stored camera profile, used when no intrinsics are given.
+          schema:
+            type: string
         - name: family
           in: query
           schema:
@@ -1229,6 +1359,8 @@ components:
       type: object
       additionalProperties: false
       properties:
+        camera:
+          type: string
         fx:
           type: number
         fy:
@@ -1259,6 +1391,55 @@ components:
           type: number
         max_hamming:
           type: integer
+    CameraFields:
+      type: object
+      required: [width, height, fx, fy, cx, cy]
+      properties:
+        width:
+          type: integer
+          minimum: 1
+        height:
+          type: integer
+          minimum: 1
+        fx:
+          type: number
+        fy:
+          type: number
+        cx:
+          type: number
+        cy:
+          type: number
+        distortion:
+          description: k1, k2, p1, p2, k3.
+          type: array
+          minItems: 5
+          maxItems: 5
+          items:
+            type: number
+    CameraProfile:
+      allOf:
+        - $ref: "#/components/schemas/CameraFields"
+      type: object
+      required: [name]
+      properties:
+        name:
+          type: string
+      unevaluatedProperties: false
+    CameraRecord:
+      allOf:
+        - $ref: "#/components/schemas/CameraFields"
+      type: object
+      required: [name, version, created_at, updated_at, distortion]
+      properties:
+        name:
+          type: string
+        version:
+          type: integer
+        created_at:
+          type: string
+        updated_at:
+          type: string
+      unevaluatedProperties: false
     DetectionAnswer:
       type: object
       additionalProperties: false
@@ -1289,7 +1470,7 @@ components:
               properties:
                 source:
                   type: string
-                  enum: [request, exif]
+                  enum: [request, profile, exif]
                 estimate:
                   type: boolean
                 width:

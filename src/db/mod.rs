@@ -1,5 +1,6 @@
 //! SQLite storage of the inventory: connection, migrations, seeding and queries.
 
+pub mod cameras;
 pub mod module_types;
 pub mod modules;
 pub mod tags;

@@ -35,6 +35,8 @@ pub struct DetectionOptions {
     pub p1: Option<f64>,
     pub p2: Option<f64>,
     pub k3: Option<f64>,
+    /// A stored camera profile (`/v1/cameras`), used when the request gives no intrinsics.
+    pub camera: Option<String>,
     pub family: Option<String>,
     pub decimate: Option<f32>,
     pub sigma: Option<f32>,
@@ -250,6 +252,40 @@ fn intake_error(e: IntakeError) -> ApiError {
     }
 }
 
+/// A stored profile's camera for an image of `width` × `height` (as stored): the profile's
+/// own size, or the same aspect ratio scaled.
+async fn profile_camera(
+    state: &AppState,
+    name: &str,
+    width: u32,
+    height: u32,
+) -> ApiResult<Camera> {
+    let record = db::cameras::get(&state.pool, name)
+        .await
+        .map_err(|e| match e {
+            db::Error::NotFound(_) => ApiError::BadQuery(format!("no camera profile `{name}`")),
+            other => other.into(),
+        })?;
+    let c = record.profile.camera;
+    let scale = f64::from(width) / f64::from(c.width);
+    let other = f64::from(height) / f64::from(c.height);
+    if (scale - other).abs() > 0.005 * scale {
+        return Err(ApiError::Unprocessable(format!(
+            "camera profile `{name}` is for {} × {} images; this image is {width} × {height}, another shape",
+            c.width, c.height
+        )));
+    }
+    Ok(Camera {
+        width,
+        height,
+        fx: c.fx * scale,
+        fy: c.fy * scale,
+        cx: c.cx * scale,
+        cy: c.cy * scale,
+        distortion: c.distortion,
+    })
+}
+
 pub async fn detect(
     State(state): State<AppState>,
     request: DetectionRequest,
@@ -295,9 +331,16 @@ pub async fn detect(
         }
     }
     let (sw, sh) = intake.stored_size;
-    let (camera, poses_unavailable) = match request.options.stored_camera(sw, sh)? {
-        Some(stored) => (Some(CameraUsed { source: "request", estimate: false, camera: intake.orientation.camera(&stored) }), None),
-        None => match intake.exif.focal_35mm {
+    let profile = match &request.options.camera {
+        Some(name) if request.options.fx.is_none() => {
+            Some(profile_camera(&state, name, sw, sh).await?)
+        }
+        _ => None,
+    };
+    let (camera, poses_unavailable) = match (request.options.stored_camera(sw, sh)?, profile) {
+        (Some(stored), _) => (Some(CameraUsed { source: "request", estimate: false, camera: intake.orientation.camera(&stored) }), None),
+        (None, Some(stored)) => (Some(CameraUsed { source: "profile", estimate: false, camera: intake.orientation.camera(&stored) }), None),
+        (None, None) => match intake.exif.focal_35mm {
             Some(f35) => {
                 let (w, h) = (intake.gray.width(), intake.gray.height());
                 // The 35 mm equivalent relates the image diagonal to the 43.27 mm film diagonal.

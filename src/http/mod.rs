@@ -1,5 +1,6 @@
 //! The HTTP layer: a thin shell of handlers over the catalog and the database.
 
+mod cameras;
 mod detections;
 pub mod error;
 pub mod extract;
@@ -101,6 +102,11 @@ fn api(image_limit: usize) -> Api {
         .route(M::GET, "/v1/labels.svg", labels::sheet)
         .route(M::GET, "/v1/tags/{family}/{tag_id}", tags::lookup)
         .route(M::POST, "/v1/robots/describe", robots::describe)
+        .route(M::GET, "/v1/cameras", cameras::list)
+        .route(M::POST, "/v1/cameras", cameras::create)
+        .route(M::GET, "/v1/cameras/{name}", cameras::get)
+        .route(M::PUT, "/v1/cameras/{name}", cameras::replace)
+        .route(M::DELETE, "/v1/cameras/{name}", cameras::delete)
         .route_limited(
             M::POST,
             "/v1/detections",

@@ -454,3 +454,93 @@ async fn a_one_pixel_image_and_a_photo_without_camera_information_still_answer()
         assert!(body["timings_ms"][stage].is_number(), "{stage} timed");
     }
 }
+
+#[tokio::test]
+async fn a_stored_camera_profile_gives_the_poses_and_is_versioned() {
+    let app = spawn_app().await;
+    let dir = tempfile::tempdir().unwrap();
+    let (png, truth) = scene(
+        &app,
+        dir.path(),
+        "I-T'0-T'0-A0-t0-i0-g0",
+        1,
+        r#"{"width": 1280, "height": 960}"#,
+    )
+    .await;
+    let c = &truth["camera"];
+    // Calibrated at twice the size: the profile scales to this image.
+    let profile = serde_json::json!({
+        "name": "bench-cam", "width": 2560, "height": 1920,
+        "fx": c["fx"].as_f64().unwrap() * 2.0, "fy": c["fy"].as_f64().unwrap() * 2.0,
+        "cx": c["cx"].as_f64().unwrap() * 2.0, "cy": c["cy"].as_f64().unwrap() * 2.0,
+        "distortion": [0.0, 0.0, 0.0, 0.0, 0.0]
+    });
+    let created = app.post("/v1/cameras", profile.clone()).await;
+    assert_eq!(created.status, 201, "{}", created.body);
+    assert_eq!(app.post("/v1/cameras", profile.clone()).await.status, 409);
+    let mut bad = profile.clone();
+    bad["fx"] = serde_json::json!(-1.0);
+    bad["name"] = serde_json::json!("other");
+    let reply = app.post("/v1/cameras", bad).await;
+    assert_eq!(reply.pointers(), ["/fx"]);
+
+    let with_profile = detect(
+        &app,
+        "camera=bench-cam&decimate=1",
+        "image/png",
+        png.clone(),
+    )
+    .await;
+    assert_eq!(with_profile.status, 200, "{}", with_profile.body);
+    assert_eq!(with_profile.body["camera"]["source"], "profile");
+    let direct = detect(
+        &app,
+        &format!("{}&decimate=1", intrinsics(&truth)),
+        "image/png",
+        png.clone(),
+    )
+    .await;
+    assert_eq!(
+        with_profile.body["links"], direct.body["links"],
+        "the same poses as the intrinsics themselves"
+    );
+
+    let unknown = detect(&app, "camera=nope", "image/png", png.clone()).await;
+    assert_eq!(unknown.status, 400);
+    let mut narrow = profile.clone();
+    narrow["width"] = serde_json::json!(1000);
+    let stale = app
+        .send(
+            Method::PUT,
+            "/v1/cameras/bench-cam",
+            Some(narrow.clone()),
+            &[("if-match", "\"7\"")],
+        )
+        .await;
+    assert_eq!(stale.status, 412);
+    let replaced = app
+        .send(
+            Method::PUT,
+            "/v1/cameras/bench-cam",
+            Some(narrow),
+            &[("if-match", "\"1\"")],
+        )
+        .await;
+    assert_eq!(replaced.status, 200);
+    let shape = detect(&app, "camera=bench-cam", "image/png", png).await;
+    assert_eq!(shape.status, 422, "{}", shape.body);
+    assert_eq!(
+        app.get("/v1/cameras").await.body["items"]
+            .as_array()
+            .unwrap()
+            .len(),
+        1
+    );
+    assert_eq!(
+        app.send(Method::DELETE, "/v1/cameras/bench-cam", None, &[])
+            .await
+            .status,
+        204
+    );
+    assert_eq!(app.get("/v1/cameras/bench-cam").await.status, 404);
+}
