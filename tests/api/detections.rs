@@ -544,3 +544,76 @@ async fn a_stored_camera_profile_gives_the_poses_and_is_versioned() {
     );
     assert_eq!(app.get("/v1/cameras/bench-cam").await.status, 404);
 }
+
+/// How square a tag looks: 1 seen face-on, toward 0 edge-on.
+fn compactness(tag: &Value) -> f64 {
+    let c: Vec<[f64; 2]> = (0..4)
+        .map(|k| {
+            [
+                tag["corners"][k][0].as_f64().unwrap(),
+                tag["corners"][k][1].as_f64().unwrap(),
+            ]
+        })
+        .collect();
+    let area = (0..4)
+        .map(|k| c[k][0] * c[(k + 1) % 4][1] - c[(k + 1) % 4][0] * c[k][1])
+        .sum::<f64>()
+        .abs()
+        / 2.0;
+    let edge = tag["pixels"].as_f64().unwrap();
+    area / (edge * edge)
+}
+
+#[tokio::test]
+async fn a_nearly_face_on_tag_does_not_flip_its_link_when_another_tag_shares_it() {
+    let app = spawn_app().await;
+    let dir = tempfile::tempdir().unwrap();
+    // Find a view of a single link module with one tag nearly face-on and a second tag of the
+    // same link in sight.
+    let mut chosen = None;
+    'search: for az in 0..24 {
+        for el in [-0.5, -0.3, -0.1, 0.1, 0.3, 0.5] {
+            let camera = format!(
+                r#"{{"width": 640, "height": 480, "azimuth": {}, "elevation": {el}, "distance": 0.8}}"#,
+                f64::from(az) * 0.2618
+            );
+            let (_, truth) = scene(&app, dir.path(), "L", 0, &camera).await;
+            let visible: Vec<&Value> = truth["tags"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .filter(|t| t["visible"] == true)
+                .collect();
+            let face_on = visible.iter().any(|t| compactness(t) > 0.97);
+            let other = visible
+                .iter()
+                .any(|t| compactness(t) > 0.25 && compactness(t) < 0.9);
+            if face_on && other {
+                chosen = Some(camera.replace(
+                    r#""width": 640, "height": 480"#,
+                    r#""width": 1600, "height": 1200"#,
+                ));
+                break 'search;
+            }
+        }
+    }
+    let camera = chosen.expect("some view shows a face-on tag beside an oblique one");
+    let (png, truth) = scene(&app, dir.path(), "L", 0, &camera).await;
+    let reply = detect(
+        &app,
+        &format!("{}&decimate=1", intrinsics(&truth)),
+        "image/png",
+        png,
+    )
+    .await;
+    let link = &reply.body["links"][0];
+    assert!(
+        link["tags"].as_array().unwrap().len() >= 2,
+        "{}",
+        reply.body
+    );
+    let (a, b) = (iso(&link["pose"]), iso(&truth["links"][0]["pose"]));
+    let angle = a.rotation.angle_to(&b.rotation).to_degrees();
+    assert!(angle < 0.5, "the link is {angle}° off");
+    assert_eq!(link["ambiguous"], false);
+}
