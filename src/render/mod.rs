@@ -38,6 +38,36 @@ pub struct Nuisances {
     pub distractors: u32,
 }
 
+impl TagTruth {
+    /// A tag before it is projected: where it belongs, nothing yet about the image.
+    fn unplaced(
+        family: &str,
+        id: u32,
+        size: f64,
+        on: Option<(usize, Option<String>, String)>,
+    ) -> Self {
+        let (module, serial, slot) = match on {
+            Some((module, serial, slot)) => (Some(module), serial, Some(slot)),
+            None => (None, None, None),
+        };
+        TagTruth {
+            family: family.to_string(),
+            id,
+            distractor: module.is_none(),
+            module,
+            serial,
+            slot,
+            size,
+            corners: [[0.0; 2]; 4],
+            center: [0.0; 2],
+            facing: false,
+            visible_fraction: 0.0,
+            visible: false,
+            pixels: 0.0,
+        }
+    }
+}
+
 impl Default for Nuisances {
     fn default() -> Self {
         Nuisances {
@@ -91,13 +121,8 @@ pub struct Scene<'a> {
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct CameraTruth {
-    pub width: u32,
-    pub height: u32,
-    pub fx: f64,
-    pub fy: f64,
-    pub cx: f64,
-    pub cy: f64,
-    pub distortion: [f64; 5],
+    #[serde(flatten)]
+    pub camera: Camera,
     /// The robot's base frame in the camera frame (T_camera_base).
     pub base_pose: Pose,
 }
@@ -382,21 +407,12 @@ pub fn render(scene: &Scene, image_name: &str) -> Result<Rendered, String> {
         let pose = robot
             .tag_pose(&kinematics, tag.module, &tag.slot)
             .ok_or("a slot without a pose")?;
-        let truth = TagTruth {
-            family: tag.family.clone(),
-            id: tag.id,
-            module: Some(tag.module),
-            serial: module.serial.clone(),
-            slot: Some(tag.slot.clone()),
-            distractor: false,
-            size: slot.size,
-            corners: [[0.0; 2]; 4],
-            center: [0.0; 2],
-            facing: false,
-            visible_fraction: 0.0,
-            visible: false,
-            pixels: 0.0,
-        };
+        let truth = TagTruth::unplaced(
+            &tag.family,
+            tag.id,
+            slot.size,
+            Some((tag.module, module.serial.clone(), tag.slot.clone())),
+        );
         place_tag(truth, camera_from_base * pose)?;
     }
     let (center, radius) = bounding_sphere(robot, &scene.angles);
@@ -423,21 +439,7 @@ pub fn render(scene: &Scene, image_name: &str) -> Result<Rendered, String> {
             * UnitQuaternion::from_axis_angle(&Vector3::x_axis(), std::f64::consts::PI);
         let pose = Isometry3::from_parts(Translation3::from(spot.coords), facing * tilt);
         let size = rng.random_range(0.03..0.06);
-        let truth = TagTruth {
-            family: family.clone(),
-            id: *id,
-            module: None,
-            serial: None,
-            slot: None,
-            distractor: true,
-            size,
-            corners: [[0.0; 2]; 4],
-            center: [0.0; 2],
-            facing: false,
-            visible_fraction: 0.0,
-            visible: false,
-            pixels: 0.0,
-        };
+        let truth = TagTruth::unplaced(family, *id, size, None);
         place_tag(truth, camera_from_base * pose)?;
     }
 
@@ -624,13 +626,7 @@ pub fn render(scene: &Scene, image_name: &str) -> Result<Rendered, String> {
         serials: robot.modules.iter().map(|m| m.serial.clone()).collect(),
         joints,
         camera: CameraTruth {
-            width: camera.width,
-            height: camera.height,
-            fx: camera.fx,
-            fy: camera.fy,
-            cx: camera.cx,
-            cy: camera.cy,
-            distortion: camera.distortion,
+            camera: *camera,
             base_pose: Pose::from_isometry(&camera_from_base),
         },
         links,

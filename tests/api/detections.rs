@@ -153,18 +153,30 @@ async fn link_poses_on_clean_renders_at_one_metre_are_within_2_mm_and_half_a_deg
     assert!(links_checked >= 15, "{links_checked} links checked");
 }
 
-/// A JPEG with an EXIF APP1 segment that says `orientation`.
-fn with_orientation(jpeg: &[u8], orientation: u16) -> Vec<u8> {
-    let mut tiff = Vec::new();
-    tiff.extend_from_slice(b"II*\0");
+/// A JPEG with an EXIF APP1 segment that says `orientation` and, if given, the focal length
+/// in 35 mm terms (in the Exif sub-IFD, where cameras put it).
+fn with_exif(jpeg: &[u8], orientation: u16, focal_35mm: Option<u16>) -> Vec<u8> {
+    let entry = |tiff: &mut Vec<u8>, tag: u16, kind: u16, value: u32| {
+        tiff.extend_from_slice(&tag.to_le_bytes());
+        tiff.extend_from_slice(&kind.to_le_bytes());
+        tiff.extend_from_slice(&1u32.to_le_bytes());
+        tiff.extend_from_slice(&value.to_le_bytes());
+    };
+    let mut tiff = b"II*\0".to_vec();
     tiff.extend_from_slice(&8u32.to_le_bytes());
-    tiff.extend_from_slice(&1u16.to_le_bytes());
-    tiff.extend_from_slice(&0x0112u16.to_le_bytes());
-    tiff.extend_from_slice(&3u16.to_le_bytes());
-    tiff.extend_from_slice(&1u32.to_le_bytes());
-    tiff.extend_from_slice(&orientation.to_le_bytes());
-    tiff.extend_from_slice(&[0, 0]);
+    let entries: u16 = if focal_35mm.is_some() { 2 } else { 1 };
+    tiff.extend_from_slice(&entries.to_le_bytes());
+    entry(&mut tiff, 0x0112, 3, u32::from(orientation));
+    if focal_35mm.is_some() {
+        // The Exif IFD follows IFD0: header 8 + count 2 + 2 entries of 12 + next 4.
+        entry(&mut tiff, 0x8769, 4, 38);
+    }
     tiff.extend_from_slice(&0u32.to_le_bytes());
+    if let Some(f) = focal_35mm {
+        tiff.extend_from_slice(&1u16.to_le_bytes());
+        entry(&mut tiff, 0xA405, 3, u32::from(f));
+        tiff.extend_from_slice(&0u32.to_le_bytes());
+    }
     let mut app1 = b"Exif\0\0".to_vec();
     app1.extend_from_slice(&tiff);
     let mut out = jpeg[..2].to_vec();
@@ -239,7 +251,7 @@ async fn every_exif_orientation_gives_the_same_tags_and_poses() {
             &app,
             &format!("{query}&decimate=1"),
             "image/jpeg",
-            with_orientation(&jpeg, orientation),
+            with_exif(&jpeg, orientation, None),
         )
         .await;
         assert_eq!(reply.status, 200, "{}", reply.body);
@@ -353,7 +365,7 @@ async fn bad_images_get_specific_errors_and_the_service_stays_healthy() {
         (
             "100000 x 100000 pixels",
             "image/png",
-            huge_png,
+            huge_png.clone(),
             422,
             "/problems/unprocessable-image",
         ),
@@ -382,14 +394,7 @@ async fn bad_images_get_specific_errors_and_the_service_stays_healthy() {
             "healthy after {what}"
         );
     }
-    let reply = detect(&app, "", "image/png", {
-        let mut p = vec![0x89, b'P', b'N', b'G', 0x0D, 0x0A, 0x1A, 0x0A, 0, 0, 0, 13];
-        p.extend_from_slice(b"IHDR");
-        p.extend_from_slice(&100_000u32.to_be_bytes());
-        p.extend_from_slice(&100_000u32.to_be_bytes());
-        p
-    })
-    .await;
+    let reply = detect(&app, "", "image/png", huge_png).await;
     assert!(
         reply.body["detail"]
             .as_str()
@@ -616,4 +621,45 @@ async fn a_nearly_face_on_tag_does_not_flip_its_link_when_another_tag_shares_it(
     let angle = a.rotation.angle_to(&b.rotation).to_degrees();
     assert!(angle < 0.5, "the link is {angle}° off");
     assert_eq!(link["ambiguous"], false);
+}
+
+#[tokio::test]
+async fn without_intrinsics_the_exif_focal_length_gives_an_estimated_camera() {
+    let app = spawn_app().await;
+    let dir = tempfile::tempdir().unwrap();
+    let (png, truth) = scene(
+        &app,
+        dir.path(),
+        "I-T'0-T'0-A0-t0-i0-g0",
+        1,
+        r#"{"width": 1280, "height": 960}"#,
+    )
+    .await;
+    let fx = truth["camera"]["fx"].as_f64().unwrap();
+    let focal_35mm = (fx * 43.27 / 1280f64.hypot(960.0)).round() as u16;
+    let mut jpeg = Vec::new();
+    image::load_from_memory(&png)
+        .unwrap()
+        .to_rgb8()
+        .write_to(&mut Cursor::new(&mut jpeg), image::ImageFormat::Jpeg)
+        .unwrap();
+    let reply = detect(
+        &app,
+        "decimate=1",
+        "image/jpeg",
+        with_exif(&jpeg, 1, Some(focal_35mm)),
+    )
+    .await;
+    assert_eq!(reply.status, 200, "{}", reply.body);
+    assert_eq!(reply.body["camera"]["source"], "exif");
+    assert_eq!(reply.body["camera"]["estimate"], true);
+    let estimated = reply.body["camera"]["fx"].as_f64().unwrap();
+    assert!(
+        (estimated / fx - 1.0).abs() < 0.02,
+        "fx {estimated} estimated for {fx}"
+    );
+    assert!(
+        !reply.body["links"].as_array().unwrap().is_empty(),
+        "poses from the estimate"
+    );
 }
