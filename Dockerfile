@@ -3,12 +3,8 @@ FROM rust:1.95-slim-bookworm AS build
 RUN apt-get update && apt-get install -y --no-install-recommends gcc libc6-dev make cmake clang \
     && rm -rf /var/lib/apt/lists/*
 WORKDIR /src
-COPY Cargo.toml Cargo.lock ./
-COPY .cargo .cargo
-COPY src src
-COPY migrations migrations
-COPY catalog catalog
-COPY openapi.yaml openapi.yaml
+# The whole tree (see .dockerignore): Cargo checks every target the manifest names.
+COPY . .
 RUN cargo build --release --locked --bin chainsight
 
 # Runtime stage: a slim image, a non-root user, the database on a volume.
