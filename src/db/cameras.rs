@@ -118,11 +118,11 @@ pub async fn get(pool: &SqlitePool, name: &str) -> Result<CameraRecord> {
     from_row(&row)
 }
 
-pub async fn create(pool: &SqlitePool, p: &CameraProfile) -> Result<CameraRecord> {
-    validate(p)?;
-    let c = &p.camera;
-    sqlx::query("INSERT INTO cameras (name, width, height, fx, fy, cx, cy, distortion) VALUES (?, ?, ?, ?, ?, ?, ?, ?)")
-        .bind(&p.name)
+type Query<'q> = sqlx::query::Query<'q, sqlx::Sqlite, sqlx::sqlite::SqliteArguments>;
+
+/// Binds width, height, fx, fy, cx, cy and distortion, in that order.
+fn bind_intrinsics<'q>(query: Query<'q>, c: &Camera) -> Query<'q> {
+    query
         .bind(c.width)
         .bind(c.height)
         .bind(c.fx)
@@ -130,9 +130,23 @@ pub async fn create(pool: &SqlitePool, p: &CameraProfile) -> Result<CameraRecord
         .bind(c.cx)
         .bind(c.cy)
         .bind(serde_json::to_string(&c.distortion).expect("numbers serialise"))
+}
+
+pub async fn create(pool: &SqlitePool, p: &CameraProfile) -> Result<CameraRecord> {
+    validate(p)?;
+    let c = &p.camera;
+    let insert = sqlx::query(
+        "INSERT INTO cameras (width, height, fx, fy, cx, cy, distortion, name) VALUES (?, ?, ?, ?, ?, ?, ?, ?)",
+    );
+    bind_intrinsics(insert, c)
+        .bind(&p.name)
         .execute(pool)
         .await
-        .map_err(|e| conflict_on(e, |_| Some(("name".into(), format!("camera `{}` already exists", p.name)))))?;
+        .map_err(|e| {
+            conflict_on(e, |_| {
+                Some(("name".into(), format!("camera `{}` already exists", p.name)))
+            })
+        })?;
     get(pool, &p.name).await
 }
 
@@ -153,21 +167,15 @@ pub async fn replace(
     }
     validate(p)?;
     let c = &p.camera;
-    let done = sqlx::query(
+    let update = sqlx::query(
         "UPDATE cameras SET width = ?, height = ?, fx = ?, fy = ?, cx = ?, cy = ?, distortion = ?,
          version = version + 1, updated_at = strftime('%Y-%m-%dT%H:%M:%fZ', 'now') WHERE name = ? AND version = ?",
-    )
-    .bind(c.width)
-    .bind(c.height)
-    .bind(c.fx)
-    .bind(c.fy)
-    .bind(c.cx)
-    .bind(c.cy)
-    .bind(serde_json::to_string(&c.distortion).expect("numbers serialise"))
-    .bind(name)
-    .bind(expected)
-    .execute(pool)
-    .await?;
+    );
+    let done = bind_intrinsics(update, c)
+        .bind(name)
+        .bind(expected)
+        .execute(pool)
+        .await?;
     if done.rows_affected() == 0 {
         let current = get(pool, name).await?.version;
         return Err(Error::VersionMismatch { expected, current });

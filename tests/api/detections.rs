@@ -552,21 +552,8 @@ async fn a_stored_camera_profile_gives_the_poses_and_is_versioned() {
 
 /// How square a tag looks: 1 seen face-on, toward 0 edge-on.
 fn compactness(tag: &Value) -> f64 {
-    let c: Vec<[f64; 2]> = (0..4)
-        .map(|k| {
-            [
-                tag["corners"][k][0].as_f64().unwrap(),
-                tag["corners"][k][1].as_f64().unwrap(),
-            ]
-        })
-        .collect();
-    let area = (0..4)
-        .map(|k| c[k][0] * c[(k + 1) % 4][1] - c[(k + 1) % 4][0] * c[k][1])
-        .sum::<f64>()
-        .abs()
-        / 2.0;
     let edge = tag["pixels"].as_f64().unwrap();
-    area / (edge * edge)
+    crate::helpers::quad_area(&crate::helpers::corners(tag)) / (edge * edge)
 }
 
 #[tokio::test]

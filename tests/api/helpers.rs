@@ -327,3 +327,24 @@ impl Spec {
         }
     }
 }
+
+/// A ground-truth or detected tag's four corners, in pixels.
+pub fn corners(tag: &Value) -> Vec<[f64; 2]> {
+    (0..4)
+        .map(|k| {
+            [
+                tag["corners"][k][0].as_f64().unwrap(),
+                tag["corners"][k][1].as_f64().unwrap(),
+            ]
+        })
+        .collect()
+}
+
+/// The area of a quadrilateral (shoelace formula), square pixels.
+pub fn quad_area(c: &[[f64; 2]]) -> f64 {
+    (0..c.len())
+        .map(|k| c[k][0] * c[(k + 1) % c.len()][1] - c[(k + 1) % c.len()][0] * c[k][1])
+        .sum::<f64>()
+        .abs()
+        / 2.0
+}

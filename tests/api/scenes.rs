@@ -204,20 +204,9 @@ async fn rendered_tags_sit_where_the_ground_truth_says() {
         let truth: Value = serde_json::from_str(&std::fs::read_to_string(json).unwrap()).unwrap();
         let mut checked = 0;
         for tag in truth["tags"].as_array().unwrap() {
-            let c: Vec<[f64; 2]> = (0..4)
-                .map(|k| {
-                    [
-                        tag["corners"][k][0].as_f64().unwrap(),
-                        tag["corners"][k][1].as_f64().unwrap(),
-                    ]
-                })
-                .collect();
+            let c = crate::helpers::corners(tag);
             // Tags seen well enough for half a cell to span pixels: big, and not edge-on.
-            let area = (0..4)
-                .map(|k| c[k][0] * c[(k + 1) % 4][1] - c[(k + 1) % 4][0] * c[k][1])
-                .sum::<f64>()
-                .abs()
-                / 2.0;
+            let area = crate::helpers::quad_area(&c);
             let mean_edge = tag["pixels"].as_f64().unwrap();
             if !tag["visible"].as_bool().unwrap()
                 || area.sqrt() < 24.0
