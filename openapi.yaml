@@ -28,6 +28,7 @@ tags:
   - name: labels
   - name: detections
   - name: cameras
+  - name: identify
 paths:
   /healthz:
     get:
@@ -735,6 +736,174 @@ paths:
           $ref: "#/components/responses/Problem"
         "422":
           $ref: "#/components/responses/Problem"
+  /v1/identify:
+    post:
+      tags: [identify]
+      operationId: identify
+      summary: The kinematic chain, joint angles and URDF of the robot in a photo
+      description: |
+        The same request forms and camera options as `/v1/detections` (`IdentifyOptions` in a
+        multipart `options` part). The photo runs through intake, detection, inventory lookup,
+        link poses, the chain search and a chain-wide refinement on a worker thread.
+
+        `status` is `complete` (every detected module placed in one tree, every connection
+        within tolerance, no other tree close), `partial` (a module is unattached: see
+        `unattached` and `gaps`), or `ambiguous` (a second tree costs at most
+        `ambiguity_margin` more; it is under `alternative`).
+
+        The base: `base` names it; otherwise, among the modules that can be the base of the
+        tree seen, one that is not a tool, then one standing upright on its input, then the
+        reading with the fewest inverted modules, then the smallest serial. Every reading of a
+        chain explains the image equally well, so this is a convention; give `base` for a biped.
+
+        Joint angles come with σ; one the image does not fix (nothing seen beyond it) has
+        `determined: false` and a null value. Poses of `camera_pose` and `base_pose` are in the
+        camera frame; `links` poses in the robot's base frame.
+      parameters:
+        - name: fx
+          in: query
+          schema:
+            type: number
+        - name: fy
+          in: query
+          schema:
+            type: number
+        - name: cx
+          in: query
+          schema:
+            type: number
+        - name: cy
+          in: query
+          schema:
+            type: number
+        - name: k1
+          in: query
+          schema:
+            type: number
+        - name: k2
+          in: query
+          schema:
+            type: number
+        - name: p1
+          in: query
+          schema:
+            type: number
+        - name: p2
+          in: query
+          schema:
+            type: number
+        - name: k3
+          in: query
+          schema:
+            type: number
+        - name: camera
+          in: query
+          description: A stored camera profile, used when no intrinsics are given.
+          schema:
+            type: string
+        - name: family
+          in: query
+          schema:
+            type: string
+            default: tag36h11
+        - name: decimate
+          in: query
+          schema:
+            type: number
+            minimum: 1
+            maximum: 8
+            default: 1.5
+        - name: sigma
+          in: query
+          schema:
+            type: number
+        - name: refine_edges
+          in: query
+          schema:
+            type: boolean
+        - name: sharpening
+          in: query
+          schema:
+            type: number
+        - name: max_hamming
+          in: query
+          schema:
+            type: integer
+        - name: base
+          in: query
+          description: The serial of the base module (for a biped, which foot stands).
+          schema:
+            type: string
+        - name: urdf
+          in: query
+          description: Include the URDF.
+          schema:
+            type: boolean
+            default: true
+        - name: xacro
+          in: query
+          description: Include the Xacro.
+          schema:
+            type: boolean
+            default: false
+        - name: max_edge_cost
+          in: query
+          description: Connections costing more than this (Eq. 3, tolerance units squared) are not connections.
+          schema:
+            type: number
+            default: 12
+        - name: ambiguity_margin
+          in: query
+          description: A second tree within this cost of the best makes the answer `ambiguous`.
+          schema:
+            type: number
+            default: 3
+      requestBody:
+        required: true
+        content:
+          image/jpeg:
+            schema:
+              type: string
+              format: binary
+          image/png:
+            schema:
+              type: string
+              format: binary
+          multipart/form-data:
+            schema:
+              type: object
+              required: [image]
+              properties:
+                image:
+                  type: string
+                  format: binary
+                options:
+                  $ref: "#/components/schemas/IdentifyOptions"
+      responses:
+        "200":
+          description: The robot as the photo shows it.
+          content:
+            application/json:
+              schema:
+                $ref: "#/components/schemas/IdentifyAnswer"
+        "400":
+          $ref: "#/components/responses/Problem"
+        "413":
+          $ref: "#/components/responses/Problem"
+        "415":
+          $ref: "#/components/responses/Problem"
+        "422":
+          $ref: "#/components/responses/Problem"
+        "503":
+          description: Busy (with `Retry-After`) or past the job deadline.
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+          content:
+            application/problem+json:
+              schema:
+                $ref: "#/components/schemas/Problem"
 components:
   parameters:
     TypeCode:
@@ -805,6 +974,9 @@ components:
         - `/problems/conflict` (409): a unique or reference conflict; `field` names it.
         - `/problems/stale-version` (412): `current_version` is the stored one.
         - `/problems/precondition-required` (428): send `If-Match`.
+        - `/problems/busy` (503): every worker is busy and the queue is full; `Retry-After`
+          (and `retry_after`) says when to try again.
+        - `/problems/deadline-exceeded` (503): the photo took longer than the job deadline.
         - `/problems/unavailable` (503), `/problems/internal` (500).
       enum:
         - /problems/validation
@@ -821,6 +993,8 @@ components:
         - /problems/conflict
         - /problems/stale-version
         - /problems/precondition-required
+        - /problems/busy
+        - /problems/deadline-exceeded
         - /problems/unavailable
         - /problems/internal
     Problem:
@@ -854,6 +1028,9 @@ components:
           type: string
         current_version:
           description: With `/problems/stale-version`, the stored version.
+          type: integer
+        retry_after:
+          description: With `/problems/busy`, seconds to wait (also the `Retry-After` header).
           type: integer
     Vec3:
       type: array
@@ -1277,64 +1454,7 @@ components:
         modules:
           type: array
           items:
-            type: object
-            additionalProperties: false
-            required: [index, type, kind, inverted, serial, bus_id, parent, port, connection_angle, joint, links]
-            properties:
-              index:
-                type: integer
-              type:
-                type: string
-              kind:
-                type: string
-                enum: [joint, tool, link, adapter]
-              inverted:
-                type: boolean
-              serial:
-                type: [string, "null"]
-              bus_id:
-                type: [integer, "null"]
-              parent:
-                type: [integer, "null"]
-              port:
-                type: [string, "null"]
-              connection_angle:
-                description: Degrees; one of the interface's allowed angles.
-                type: [integer, "null"]
-              joint:
-                oneOf:
-                  - type: "null"
-                  - type: object
-                    additionalProperties: false
-                    required: [name, angle, lower, upper, axis]
-                    properties:
-                      name:
-                        type: string
-                      angle:
-                        type: number
-                      lower:
-                        type: number
-                      upper:
-                        type: number
-                      axis:
-                        $ref: "#/components/schemas/Vec3"
-              links:
-                type: array
-                items:
-                  type: object
-                  additionalProperties: false
-                  required: [name, link, pose]
-                  properties:
-                    name:
-                      description: The URDF link name.
-                      type: string
-                    link:
-                      description: The link's name in the module type.
-                      type: string
-                    pose:
-                      $ref: "#/components/schemas/Pose"
-              tool_frame:
-                $ref: "#/components/schemas/Pose"
+            $ref: "#/components/schemas/ModuleDescription"
         joint_states:
           description: URDF joint name to angle in radians.
           type: object
@@ -1344,6 +1464,95 @@ components:
           type: array
           items:
             type: string
+    ModuleDescription:
+      type: object
+      additionalProperties: false
+      required: [index, type, kind, inverted, serial, bus_id, parent, port, connection_angle, joint, links]
+      properties:
+        index:
+          type: integer
+        type:
+          type: string
+        kind:
+          type: string
+          enum: [joint, tool, link, adapter]
+        inverted:
+          type: boolean
+        serial:
+          type: [string, "null"]
+        bus_id:
+          type: [integer, "null"]
+        parent:
+          type: [integer, "null"]
+        port:
+          type: [string, "null"]
+        connection_angle:
+          description: Degrees; one of the interface's allowed angles.
+          type: [integer, "null"]
+        joint:
+          oneOf:
+            - type: "null"
+            - type: object
+              additionalProperties: false
+              required: [name, angle, lower, upper, axis]
+              properties:
+                name:
+                  type: string
+                angle:
+                  type: number
+                lower:
+                  type: number
+                upper:
+                  type: number
+                axis:
+                  $ref: "#/components/schemas/Vec3"
+        links:
+          type: array
+          items:
+            type: object
+            additionalProperties: false
+            required: [name, link, pose]
+            properties:
+              name:
+                description: The URDF link name.
+                type: string
+              link:
+                description: The link's name in the module type.
+                type: string
+              pose:
+                $ref: "#/components/schemas/Pose"
+        tool_frame:
+          $ref: "#/components/schemas/Pose"
+        install:
+          description: Identify only. `upright` or `inverted`.
+          type: string
+          enum: [upright, inverted]
+        connection_cost:
+          description: Identify only. Eq. 3 cost of the connection to the parent.
+          type: [number, "null"]
+        joint_angle:
+          description: Identify only. The estimated joint angle.
+          oneOf:
+            - type: "null"
+            - type: object
+              additionalProperties: false
+              required: [value, sigma, determined, source]
+              properties:
+                value:
+                  description: Radians; null when the image does not determine it.
+                  type: [number, "null"]
+                sigma:
+                  description: Standard deviation, radians.
+                  type: [number, "null"]
+                determined:
+                  type: boolean
+                source:
+                  description: What the first estimate came from.
+                  type: string
+                  enum: [two_bundles, neighbour, none]
+        camera_pose:
+          description: Identify only. The module's attach frame in the camera frame.
+          $ref: "#/components/schemas/Pose"
     Corners:
       description: Pixels; bottom-left, bottom-right, top-right, top-left of the upright tag.
       type: array
@@ -1391,6 +1600,193 @@ components:
           type: number
         max_hamming:
           type: integer
+    IdentifyOptions:
+      type: object
+      additionalProperties: false
+      properties:
+        camera:
+          type: string
+        fx:
+          type: number
+        fy:
+          type: number
+        cx:
+          type: number
+        cy:
+          type: number
+        k1:
+          type: number
+        k2:
+          type: number
+        p1:
+          type: number
+        p2:
+          type: number
+        k3:
+          type: number
+        family:
+          type: string
+        decimate:
+          type: number
+        sigma:
+          type: number
+        refine_edges:
+          type: boolean
+        sharpening:
+          type: number
+        max_hamming:
+          type: integer
+        base:
+          type: string
+        urdf:
+          type: boolean
+        xacro:
+          type: boolean
+        max_edge_cost:
+          type: number
+        ambiguity_margin:
+          type: number
+    IdentifyAnswer:
+      type: object
+      additionalProperties: false
+      required: [status, chain, serials, base, cost, modules, base_pose, joint_states, alternative, unattached, gaps, rejected, residuals, image, camera, tags, warnings, timings_ms, urdf, xacro]
+      properties:
+        status:
+          type: string
+          enum: [complete, partial, ambiguous]
+        chain:
+          description: The chain in the paper's notation, base first (null when nothing was placed).
+          type: [string, "null"]
+        serials:
+          description: Serials of the chain's modules, in the chain's order.
+          type: array
+          items:
+            type: string
+        base:
+          oneOf:
+            - type: "null"
+            - type: object
+              additionalProperties: false
+              required: [serial, rule]
+              properties:
+                serial:
+                  type: string
+                rule:
+                  type: string
+                  enum: [requested, default]
+        cost:
+          description: Sum of the connections' Eq. 3 costs.
+          type: [number, "null"]
+        modules:
+          type: array
+          items:
+            $ref: "#/components/schemas/ModuleDescription"
+        base_pose:
+          description: The robot's base frame in the camera frame.
+          oneOf:
+            - type: "null"
+            - $ref: "#/components/schemas/Pose"
+        joint_states:
+          type: object
+          additionalProperties:
+            type: number
+        alternative:
+          description: With `ambiguous`, the second tree.
+          oneOf:
+            - type: "null"
+            - type: object
+              additionalProperties: false
+              required: [chain, serials, cost, best_cost]
+              properties:
+                chain:
+                  type: string
+                serials:
+                  type: array
+                  items:
+                    type: string
+                cost:
+                  type: number
+                best_cost:
+                  type: number
+        unattached:
+          description: Detected modules not in the chain, and why.
+          type: array
+          items:
+            type: object
+            additionalProperties: false
+            required: [serial, type, reason]
+            properties:
+              serial:
+                type: string
+              type:
+                type: string
+              reason:
+                type: string
+        gaps:
+          description: Places where a module the image does not show probably sits.
+          type: array
+          items:
+            type: object
+            additionalProperties: false
+            required: [between, distance, reason]
+            properties:
+              between:
+                type: array
+                items:
+                  type: string
+                minItems: 2
+                maxItems: 2
+              distance:
+                type: number
+              reason:
+                type: string
+        rejected:
+          type: array
+          items:
+            $ref: "#/components/schemas/RejectedTag"
+        residuals:
+          description: Reprojection residuals after the chain-wide refinement.
+          oneOf:
+            - type: "null"
+            - type: object
+              additionalProperties: false
+              required: [rms_px, tags]
+              properties:
+                rms_px:
+                  type: number
+                tags:
+                  type: array
+                  items:
+                    type: object
+                    additionalProperties: false
+                    required: [id, serial, rms_px]
+                    properties:
+                      id:
+                        type: integer
+                      serial:
+                        type: string
+                      rms_px:
+                        type: number
+        image:
+          $ref: "#/components/schemas/ImageInfo"
+        camera:
+          $ref: "#/components/schemas/CameraUsed"
+        tags:
+          type: array
+          items:
+            $ref: "#/components/schemas/LocatedTag"
+        warnings:
+          type: array
+          items:
+            type: string
+        timings_ms:
+          type: object
+          additionalProperties:
+            type: number
+        urdf:
+          type: [string, "null"]
+        xacro:
+          type: [string, "null"]
     CameraFields:
       type: object
       required: [width, height, fx, fy, cx, cy]
@@ -1440,105 +1836,113 @@ components:
         updated_at:
           type: string
       unevaluatedProperties: false
+    ImageInfo:
+      type: object
+      additionalProperties: false
+      required: [format, width, height, orientation]
+      properties:
+        format:
+          type: string
+          enum: [jpeg, png]
+        width:
+          type: integer
+        height:
+          type: integer
+        orientation:
+          description: The EXIF orientation applied (1 = as stored).
+          type: integer
+    CameraUsed:
+      description: The camera of the upright image, and where it came from.
+      oneOf:
+        - type: "null"
+        - type: object
+          additionalProperties: false
+          required: [source, estimate, width, height, fx, fy, cx, cy, distortion]
+          properties:
+            source:
+              type: string
+              enum: [request, profile, exif]
+            estimate:
+              type: boolean
+            width:
+              type: integer
+            height:
+              type: integer
+            fx:
+              type: number
+            fy:
+              type: number
+            cx:
+              type: number
+            cy:
+              type: number
+            distortion:
+              type: array
+              items:
+                type: number
+    LocatedTag:
+      type: object
+      additionalProperties: false
+      required: [family, id, hamming, decision_margin, corners, center, serial, type, link, slot, module_status, bus_id]
+      properties:
+        family:
+          type: string
+        id:
+          type: integer
+        hamming:
+          type: integer
+        decision_margin:
+          type: number
+        corners:
+          $ref: "#/components/schemas/Corners"
+        center:
+          type: array
+          items:
+            type: number
+        serial:
+          type: string
+        type:
+          type: string
+        link:
+          type: string
+        slot:
+          type: string
+        module_status:
+          $ref: "#/components/schemas/Status"
+        bus_id:
+          type: [integer, "null"]
+    RejectedTag:
+      type: object
+      additionalProperties: false
+      required: [family, id, corners, reason]
+      properties:
+        family:
+          type: string
+        id:
+          type: integer
+        corners:
+          $ref: "#/components/schemas/Corners"
+        reason:
+          type: string
     DetectionAnswer:
       type: object
       additionalProperties: false
       required: [image, camera, poses_unavailable, tags, rejected, links, warnings, timings_ms]
       properties:
         image:
-          type: object
-          additionalProperties: false
-          required: [format, width, height, orientation]
-          properties:
-            format:
-              type: string
-              enum: [jpeg, png]
-            width:
-              type: integer
-            height:
-              type: integer
-            orientation:
-              description: The EXIF orientation applied (1 = as stored).
-              type: integer
+          $ref: "#/components/schemas/ImageInfo"
         camera:
-          description: The camera of the upright image, and where it came from.
-          oneOf:
-            - type: "null"
-            - type: object
-              additionalProperties: false
-              required: [source, estimate, width, height, fx, fy, cx, cy, distortion]
-              properties:
-                source:
-                  type: string
-                  enum: [request, profile, exif]
-                estimate:
-                  type: boolean
-                width:
-                  type: integer
-                height:
-                  type: integer
-                fx:
-                  type: number
-                fy:
-                  type: number
-                cx:
-                  type: number
-                cy:
-                  type: number
-                distortion:
-                  type: array
-                  items:
-                    type: number
+          $ref: "#/components/schemas/CameraUsed"
         poses_unavailable:
           type: [string, "null"]
         tags:
           type: array
           items:
-            type: object
-            additionalProperties: false
-            required: [family, id, hamming, decision_margin, corners, center, serial, type, link, slot, module_status, bus_id]
-            properties:
-              family:
-                type: string
-              id:
-                type: integer
-              hamming:
-                type: integer
-              decision_margin:
-                type: number
-              corners:
-                $ref: "#/components/schemas/Corners"
-              center:
-                type: array
-                items:
-                  type: number
-              serial:
-                type: string
-              type:
-                type: string
-              link:
-                type: string
-              slot:
-                type: string
-              module_status:
-                $ref: "#/components/schemas/Status"
-              bus_id:
-                type: [integer, "null"]
+            $ref: "#/components/schemas/LocatedTag"
         rejected:
           type: array
           items:
-            type: object
-            additionalProperties: false
-            required: [family, id, corners, reason]
-            properties:
-              family:
-                type: string
-              id:
-                type: integer
-              corners:
-                $ref: "#/components/schemas/Corners"
-              reason:
-                type: string
+            $ref: "#/components/schemas/RejectedTag"
         links:
           type: array
           items:

@@ -5,6 +5,7 @@
 
 pub mod camera;
 pub mod catalog;
+pub mod chain;
 pub mod db;
 pub mod describe;
 pub mod detect;
@@ -13,11 +14,13 @@ pub mod intake;
 pub mod labels;
 pub mod lookup;
 pub mod model;
+pub mod pipeline;
 pub mod pose;
 pub mod render;
 pub mod scenes;
 pub mod settings;
 pub mod tagfamily;
+pub mod workers;
 
 use std::future::Future;
 use std::sync::Arc;
@@ -32,22 +35,30 @@ pub async fn prepare(settings: Settings) -> anyhow::Result<http::AppState> {
     if db::seed_once(&pool, settings.seed_demo).await? {
         tracing::info!(database = %settings.database.display(), "seeded the default catalog");
     }
+    let workers = Arc::new(workers::WorkerPool::new(
+        settings.worker_count(),
+        settings.queue_depth,
+    ));
     Ok(http::AppState {
         pool,
+        workers,
         settings: Arc::new(settings),
     })
 }
 
-/// Serves the API on `listener` until `shutdown` completes, then finishes in-flight requests.
+/// Serves the API on `listener` until `shutdown` completes, then finishes in-flight requests
+/// (and the photos queued for them) before closing the worker pool and the database.
 pub async fn serve(
     listener: TcpListener,
     state: http::AppState,
     shutdown: impl Future<Output = ()> + Send + 'static,
 ) -> anyhow::Result<()> {
     let pool = state.pool.clone();
+    let workers = state.workers.clone();
     axum::serve(listener, http::router(state))
         .with_graceful_shutdown(shutdown)
         .await?;
+    tokio::task::spawn_blocking(move || workers.shutdown()).await?;
     pool.close().await;
     Ok(())
 }

@@ -78,7 +78,11 @@ fn compactness(corners: &[[f64; 2]; 4]) -> f64 {
 
 /// Residuals weighted for the solver: foreshortened tags count less, and a Cauchy weight
 /// (scale 1 px) keeps a few bad corners from pulling the pose.
-fn weighted(camera: &Camera, pose: &Isometry3<f64>, tags: &[&TagObservation]) -> Vec<f64> {
+pub fn weighted_residuals(
+    camera: &Camera,
+    pose: &Isometry3<f64>,
+    tags: &[&TagObservation],
+) -> Vec<f64> {
     let mut out = residuals(camera, pose, tags);
     for (t, tag) in tags.iter().enumerate() {
         let trust = compactness(&tag.corners).powi(2);
@@ -96,7 +100,7 @@ fn weighted(camera: &Camera, pose: &Isometry3<f64>, tags: &[&TagObservation]) ->
 
 /// Residuals of every corner of `tags` under `pose` (T_camera_link); far ones for points
 /// behind the camera, so the solver backs away from them.
-fn residuals(camera: &Camera, pose: &Isometry3<f64>, tags: &[&TagObservation]) -> Vec<f64> {
+pub fn residuals(camera: &Camera, pose: &Isometry3<f64>, tags: &[&TagObservation]) -> Vec<f64> {
     let mut out = Vec::with_capacity(tags.len() * 8);
     for tag in tags {
         let model = square_corners(tag.size);
@@ -116,7 +120,8 @@ fn residuals(camera: &Camera, pose: &Isometry3<f64>, tags: &[&TagObservation]) -
     out
 }
 
-fn rms(r: &[f64]) -> f64 {
+/// RMS over corners of an (x, y) residual list, pixels.
+pub fn rms(r: &[f64]) -> f64 {
     if r.is_empty() {
         0.0
     } else {
@@ -141,7 +146,7 @@ pub fn refine(
     tags: &[&TagObservation],
 ) -> (Isometry3<f64>, f64) {
     let mut pose = start;
-    let mut r = weighted(camera, &pose, tags);
+    let mut r = weighted_residuals(camera, &pose, tags);
     let mut cost: f64 = r.iter().map(|v| v * v).sum();
     let mut lambda = 1e-3;
     for _ in 0..60 {
@@ -157,7 +162,7 @@ pub fn refine(
             };
             let mut d = Vector6::zeros();
             d[k] = h;
-            let rk = weighted(camera, &perturb(&pose, &d), tags);
+            let rk = weighted_residuals(camera, &perturb(&pose, &d), tags);
             columns.push((0..n).map(|i| (rk[i] - r[i]) / h).collect());
         }
         for a in 0..6 {
@@ -178,7 +183,7 @@ pub fn refine(
                 break;
             };
             let candidate = perturb(&pose, &step);
-            let rc = weighted(camera, &candidate, tags);
+            let rc = weighted_residuals(camera, &candidate, tags);
             let c: f64 = rc.iter().map(|v| v * v).sum();
             if c < cost {
                 let converged = (cost - c) < 1e-12 * cost.max(1e-12) || step.norm() < 1e-12;

@@ -44,12 +44,33 @@ pub struct Settings {
     #[arg(long, env = "CHAINSIGHT_DEFAULT_PAGE_SIZE", default_value_t = 50)]
     pub default_page_size: u32,
 
+    /// Worker threads that run detection and solving; by default one per CPU core.
+    #[arg(long, env = "CHAINSIGHT_WORKERS")]
+    pub workers: Option<usize>,
+
+    /// Photos that may wait for a worker; past that a request gets 503 with Retry-After.
+    #[arg(long, env = "CHAINSIGHT_QUEUE_DEPTH", default_value_t = 8)]
+    pub queue_depth: usize,
+
+    /// How long a photo may take, queueing included, before the request gives up (ms).
+    #[arg(long, env = "CHAINSIGHT_JOB_DEADLINE_MS", default_value_t = 60_000)]
+    pub job_deadline_ms: u64,
+
     /// Log filter (tracing's EnvFilter syntax).
     #[arg(long, env = "CHAINSIGHT_LOG", default_value = "info,sqlx=warn")]
     pub log: String,
 }
 
 impl Settings {
+    /// The worker count in effect.
+    pub fn worker_count(&self) -> usize {
+        self.workers.unwrap_or_else(|| {
+            std::thread::available_parallelism()
+                .map(|n| n.get())
+                .unwrap_or(1)
+        })
+    }
+
     /// Settings for a service on `database`, everything else at its default.
     pub fn for_database(database: PathBuf) -> Self {
         use clap::Parser;

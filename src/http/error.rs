@@ -45,6 +45,11 @@ pub enum ApiError {
     PreconditionRequired,
     #[error("{0}")]
     Unavailable(String),
+    /// Every worker is busy and the queue is full: try again after `retry_after_s`.
+    #[error("every worker is busy and the queue is full; retry after {retry_after_s} s")]
+    Busy { retry_after_s: u64 },
+    #[error("{0}")]
+    DeadlineExceeded(String),
     #[error("internal error")]
     Internal(#[source] anyhow::Error),
 }
@@ -116,6 +121,12 @@ impl ApiError {
                 "unavailable",
                 "Service unavailable",
             ),
+            Busy { .. } => (StatusCode::SERVICE_UNAVAILABLE, "busy", "Service busy"),
+            DeadlineExceeded(_) => (
+                StatusCode::SERVICE_UNAVAILABLE,
+                "deadline-exceeded",
+                "Deadline exceeded",
+            ),
             Internal(_) => (
                 StatusCode::INTERNAL_SERVER_ERROR,
                 "internal",
@@ -149,6 +160,7 @@ impl IntoResponse for ApiError {
             }
             ApiError::Conflict { field, .. } => body["field"] = json!(field),
             ApiError::StaleVersion { current, .. } => body["current_version"] = json!(current),
+            ApiError::Busy { retry_after_s } => body["retry_after"] = json!(retry_after_s),
             _ => {}
         }
         let mut response = (status, axum::Json(body)).into_response();
@@ -156,6 +168,11 @@ impl IntoResponse for ApiError {
             header::CONTENT_TYPE,
             HeaderValue::from_static("application/problem+json"),
         );
+        if let ApiError::Busy { retry_after_s } = &self {
+            response
+                .headers_mut()
+                .insert(header::RETRY_AFTER, HeaderValue::from(*retry_after_s));
+        }
         response
     }
 }
@@ -170,6 +187,41 @@ impl From<db::Error> for ApiError {
             }
             db::Error::Invalid(errors) => ApiError::Validation(errors),
             db::Error::Sqlx(e) => ApiError::Internal(e.into()),
+        }
+    }
+}
+
+impl From<crate::workers::PoolError> for ApiError {
+    fn from(err: crate::workers::PoolError) -> Self {
+        use crate::workers::PoolError;
+        match err {
+            PoolError::Busy { retry_after_s } => ApiError::Busy { retry_after_s },
+            PoolError::Deadline(_) => ApiError::DeadlineExceeded(err.to_string()),
+            PoolError::ShuttingDown => ApiError::Unavailable(err.to_string()),
+            PoolError::Panicked => ApiError::Internal(anyhow::anyhow!(err)),
+        }
+    }
+}
+
+impl From<crate::pipeline::PipelineError> for ApiError {
+    fn from(err: crate::pipeline::PipelineError) -> Self {
+        use crate::intake::IntakeError;
+        use crate::pipeline::PipelineError as P;
+        match err {
+            P::Intake(IntakeError::UnsupportedFormat) => {
+                ApiError::UnsupportedMediaType("the image is neither JPEG nor PNG".into())
+            }
+            P::Intake(e @ IntakeError::TooManyBytes { .. }) => {
+                ApiError::PayloadTooLarge(e.to_string())
+            }
+            P::Intake(e) => ApiError::Unprocessable(e.to_string()),
+            P::Options(text) => ApiError::BadQuery(text),
+            P::Detector(e) => {
+                ApiError::Validation(vec![FieldError::new("/options", e.to_string())])
+            }
+            e @ P::ProfileShape { .. } => ApiError::Unprocessable(e.to_string()),
+            P::Lookup(text) => ApiError::Internal(anyhow::anyhow!(text)),
+            e @ P::Cancelled(_) => ApiError::DeadlineExceeded(e.to_string()),
         }
     }
 }

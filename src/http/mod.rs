@@ -5,6 +5,7 @@ mod detections;
 pub mod error;
 pub mod extract;
 mod health;
+mod identify;
 mod labels;
 mod module_types;
 mod modules;
@@ -29,6 +30,7 @@ use error::ApiError;
 #[derive(Clone)]
 pub struct AppState {
     pub pool: SqlitePool,
+    pub workers: Arc<crate::workers::WorkerPool>,
     pub settings: Arc<Settings>,
 }
 
@@ -111,6 +113,12 @@ fn api(image_limit: usize) -> Api {
             M::POST,
             "/v1/detections",
             detections::detect,
+            Some(image_limit),
+        )
+        .route_limited(
+            M::POST,
+            "/v1/identify",
+            identify::identify,
             Some(image_limit),
         )
 }

@@ -4,20 +4,10 @@
 use std::io::Cursor;
 use std::path::Path;
 
-use chainsight::scenes::{BackgroundArg, RenderArgs, render_to_files};
-use nalgebra::{Isometry3, Translation3, UnitQuaternion};
 use reqwest::Method;
 use serde_json::Value;
 
-use crate::helpers::{Reply, TestApp, spawn_app};
-
-fn iso(pose: &Value) -> Isometry3<f64> {
-    let v = |k: &str, i: usize| pose[k][i].as_f64().unwrap();
-    Isometry3::from_parts(
-        Translation3::new(v("xyz", 0), v("xyz", 1), v("xyz", 2)),
-        UnitQuaternion::from_euler_angles(v("rpy", 0), v("rpy", 1), v("rpy", 2)),
-    )
-}
+use crate::helpers::{Reply, TestApp, intrinsics, iso, render, render_args, spawn_app};
 
 /// Renders a clean scene into the app's own inventory; gives the PNG bytes and the truth.
 async fn scene(
@@ -27,42 +17,8 @@ async fn scene(
     seed: u64,
     camera: &str,
 ) -> (Vec<u8>, Value) {
-    let pool = sqlx::SqlitePool::connect(&format!("sqlite://{}", app.db_path.display()))
-        .await
-        .unwrap();
-    let out = dir.join(format!("scene{seed}.png"));
-    let args = RenderArgs {
-        database: app.db_path.clone(),
-        chain: Some(chain.into()),
-        random: false,
-        joints: None,
-        serials: None,
-        camera: Some(camera.into()),
-        seed,
-        supersample: None,
-        background: BackgroundArg::Texture,
-        light_gradient: 0.0,
-        noise: 0.0,
-        defocus: 0.0,
-        motion_blur: 0.0,
-        jpeg_quality: 95,
-        distractors: 2,
-        out: out.clone(),
-    };
-    let (image, json) = render_to_files(&pool, &args).await.unwrap();
-    pool.close().await;
-    (
-        std::fs::read(image).unwrap(),
-        serde_json::from_str(&std::fs::read_to_string(json).unwrap()).unwrap(),
-    )
-}
-
-fn intrinsics(truth: &Value) -> String {
-    let c = &truth["camera"];
-    format!(
-        "fx={}&fy={}&cx={}&cy={}",
-        c["fx"], c["fy"], c["cx"], c["cy"]
-    )
+    let args = render_args(dir, Some(chain), seed, camera);
+    render(app, &args).await
 }
 
 async fn detect(app: &TestApp, query: &str, content_type: &str, body: Vec<u8>) -> Reply {

@@ -348,3 +348,66 @@ pub fn quad_area(c: &[[f64; 2]]) -> f64 {
         .abs()
         / 2.0
 }
+
+/// A pose as the API writes one (`xyz`, `rpy`).
+pub fn iso(pose: &Value) -> nalgebra::Isometry3<f64> {
+    let v = |k: &str, i: usize| pose[k][i].as_f64().unwrap();
+    nalgebra::Isometry3::from_parts(
+        nalgebra::Translation3::new(v("xyz", 0), v("xyz", 1), v("xyz", 2)),
+        nalgebra::UnitQuaternion::from_euler_angles(v("rpy", 0), v("rpy", 1), v("rpy", 2)),
+    )
+}
+
+/// The camera intrinsics of a scene's truth as query parameters.
+pub fn intrinsics(truth: &Value) -> String {
+    let c = &truth["camera"];
+    format!(
+        "fx={}&fy={}&cx={}&cy={}",
+        c["fx"], c["fy"], c["cx"], c["cy"]
+    )
+}
+
+/// Render settings for a clean PNG scene of `chain` (or, with `None`, a random robot) with two
+/// distractor tags, written under `dir`.
+pub fn render_args(
+    dir: &std::path::Path,
+    chain: Option<&str>,
+    seed: u64,
+    camera: &str,
+) -> chainsight::scenes::RenderArgs {
+    chainsight::scenes::RenderArgs {
+        database: PathBuf::new(),
+        chain: chain.map(str::to_string),
+        random: chain.is_none(),
+        joints: None,
+        serials: None,
+        camera: Some(camera.into()),
+        seed,
+        supersample: None,
+        background: chainsight::scenes::BackgroundArg::Texture,
+        light_gradient: 0.0,
+        noise: 0.0,
+        defocus: 0.0,
+        motion_blur: 0.0,
+        jpeg_quality: 95,
+        distractors: 2,
+        out: dir.join(format!("scene{seed}.png")),
+    }
+}
+
+/// Renders a scene from the app's own inventory; gives the image bytes and the truth.
+pub async fn render(app: &TestApp, args: &chainsight::scenes::RenderArgs) -> (Vec<u8>, Value) {
+    let pool = sqlx::SqlitePool::connect(&format!("sqlite://{}", app.db_path.display()))
+        .await
+        .unwrap();
+    let mut args = args.clone();
+    args.database = app.db_path.clone();
+    let (image, json) = chainsight::scenes::render_to_files(&pool, &args)
+        .await
+        .unwrap();
+    pool.close().await;
+    (
+        std::fs::read(image).unwrap(),
+        serde_json::from_str(&std::fs::read_to_string(json).unwrap()).unwrap(),
+    )
+}

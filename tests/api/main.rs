@@ -2,6 +2,8 @@
 
 mod helpers;
 
+mod identify;
+
 mod detection;
 mod detections;
 mod errors;

@@ -1,0 +1,619 @@
+//! Chain: which detected module bolts to which, from the modules' observed poses alone.
+//!
+//! The paper's parent search (Sec. II, Eq. 2–4) in a data-driven form: for every pair of
+//! nearby modules, every pair of flanges of one size class, every connection angle the size
+//! class allows, and the joint angles that the image leaves free, the mismatch between the two
+//! flange frames is scored with the weighted metric of Eq. 3 (`matings`). The whole forest is
+//! then chosen at once (`search`), oriented from a base chosen by a documented rule, turned into
+//! a [`Robot`], and refined over every tag corner (`refine`).
+//!
+//! Nothing here knows a module type by name: flanges, joints, sizes and reach all come from the
+//! catalog, so a type added to the database is identified like the default ones.
+
+pub mod matings;
+pub mod refine;
+pub mod search;
+
+use std::collections::BTreeMap;
+
+use nalgebra::Isometry3;
+use serde::{Deserialize, Serialize};
+
+use crate::catalog::ModuleTypeSpec;
+use crate::pose::TagObservation;
+
+/// Tolerances and limits of the chain search. Not properties of the modules (those are in
+/// the catalog) but of how well poses are measured; each can be set per request.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct ChainParams {
+    /// Rotation error of a flange-to-flange match that counts as one unit of cost, radians.
+    pub rotation_tolerance: f64,
+    /// Position error that counts as one unit of cost, metres per metre of distance from the
+    /// camera (depth is what single-view poses get least right).
+    pub translation_tolerance: f64,
+    /// The position tolerance never drops below this, metres.
+    pub min_translation_tolerance: f64,
+    /// Matches costing more than this (Eq. 3, in tolerance units squared) are not connections.
+    pub max_edge_cost: f64,
+    /// A second tree whose total cost is within this of the best one makes the answer
+    /// ambiguous.
+    pub ambiguity_margin: f64,
+    /// ε₁ of Eq. 1: slack on the distance between two modules that can be connected, metres.
+    pub neighbour_slack: f64,
+    /// A joint angle whose standard deviation after refinement is above this is reported as
+    /// not determined by the image, radians.
+    pub max_joint_sigma: f64,
+    /// Nodes the tree search may visit before it settles for the best trees found so far.
+    pub search_budget: usize,
+}
+
+impl Default for ChainParams {
+    fn default() -> Self {
+        ChainParams {
+            rotation_tolerance: 4f64.to_radians(),
+            translation_tolerance: 0.008,
+            min_translation_tolerance: 0.006,
+            max_edge_cost: 12.0,
+            ambiguity_margin: 3.0,
+            neighbour_slack: 0.05,
+            max_joint_sigma: 0.15,
+            search_budget: 200_000,
+        }
+    }
+}
+
+impl ChainParams {
+    pub fn validate(&self) -> Result<(), String> {
+        let positive = [
+            ("rotation_tolerance", self.rotation_tolerance),
+            ("translation_tolerance", self.translation_tolerance),
+            ("min_translation_tolerance", self.min_translation_tolerance),
+            ("max_edge_cost", self.max_edge_cost),
+            ("max_joint_sigma", self.max_joint_sigma),
+        ];
+        for (name, value) in positive {
+            if !(value.is_finite() && value > 0.0) {
+                return Err(format!("{name} must be a positive number, got {value}"));
+            }
+        }
+        for (name, value) in [
+            ("ambiguity_margin", self.ambiguity_margin),
+            ("neighbour_slack", self.neighbour_slack),
+        ] {
+            if !(value.is_finite() && value >= 0.0) {
+                return Err(format!("{name} must be zero or more, got {value}"));
+            }
+        }
+        if !(1..=10_000_000).contains(&self.search_budget) {
+            return Err(format!(
+                "search_budget must be 1 to 10000000, got {}",
+                self.search_budget
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// One link of a module as the image shows it.
+#[derive(Debug, Clone)]
+pub struct ObservedLink {
+    /// T_camera_link.
+    pub pose: Isometry3<f64>,
+    /// The tags that gave the pose, with their IDs.
+    pub tags: Vec<(u32, TagObservation)>,
+}
+
+/// A detected module: its type and the links whose poses the image gives.
+#[derive(Debug, Clone)]
+pub struct ObservedModule {
+    pub serial: String,
+    pub spec: ModuleTypeSpec,
+    pub bus_id: Option<i64>,
+    /// Link name → observation; at least one.
+    pub links: BTreeMap<String, ObservedLink>,
+}
+
+impl ObservedModule {
+    /// Any observed link's origin, in the camera frame. A joint module's link frames share
+    /// their origin (on the axis), so which link does not matter.
+    pub fn origin(&self) -> nalgebra::Vector3<f64> {
+        self.links
+            .values()
+            .next()
+            .map(|l| l.pose.translation.vector)
+            .unwrap_or_default()
+    }
+}
+
+use std::collections::HashMap;
+
+use crate::camera::Camera;
+use crate::model::notation::{Assembly, AssemblyModule, Mount};
+use crate::model::{Catalog, Robot};
+use matings::Mating;
+use refine::{AngleSource, Refined};
+use search::{BaseRule, Forest};
+
+/// What the image says about the robot, overall.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ChainStatus {
+    /// Every detected module placed in one tree, every connection within tolerance, no other
+    /// tree close.
+    Complete,
+    /// Something detected is not attached to the chain (a module may be hidden).
+    Partial,
+    /// Another tree explains the image almost as well; both are returned.
+    Ambiguous,
+}
+
+/// The main tree as a robot, with which observation each of its modules is.
+#[derive(Debug, Clone)]
+pub struct Tree {
+    pub robot: Robot,
+    /// Per robot module: index into the observed modules.
+    pub observed: Vec<usize>,
+    /// Per robot module: the connection to its parent (index into the candidates).
+    pub parent_edge: Vec<Option<usize>>,
+    pub base_rule: BaseRule,
+    pub cost: f64,
+}
+
+impl Tree {
+    pub fn serials(&self) -> Vec<String> {
+        self.robot
+            .modules
+            .iter()
+            .map(|m| m.serial.clone().unwrap_or_default())
+            .collect()
+    }
+
+    /// The chain in the paper's notation, without serials.
+    pub fn chain(&self) -> String {
+        let mut plain = self.robot.clone();
+        for m in &mut plain.modules {
+            m.serial = None;
+        }
+        plain.chain()
+    }
+}
+
+#[derive(Debug, Clone, Serialize)]
+pub struct Unattached {
+    pub serial: String,
+    #[serde(rename = "type")]
+    pub type_code: String,
+    pub reason: String,
+}
+
+/// Two pieces whose nearest ends are far enough apart for a module to fit between.
+#[derive(Debug, Clone, Serialize)]
+pub struct Gap {
+    pub between: [String; 2],
+    /// Free space between the two modules' flange reach, metres.
+    pub distance: f64,
+    pub reason: String,
+}
+
+#[derive(Debug, Clone)]
+pub struct ChainResult {
+    pub status: ChainStatus,
+    pub tree: Option<Tree>,
+    pub refined: Option<Refined>,
+    /// A second tree within the ambiguity margin.
+    pub alternative: Option<Tree>,
+    pub unattached: Vec<Unattached>,
+    pub gaps: Vec<Gap>,
+    pub candidates: Vec<Mating>,
+    pub warnings: Vec<String>,
+}
+
+fn build_tree(
+    observed: &[ObservedModule],
+    matings: &[Mating],
+    forest: &Forest,
+    component: &[usize],
+    base: Option<&str>,
+    catalog: &Catalog,
+) -> Option<Tree> {
+    let (oriented, base_rule) =
+        search::choose_root(observed, matings, &forest.edges, component, base)?;
+    let mut position = vec![usize::MAX; observed.len()];
+    for (k, m) in oriented.order.iter().enumerate() {
+        position[*m] = k;
+    }
+    let modules = oriented
+        .order
+        .iter()
+        .map(|m| {
+            let mount = oriented.parent_edge[*m].map(|e| {
+                let mating = &matings[e];
+                let parent = mating.other(*m);
+                let flange = mating.flange_of(parent).expect("touches the parent");
+                Mount {
+                    parent: position[parent],
+                    port: Some(search::port_name(
+                        &observed[parent],
+                        flange,
+                        oriented.inverted[parent],
+                    )),
+                    angle: mating.angle,
+                }
+            });
+            AssemblyModule {
+                code: observed[*m].spec.code.clone(),
+                inverted: oriented.inverted[*m],
+                serial: Some(observed[*m].serial.clone()),
+                mount,
+            }
+        })
+        .collect();
+    let robot = Robot::from_assembly(&Assembly { modules }, catalog).ok()?;
+    let by_serial: HashMap<&str, usize> = observed
+        .iter()
+        .enumerate()
+        .map(|(i, m)| (m.serial.as_str(), i))
+        .collect();
+    let of: Vec<usize> = robot
+        .modules
+        .iter()
+        .map(|m| by_serial[m.serial.as_deref().unwrap_or("")])
+        .collect();
+    let parent_edge = of.iter().map(|o| oriented.parent_edge[*o]).collect();
+    let cost = oriented
+        .parent_edge
+        .iter()
+        .flatten()
+        .map(|e| matings[*e].cost)
+        .sum();
+    Some(Tree {
+        robot,
+        observed: of,
+        parent_edge,
+        base_rule,
+        cost,
+    })
+}
+
+/// The component that is "the robot": the one with the requested base, else the largest.
+fn main_component(
+    observed: &[ObservedModule],
+    components: &[Vec<usize>],
+    base: Option<&str>,
+) -> Option<usize> {
+    if let Some(serial) = base
+        && let Some(k) = components
+            .iter()
+            .position(|c| c.iter().any(|m| observed[*m].serial == serial))
+    {
+        return Some(k);
+    }
+    (0..components.len()).max_by_key(|k| (components[*k].len(), std::cmp::Reverse(*k)))
+}
+
+/// The chain from the observed modules: candidates, the best forest, its main tree oriented
+/// from its base, joint angles and the chain-wide refinement.
+pub fn identify(
+    camera: &Camera,
+    observed: &[ObservedModule],
+    catalog: &Catalog,
+    params: &ChainParams,
+    base: Option<&str>,
+) -> ChainResult {
+    let mut warnings = Vec::new();
+    let (candidates, nearest) = matings::candidates(observed, &catalog.sizes, params);
+    let (forests, finished) = search::best_forests(observed, &candidates, 6, params.search_budget);
+    if !finished {
+        warnings.push(format!(
+            "the tree search stopped after {} nodes; the best tree found is not proven best",
+            params.search_budget
+        ));
+    }
+    if let Some(serial) = base
+        && !observed.iter().any(|m| m.serial == serial)
+    {
+        warnings.push(format!(
+            "the requested base {serial} is not among the detected modules; the default rule picked the base"
+        ));
+    }
+    let Some(best) = forests.first() else {
+        return ChainResult {
+            status: ChainStatus::Partial,
+            tree: None,
+            refined: None,
+            alternative: None,
+            unattached: Vec::new(),
+            gaps: Vec::new(),
+            candidates,
+            warnings,
+        };
+    };
+    let components = search::components(observed.len(), &candidates, &best.edges);
+    let main = main_component(observed, &components, base);
+    let tree =
+        main.and_then(|k| build_tree(observed, &candidates, best, &components[k], base, catalog));
+    if let (Some(serial), Some(t)) = (base, &tree)
+        && observed.iter().any(|m| m.serial == serial)
+        && t.base_rule != BaseRule::Requested
+    {
+        warnings.push(format!(
+            "{serial} cannot be the base of the chain seen (it is not at an end that can stand on the base); the default rule picked the base"
+        ));
+    }
+
+    // Modules outside the main tree, and where a hidden module would close the gap.
+    let mut unattached = Vec::new();
+    let mut gaps = Vec::new();
+    let max_span = catalog
+        .types
+        .values()
+        .map(|t| 2.0 * matings::reach(t))
+        .fold(0.0, f64::max);
+    for (k, component) in components.iter().enumerate() {
+        if Some(k) == main {
+            continue;
+        }
+        for m in component {
+            let module = &observed[*m];
+            let reason = if component.len() > 1 {
+                "connected to other detected modules, but not to the main chain".to_string()
+            } else {
+                match nearest[*m] {
+                    Some(n) => format!(
+                        "no connection fits within tolerance (closest: {} at cost {:.1}, limit {:.1})",
+                        observed[n.other].serial, n.cost, params.max_edge_cost
+                    ),
+                    None => "no detected module is near enough to be connected to it".into(),
+                }
+            };
+            unattached.push(Unattached {
+                serial: module.serial.clone(),
+                type_code: module.spec.code.clone(),
+                reason,
+            });
+        }
+        if let Some(main) = main {
+            let closest = component
+                .iter()
+                .flat_map(|a| components[main].iter().map(move |b| (*a, *b)))
+                .map(|(a, b)| {
+                    let (ma, mb) = (&observed[a], &observed[b]);
+                    let free = (ma.origin() - mb.origin()).norm()
+                        - matings::reach(&ma.spec)
+                        - matings::reach(&mb.spec);
+                    (a, b, free)
+                })
+                .min_by(|x, y| x.2.total_cmp(&y.2));
+            if let Some((a, b, free)) = closest
+                && free <= max_span + params.neighbour_slack
+            {
+                gaps.push(Gap {
+                    between: [observed[b].serial.clone(), observed[a].serial.clone()],
+                    distance: free.max(0.0),
+                    reason: format!(
+                        "{} and {} are close enough for a module the image does not show to sit between them",
+                        observed[b].serial, observed[a].serial
+                    ),
+                });
+            }
+        }
+    }
+
+    // A different tree nearly as good?
+    let alternative = tree.as_ref().and_then(|t| {
+        forests[1..]
+            .iter()
+            .filter(|f| {
+                f.edges.len() == best.edges.len() && f.cost - best.cost <= params.ambiguity_margin
+            })
+            .filter_map(|f| {
+                let components = search::components(observed.len(), &candidates, &f.edges);
+                let k = main_component(observed, &components, base)?;
+                build_tree(observed, &candidates, f, &components[k], base, catalog)
+            })
+            .find(|other| other.robot.chain() != t.robot.chain())
+    });
+
+    let refined = tree.as_ref().map(|t| {
+        let from_connections: Vec<Option<f64>> = (0..t.robot.modules.len())
+            .map(|i| {
+                let m = t.observed[i];
+                best.edges
+                    .iter()
+                    .map(|e| &candidates[*e])
+                    .filter(|c| c.flange_of(m).is_some())
+                    .filter_map(|c| c.theta_of(m).map(|theta| (c.cost, theta)))
+                    .min_by(|x, y| x.0.total_cmp(&y.0))
+                    .map(|(_, theta)| theta)
+            })
+            .collect();
+        let start = refine::first_angles(&t.robot, observed, &t.observed, &from_connections);
+        refine::refine(
+            camera,
+            &t.robot,
+            observed,
+            &t.observed,
+            &start,
+            params.max_joint_sigma,
+        )
+    });
+    if let Some(r) = &refined {
+        for (id, module, rms) in &r.tag_rms {
+            if *rms > 4.0 {
+                warnings.push(format!(
+                    "tag {id} on module {module} is {rms:.1} px from where the refined chain puts it"
+                ));
+            }
+        }
+        if refined_angles_unknown(r) {
+            warnings.push(
+                "some joint angles are not determined by the image (see each joint's `determined`)"
+                    .into(),
+            );
+        }
+    }
+    let status = if alternative.is_some() || !finished {
+        ChainStatus::Ambiguous
+    } else if !unattached.is_empty() || tree.is_none() {
+        ChainStatus::Partial
+    } else {
+        ChainStatus::Complete
+    };
+    ChainResult {
+        status,
+        tree,
+        refined,
+        alternative,
+        unattached,
+        gaps,
+        candidates,
+        warnings,
+    }
+}
+
+fn refined_angles_unknown(r: &Refined) -> bool {
+    r.joints
+        .iter()
+        .flatten()
+        .any(|j| !j.determined || j.source == AngleSource::None)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::catalog::DefaultCatalog;
+    use crate::render::{View, place_camera, square_corners};
+    use rand::{Rng, SeedableRng};
+    use rand_chacha::ChaCha8Rng;
+
+    fn catalog() -> Catalog {
+        let c = DefaultCatalog::load().unwrap();
+        Catalog::new(c.module_types, c.interface_sizes)
+    }
+
+    /// Every tagged link of `robot` as a camera at `camera_pose` would see it, corners exact.
+    fn observe(
+        robot: &Robot,
+        angles: &[f64],
+        camera: &Camera,
+        camera_pose: &Isometry3<f64>,
+    ) -> Vec<ObservedModule> {
+        let k = robot.forward(angles);
+        let cam_base = camera_pose.inverse();
+        let mut id = 0;
+        robot
+            .modules
+            .iter()
+            .enumerate()
+            .map(|(i, m)| {
+                let mut links = BTreeMap::new();
+                for slot in &m.spec.tag_slots {
+                    let pose = cam_base * k.link(i, &slot.link).unwrap();
+                    let tag_pose = pose * slot.origin.isometry();
+                    let corners = square_corners(slot.size).map(|c| {
+                        let p = camera.project(&(tag_pose * c)).unwrap();
+                        [p.x, p.y]
+                    });
+                    id += 1;
+                    links
+                        .entry(slot.link.clone())
+                        .or_insert_with(|| ObservedLink {
+                            pose,
+                            tags: Vec::new(),
+                        })
+                        .tags
+                        .push((
+                            id,
+                            TagObservation {
+                                corners,
+                                size: slot.size,
+                                slot: slot.origin.isometry(),
+                            },
+                        ));
+                }
+                ObservedModule {
+                    serial: m.serial.clone().unwrap(),
+                    spec: m.spec.clone(),
+                    bus_id: None,
+                    links,
+                }
+            })
+            .collect()
+    }
+
+    #[test]
+    fn exact_observations_of_random_robots_give_back_their_chain_and_angles() {
+        let catalog = catalog();
+        let mut rng = ChaCha8Rng::seed_from_u64(7);
+        let camera = Camera::with_fov(2000, 1500, 1.0);
+        let mut checked = 0;
+        while checked < 60 {
+            let mut assembly =
+                crate::model::random::random_assembly(&mut rng, &catalog, 9, &Default::default())
+                    .unwrap();
+            for (k, m) in assembly.modules.iter_mut().enumerate() {
+                m.serial = Some(format!("{}-{k:03}", m.code));
+            }
+            let robot = Robot::from_assembly(&assembly, &catalog).unwrap();
+            // A lone module has no neighbour to tell which way up it is installed.
+            if robot.modules.len() < 2 {
+                continue;
+            }
+            let angles: Vec<f64> = robot
+                .modules
+                .iter()
+                .map(|m| {
+                    m.spec
+                        .joint
+                        .as_ref()
+                        .map_or(0.0, |j| rng.random_range(j.lower * 0.66..j.upper * 0.66))
+                })
+                .collect();
+            let view = View {
+                azimuth: rng.random_range(0.0..std::f64::consts::TAU),
+                elevation: 0.5,
+                distance: None,
+            };
+            let camera_pose = place_camera(&robot, &angles, &camera, view);
+            let observed = observe(&robot, &angles, &camera, &camera_pose);
+            let base = robot.modules[0].serial.clone().unwrap();
+            let result = identify(
+                &camera,
+                &observed,
+                &catalog,
+                &ChainParams::default(),
+                Some(&base),
+            );
+            let tree = result.tree.as_ref().expect("a tree");
+            assert_eq!(
+                tree.robot.chain(),
+                robot.chain(),
+                "{:?} {:?}",
+                result.status,
+                result.warnings
+            );
+            assert_eq!(
+                result.status,
+                ChainStatus::Complete,
+                "{}: {:?}",
+                robot.chain(),
+                result.alternative.map(|a| a.robot.chain())
+            );
+            let refined = result.refined.as_ref().unwrap();
+            for (i, j) in refined.joints.iter().enumerate() {
+                let Some(j) = j else { continue };
+                if j.determined {
+                    assert!(
+                        (j.angle - angles[i]).abs() < 1e-4,
+                        "{}: joint {i} {} vs {}",
+                        robot.chain(),
+                        j.angle,
+                        angles[i]
+                    );
+                }
+            }
+            checked += 1;
+        }
+    }
+}
