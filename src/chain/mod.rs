@@ -310,11 +310,12 @@ pub fn identify(
             params.search_budget
         ));
     }
-    if let Some(serial) = base
-        && !observed.iter().any(|m| m.serial == serial)
-    {
+    // A base the request names but the image does not show is a hidden module.
+    let base_missing = base.is_some_and(|serial| !observed.iter().any(|m| m.serial == serial));
+    if base_missing {
         warnings.push(format!(
-            "the requested base {serial} is not among the detected modules; the default rule picked the base"
+            "the requested base {} is not among the detected modules; the default rule picked the base",
+            base.unwrap_or_default()
         ));
     }
     let Some(best) = forests.first() else {
@@ -455,7 +456,7 @@ pub fn identify(
     }
     let status = if alternative.is_some() || !finished {
         ChainStatus::Ambiguous
-    } else if !unattached.is_empty() || tree.is_none() {
+    } else if !unattached.is_empty() || tree.is_none() || base_missing {
         ChainStatus::Partial
     } else {
         ChainStatus::Complete

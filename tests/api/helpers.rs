@@ -411,3 +411,22 @@ pub async fn render(app: &TestApp, args: &chainsight::scenes::RenderArgs) -> (Ve
         serde_json::from_str(&std::fs::read_to_string(json).unwrap()).unwrap(),
     )
 }
+
+/// Adds `Hub`, a module type with two large outputs (for trees), made from `L` through the
+/// API: a type added to the database is all the service needs to identify it.
+pub async fn add_hub(app: &TestApp) {
+    let mut hub = app.get("/v1/module-types/L").await.body;
+    for key in ["version", "created_at", "updated_at"] {
+        hub.as_object_mut().unwrap().remove(key);
+    }
+    hub["code"] = json!("Hub");
+    hub["name"] = json!("Two-way hub");
+    let out = hub["outputs"][0].clone();
+    let mut side = out.clone();
+    side["name"] = json!("side");
+    side["origin"] =
+        json!({"xyz": [0.04, 0.0, 0.0], "rpy": [0.0, std::f64::consts::FRAC_PI_2, 0.0]});
+    hub["outputs"] = json!([out, side]);
+    let reply = app.post("/v1/module-types", hub).await;
+    assert_eq!(reply.status, 201, "{}", reply.body);
+}

@@ -6,7 +6,9 @@ use std::path::Path;
 use reqwest::Method;
 use serde_json::Value;
 
-use crate::helpers::{Reply, TestApp, intrinsics, render, render_args, spawn_app};
+use serde_json::json;
+
+use crate::helpers::{Reply, TestApp, add_hub, intrinsics, render, render_args, spawn_app};
 
 /// The four robots of the paper's Fig. 8 experiments.
 const PAPER_ROBOTS: [&str; 4] = [
@@ -78,8 +80,17 @@ async fn the_papers_four_robots_come_back_exactly() {
     for (seed, chain) in PAPER_ROBOTS.iter().enumerate() {
         let (png, truth) =
             render_scene(&app, dir.path(), Some(chain), seed as u64 + 1, CAMERA_4MP).await;
-        let base = truth["serials"][0].as_str().unwrap();
-        let reply = identify(&app, &format!("{}&base={base}", intrinsics(&truth)), png).await;
+        // The arms stand on their first module by the default rule; a biped needs `base`.
+        let query = if chain.starts_with("G'") {
+            format!(
+                "{}&base={}",
+                intrinsics(&truth),
+                truth["serials"][0].as_str().unwrap()
+            )
+        } else {
+            intrinsics(&truth)
+        };
+        let reply = identify(&app, &query, png).await;
         assert_eq!(reply.status, 200, "{}", reply.body);
         eprintln!("{chain}: {}", summary(&reply.body));
         errors.extend(check_against_truth(&reply.body, &truth, chain));
@@ -95,4 +106,290 @@ async fn the_papers_four_robots_come_back_exactly() {
         "joint errors (deg): {:?}",
         errors.iter().map(|e| e.to_degrees()).collect::<Vec<_>>()
     );
+}
+
+#[tokio::test]
+async fn random_robots_with_trees_and_distractors_come_back_exactly() {
+    let app = spawn_app().await;
+    add_hub(&app).await;
+    for k in 1..=2 {
+        let reply = app
+            .post(
+                "/v1/modules",
+                json!({"serial": format!("Hub-00{k}"), "type": "Hub"}),
+            )
+            .await;
+        assert_eq!(reply.status, 201, "{}", reply.body);
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let (mut scenes, mut skipped, mut with_hidden, mut ambiguous, mut partial) = (0, 0, 0, 0, 0);
+    let (mut trees, mut inverted) = (0, 0);
+    let mut angles = std::collections::BTreeSet::new();
+    let mut errors = Vec::new();
+    let mut seed = 100;
+    while scenes < 32 {
+        seed += 1;
+        let (png, truth) = render_scene(&app, dir.path(), None, seed, CAMERA_4MP).await;
+        let n = truth["serials"].as_array().unwrap().len();
+        // A lone module has no neighbour to show which way up it stands.
+        if n < 2 {
+            skipped += 1;
+            continue;
+        }
+        let chain = truth["chain"].as_str().unwrap().to_string();
+        let base = truth["serials"][0].as_str().unwrap();
+        let reply = identify(&app, &format!("{}&base={base}", intrinsics(&truth)), png).await;
+        assert_eq!(reply.status, 200, "{}", reply.body);
+        // A module none of whose tags was detected is hidden from the service: the answer
+        // must say something is missing, never give a chain as complete.
+        let detected: std::collections::BTreeSet<&str> = reply.body["tags"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .filter_map(|t| t["serial"].as_str())
+            .collect();
+        let hidden = truth["serials"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .filter(|s| !detected.contains(s.as_str().unwrap()))
+            .count();
+        if hidden > 0 {
+            if reply.body["base"]["serial"].as_str() == Some(base) {
+                every_connection_is_true(
+                    &app,
+                    &reply.body,
+                    &truth,
+                    &format!("seed {seed} {chain}"),
+                )
+                .await;
+            } else {
+                assert_ne!(
+                    reply.body["status"],
+                    "complete",
+                    "seed {seed}: {}",
+                    summary(&reply.body)
+                );
+            }
+            with_hidden += 1;
+            assert!(with_hidden < 40, "too many scenes with undetected modules");
+            continue;
+        }
+        // A joint whose far link shows no tag trades its angle against the next connection
+        // angle about the same axis: the image cannot tell, and the answer must say so.
+        if reply.body["status"] == "ambiguous" {
+            assert!(reply.body["alternative"].is_object());
+            ambiguous += 1;
+            continue;
+        }
+        // A link whose only tags are small and nearly face-on can take the wrong one of its
+        // two poses; its connections then fail and the answer is partial. It must still be
+        // honest: every connection it does report is real.
+        if reply.body["status"] == "partial" {
+            every_connection_is_true(&app, &reply.body, &truth, &format!("seed {seed} {chain}"))
+                .await;
+            eprintln!("seed {seed} {chain}: partial: {}", summary(&reply.body));
+            partial += 1;
+            continue;
+        }
+        errors.extend(check_against_truth(
+            &reply.body,
+            &truth,
+            &format!("seed {seed} {chain}"),
+        ));
+        assert_eq!(
+            reply.body["status"],
+            "complete",
+            "seed {seed} {chain}: {}",
+            summary(&reply.body)
+        );
+        let modules = reply.body["modules"].as_array().unwrap();
+        for m in modules {
+            if let Some(a) = m["connection_angle"].as_i64() {
+                angles.insert(a);
+            }
+            inverted += usize::from(m["inverted"] == true);
+        }
+        trees += usize::from(chain.contains('['));
+        scenes += 1;
+    }
+    errors.sort_by(f64::total_cmp);
+    let median = errors[errors.len() / 2].to_degrees();
+    let worst = errors.last().unwrap().to_degrees();
+    eprintln!(
+        "{scenes} scenes ({skipped} single modules, {with_hidden} with undetected modules, {ambiguous} ambiguous, {partial} partial), {} joints: median {median:.3}°, worst {worst:.3}°",
+        errors.len()
+    );
+    assert!(
+        median < 1.0 && worst < 3.0,
+        "median {median}°, worst {worst}°"
+    );
+    assert_eq!(
+        angles.into_iter().collect::<Vec<_>>(),
+        vec![-90, 0, 90, 180]
+    );
+    assert!(trees >= 2, "{trees} trees");
+    assert!(ambiguous * 4 <= scenes, "{ambiguous} ambiguous answers");
+    assert!(partial * 8 <= scenes, "{partial} partial answers");
+    assert!(inverted >= 10, "{inverted} inverted modules");
+}
+
+/// Every connection the answer reports is one the robot really has: the same parent, port,
+/// connection angle and install direction (checked against the truth chain's description).
+async fn every_connection_is_true(app: &TestApp, reply: &Value, truth: &Value, what: &str) {
+    let described = app
+        .post("/v1/robots/describe", json!({"chain": truth["chain"]}))
+        .await;
+    assert_eq!(described.status, 200, "{}", described.body);
+    let serials: Vec<&str> = truth["serials"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|s| s.as_str().unwrap())
+        .collect();
+    let truth_modules = described.body["modules"].as_array().unwrap();
+    let reported = reply["modules"].as_array().unwrap();
+    for m in reported {
+        let at = serials
+            .iter()
+            .position(|s| *s == m["serial"])
+            .expect("a module of the scene");
+        let t = &truth_modules[at];
+        assert_eq!(m["inverted"], t["inverted"], "{what}: {}", m["serial"]);
+        if let Some(parent) = m["parent"].as_u64() {
+            let parent_serial = &reported[parent as usize]["serial"];
+            let truth_parent = t["parent"].as_u64().map(|p| serials[p as usize]);
+            assert_eq!(
+                parent_serial.as_str(),
+                truth_parent,
+                "{what}: parent of {}",
+                m["serial"]
+            );
+            assert_eq!(m["port"], t["port"], "{what}: port of {}", m["serial"]);
+            assert_eq!(
+                m["connection_angle"], t["connection_angle"],
+                "{what}: angle of {}",
+                m["serial"]
+            );
+        }
+    }
+}
+
+/// Paints over every tag of module `module` (by the truth's corners), as if something stood
+/// in front of it.
+fn hide_module(png: &[u8], truth: &Value, module: usize) -> Vec<u8> {
+    let mut image = image::load_from_memory(png).unwrap().to_rgb8();
+    for tag in truth["tags"].as_array().unwrap() {
+        if tag["module"] != json!(module) {
+            continue;
+        }
+        let corners = tag["corners"].as_array().unwrap();
+        let xs: Vec<f64> = corners.iter().map(|c| c[0].as_f64().unwrap()).collect();
+        let ys: Vec<f64> = corners.iter().map(|c| c[1].as_f64().unwrap()).collect();
+        let clamp = |v: f64, hi: u32| (v.max(0.0) as u32).min(hi - 1);
+        let (x0, x1) = (
+            xs.iter().copied().fold(f64::MAX, f64::min),
+            xs.iter().copied().fold(f64::MIN, f64::max),
+        );
+        let (y0, y1) = (
+            ys.iter().copied().fold(f64::MAX, f64::min),
+            ys.iter().copied().fold(f64::MIN, f64::max),
+        );
+        let pad = 0.2 * (x1 - x0).max(y1 - y0);
+        for y in clamp(y0 - pad, image.height())..=clamp(y1 + pad, image.height()) {
+            for x in clamp(x0 - pad, image.width())..=clamp(x1 + pad, image.width()) {
+                image.put_pixel(x, y, image::Rgb([120, 120, 120]));
+            }
+        }
+    }
+    let mut out = std::io::Cursor::new(Vec::new());
+    image.write_to(&mut out, image::ImageFormat::Png).unwrap();
+    out.into_inner()
+}
+
+#[tokio::test]
+async fn a_hidden_module_in_the_middle_is_reported_missing_not_bridged() {
+    let app = spawn_app().await;
+    let dir = tempfile::tempdir().unwrap();
+    let chain = "I-T'0-T'0-A0-t0-i0-g0";
+    let (png, truth) = render_scene(&app, dir.path(), Some(chain), 1, CAMERA_4MP).await;
+    // The adapter A-001 (module 3) between the large and the small modules; the base is
+    // named, as the far end of what is left could stand for it as well.
+    let hidden = hide_module(&png, &truth, 3);
+    let query = format!("{}&base=I-001", intrinsics(&truth));
+    let reply = identify(&app, &query, hidden).await;
+    assert_eq!(reply.status, 200, "{}", reply.body);
+    let body = &reply.body;
+    assert_eq!(body["status"], "partial", "{}", summary(body));
+    assert!(
+        body["tags"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .all(|t| t["serial"] != "A-001"),
+        "the adapter's tags are covered"
+    );
+    assert_eq!(body["chain"], "I-T'0-T'0", "{}", summary(body));
+    let unattached: Vec<&str> = body["unattached"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|u| u["serial"].as_str().unwrap())
+        .collect();
+    // The painted boxes also cover the small joint t-001 next to the adapter.
+    assert_eq!(unattached, ["g-001", "i-001"], "{}", summary(body));
+    let gap = &body["gaps"][0];
+    assert_eq!(
+        gap["between"],
+        json!(["T-002", "i-001"]),
+        "{}",
+        body["gaps"]
+    );
+    every_connection_is_true(&app, body, &truth, chain).await;
+}
+
+#[tokio::test]
+async fn overload_gets_503_with_retry_after_and_every_accepted_photo_is_right() {
+    let app = crate::helpers::spawn_app_with(|s| {
+        s.workers = Some(1);
+        s.queue_depth = 1;
+    })
+    .await;
+    let dir = tempfile::tempdir().unwrap();
+    let chain = "I-T'0-T0-A0-i0-t0-g0";
+    let (png, truth) = render_scene(&app, dir.path(), Some(chain), 2, CAMERA_4MP).await;
+    let query = intrinsics(&truth);
+    let app = std::sync::Arc::new(app);
+    let requests: Vec<_> = (0..8)
+        .map(|_| {
+            let (app, png, query) = (app.clone(), png.clone(), query.clone());
+            tokio::spawn(async move { identify(&app, &query, png).await })
+        })
+        .collect();
+    let (mut accepted, mut refused) = (0, 0);
+    for r in requests {
+        let reply = r.await.unwrap();
+        match reply.status.as_u16() {
+            200 => {
+                assert_eq!(reply.body["chain"], chain);
+                assert_eq!(reply.body["status"], "complete");
+                accepted += 1;
+            }
+            503 => {
+                assert_eq!(reply.problem_type(), "/problems/busy");
+                let after: u64 = reply.header("retry-after").unwrap().parse().unwrap();
+                assert!(after >= 1);
+                refused += 1;
+            }
+            other => panic!("unexpected {other}: {}", reply.body),
+        }
+    }
+    assert_eq!(accepted + refused, 8, "every request answered");
+    assert!(
+        accepted >= 2 && refused >= 1,
+        "{accepted} accepted, {refused} refused"
+    );
+    assert_eq!(app.get("/healthz").await.status, 200);
+    let again = identify(&app, &query, png).await;
+    assert_eq!(again.status, 200, "healthy afterwards: {}", again.body);
 }

@@ -8,7 +8,7 @@ use nalgebra::{Isometry3, Translation3, Unit, UnitQuaternion, Vector3};
 use reqwest::Method;
 use serde_json::{Value, json};
 
-use crate::helpers::{TestApp, spawn_app};
+use crate::helpers::{TestApp, add_hub, spawn_app};
 
 const PAPER_CHAINS: [&str; 5] = [
     "I-T0-T0-A-i0-t180-g90",
@@ -111,24 +111,6 @@ fn assert_close(a: &Isometry3<f64>, b: &Isometry3<f64>, what: &str) {
         dt < 1e-9 && dr < 1e-9,
         "{what}: translation off by {dt:e}, rotation by {dr:e}"
     );
-}
-
-/// A hub with two large outputs, for trees.
-async fn add_hub(app: &TestApp) {
-    let mut hub = app.get("/v1/module-types/L").await.body;
-    for key in ["version", "created_at", "updated_at"] {
-        hub.as_object_mut().unwrap().remove(key);
-    }
-    hub["code"] = json!("Hub");
-    hub["name"] = json!("Two-way hub");
-    let out = hub["outputs"][0].clone();
-    let mut side = out.clone();
-    side["name"] = json!("side");
-    side["origin"] =
-        json!({"xyz": [0.04, 0.0, 0.0], "rpy": [0.0, 0.0, -std::f64::consts::FRAC_PI_2]});
-    hub["outputs"] = json!([out, side]);
-    let reply = app.post("/v1/module-types", hub).await;
-    assert_eq!(reply.status, 201, "{}", reply.body);
 }
 
 #[tokio::test]
