@@ -1,18 +1,22 @@
-//! Decode + detect + pose on a 1 MP and a 12 MP rendered scene, single thread, per stage.
+//! Decode + detect + pose + chain on a 1 MP and a 12 MP rendered scene, single thread, per stage.
 //! `cargo bench --bench pipeline`
 
 mod common;
 
 use chainsight::catalog::DefaultCatalog;
+use chainsight::chain::{self, ChainParams};
 use chainsight::db::modules::Status;
 use chainsight::detect::{AprilTagDetector, DetectorConfig, TagDetector};
 use chainsight::intake::{Limits, intake};
 use chainsight::lookup::LocatedTag;
+use chainsight::model::Catalog;
+use chainsight::pipeline::observed_modules;
 use chainsight::pose::estimate_links;
 use criterion::{Criterion, criterion_group, criterion_main};
 
 fn stages(c: &mut Criterion) {
     let catalog = DefaultCatalog::load().unwrap();
+    let model_catalog: Catalog = catalog.clone().into();
     let limits = Limits {
         max_bytes: 1 << 28,
         max_pixels: 1 << 28,
@@ -54,6 +58,12 @@ fn stages(c: &mut Criterion) {
         group.bench_function("detect", |b| b.iter(|| detector.detect(&gray)));
         group.bench_function("pose", |b| {
             b.iter(|| estimate_links(&scene.camera, &located))
+        });
+        let estimates = estimate_links(&scene.camera, &located);
+        let (observed, _) = observed_modules(&estimates, &located, &model_catalog);
+        let params = ChainParams::default();
+        group.bench_function("chain", |b| {
+            b.iter(|| chain::identify(&scene.camera, &observed, &model_catalog, &params, None))
         });
         group.finish();
     }

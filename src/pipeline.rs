@@ -321,10 +321,14 @@ pub fn examine(
 }
 
 /// The detected modules with their observed links, for the chain search.
-pub fn observed_modules(photo: &Photo, catalog: &Catalog) -> (Vec<ObservedModule>, Vec<String>) {
+pub fn observed_modules(
+    estimates: &[LinkEstimate],
+    located: &[LocatedTag],
+    catalog: &Catalog,
+) -> (Vec<ObservedModule>, Vec<String>) {
     let mut by_serial: BTreeMap<String, ObservedModule> = BTreeMap::new();
     let mut warnings = Vec::new();
-    for e in &photo.estimates {
+    for e in estimates {
         let Some(spec) = catalog.types.get(&e.type_code) else {
             warnings.push(format!(
                 "{} is of type {}, which the catalog no longer has",
@@ -332,7 +336,7 @@ pub fn observed_modules(photo: &Photo, catalog: &Catalog) -> (Vec<ObservedModule
             ));
             continue;
         };
-        let bus_id = e.used.first().and_then(|i| photo.located[*i].bus_id);
+        let bus_id = e.used.first().and_then(|i| located[*i].bus_id);
         let module = by_serial
             .entry(e.serial.clone())
             .or_insert_with(|| ObservedModule {
@@ -345,7 +349,7 @@ pub fn observed_modules(photo: &Photo, catalog: &Catalog) -> (Vec<ObservedModule
             .used
             .iter()
             .map(|i| {
-                let t = &photo.located[*i];
+                let t = &located[*i];
                 (
                     t.detection.id,
                     TagObservation {
@@ -375,7 +379,7 @@ pub fn chain_of(
     base: Option<&str>,
 ) -> Option<(Vec<ObservedModule>, ChainResult, Vec<String>)> {
     let camera = photo.camera.as_ref()?;
-    let (observed, warnings) = observed_modules(photo, catalog);
+    let (observed, warnings) = observed_modules(&photo.estimates, &photo.located, catalog);
     let result = chain::identify(&camera.camera, &observed, catalog, params, base);
     Some((observed, result, warnings))
 }
