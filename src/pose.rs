@@ -129,7 +129,9 @@ pub fn rms(r: &[f64]) -> f64 {
     }
 }
 
-fn perturb(pose: &Isometry3<f64>, d: &Vector6<f64>) -> Isometry3<f64> {
+/// A pose moved by `d` = (rotation vector applied on the left, translation), the first six
+/// entries of `d`.
+pub fn perturb(pose: &Isometry3<f64>, d: &[f64]) -> Isometry3<f64> {
     let rotation = UnitQuaternion::from_scaled_axis(Vector3::new(d[0], d[1], d[2])) * pose.rotation;
     Isometry3::from_parts(
         Translation3::from(pose.translation.vector + Vector3::new(d[3], d[4], d[5])),
@@ -162,7 +164,7 @@ pub fn refine(
             };
             let mut d = Vector6::zeros();
             d[k] = h;
-            let rk = weighted_residuals(camera, &perturb(&pose, &d), tags);
+            let rk = weighted_residuals(camera, &perturb(&pose, d.as_slice()), tags);
             columns.push((0..n).map(|i| (rk[i] - r[i]) / h).collect());
         }
         for a in 0..6 {
@@ -182,7 +184,7 @@ pub fn refine(
             let Some(step) = damped.lu().solve(&(-jt_r)) else {
                 break;
             };
-            let candidate = perturb(&pose, &step);
+            let candidate = perturb(&pose, step.as_slice());
             let rc = weighted_residuals(camera, &candidate, tags);
             let c: f64 = rc.iter().map(|v| v * v).sum();
             if c < cost {

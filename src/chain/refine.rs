@@ -2,12 +2,12 @@
 //! Levenberg–Marquardt over the reprojection error of every observed tag corner through the
 //! kinematic model, with a standard deviation per joint from the solution's covariance.
 
-use nalgebra::{DMatrix, DVector, Isometry3, Translation3, UnitQuaternion, Vector3};
+use nalgebra::{DMatrix, DVector, Isometry3, UnitQuaternion, Vector3};
 
 use super::ObservedModule;
 use crate::camera::Camera;
 use crate::model::Robot;
-use crate::pose::{TagObservation, residuals, rms, weighted_residuals};
+use crate::pose::{TagObservation, perturb, residuals, rms, weighted_residuals};
 
 /// Pixels: the floor on the corner noise used for the joint angles' σ.
 const MIN_CORNER_SIGMA: f64 = 0.1;
@@ -63,14 +63,6 @@ struct Placed<'a> {
     link: String,
     id: u32,
     tag: &'a TagObservation,
-}
-
-fn perturb(pose: &Isometry3<f64>, d: &[f64]) -> Isometry3<f64> {
-    let rotation = UnitQuaternion::from_scaled_axis(Vector3::new(d[0], d[1], d[2])) * pose.rotation;
-    Isometry3::from_parts(
-        Translation3::from(pose.translation.vector + Vector3::new(d[3], d[4], d[5])),
-        rotation,
-    )
 }
 
 /// Refines `robot` (whose module `i` is `observed[of[i]]`) from first joint angles `start`.
