@@ -209,6 +209,22 @@ pub struct ChainResult {
     pub warnings: Vec<String>,
 }
 
+impl ChainResult {
+    /// No tree at all: nothing could be placed.
+    pub fn none(candidates: Vec<Mating>, warnings: Vec<String>) -> Self {
+        ChainResult {
+            status: ChainStatus::Partial,
+            tree: None,
+            refined: None,
+            alternative: None,
+            unattached: Vec::new(),
+            gaps: Vec::new(),
+            candidates,
+            warnings,
+        }
+    }
+}
+
 fn build_tree(
     observed: &[ObservedModule],
     matings: &[Mating],
@@ -319,16 +335,7 @@ pub fn identify(
         ));
     }
     let Some(best) = forests.first() else {
-        return ChainResult {
-            status: ChainStatus::Partial,
-            tree: None,
-            refined: None,
-            alternative: None,
-            unattached: Vec::new(),
-            gaps: Vec::new(),
-            candidates,
-            warnings,
-        };
+        return ChainResult::none(candidates, warnings);
     };
     let components = search::components(observed.len(), &candidates, &best.edges);
     let main = main_component(observed, &components, base);

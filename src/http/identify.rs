@@ -237,16 +237,7 @@ pub async fn identify(
                 }
                 None => {
                     let reason = photo.poses_unavailable.clone().unwrap_or_default();
-                    let empty = ChainResult {
-                        status: ChainStatus::Partial,
-                        tree: None,
-                        refined: None,
-                        alternative: None,
-                        unattached: Vec::new(),
-                        gaps: Vec::new(),
-                        candidates: Vec::new(),
-                        warnings: vec![format!("no chain: {reason}")],
-                    };
+                    let empty = ChainResult::none(Vec::new(), vec![format!("no chain: {reason}")]);
                     answer(photo, &[], empty, Vec::new(), false, false)
                 }
             })
