@@ -769,7 +769,33 @@ paths:
         Joint angles come with σ; one the image does not fix (nothing seen beyond it) has
         `determined: false` and a null value. Poses of `camera_pose` and `base_pose` are in the
         camera frame; `links` poses in the robot's base frame.
+
+        Every identification is stored (`/v1/identifications/{id}`, the ID is the answer's `id`
+        and the `Location` header). A failed one is stored too, with its problem.
+        `Prefer: respond-async` or `async=true` answers 202 at once with the record; poll its
+        URL until `state` is `done` or `failed`. With `Idempotency-Key`, the same key with the
+        same photo and options (the multipart boundary and the answer mode do not count)
+        returns the first identification instead of running again; the same key with another
+        photo or options is a 422 `/problems/idempotency-key-reused`. A refused request (400,
+        415, 503 busy) stores nothing.
       parameters:
+        - name: Prefer
+          in: header
+          description: "`respond-async` for a 202 answer at once (RFC 7240)."
+          schema:
+            type: string
+          example: respond-async
+        - name: Idempotency-Key
+          in: header
+          description: 1 to 255 visible ASCII characters chosen by the client.
+          schema:
+            type: string
+        - name: async
+          in: query
+          description: "The same as `Prefer: respond-async`."
+          schema:
+            type: boolean
+            default: false
         - name: fx
           in: query
           schema:
@@ -892,10 +918,27 @@ paths:
       responses:
         "200":
           description: The robot as the photo shows it.
+          headers:
+            Location:
+              $ref: "#/components/headers/Location"
           content:
             application/json:
               schema:
                 $ref: "#/components/schemas/IdentifyAnswer"
+        "202":
+          description: Accepted (asynchronous mode, or a repeat of an unfinished request); poll `Location`.
+          headers:
+            Location:
+              $ref: "#/components/headers/Location"
+            Retry-After:
+              schema:
+                type: integer
+          content:
+            application/json:
+              schema:
+                $ref: "#/components/schemas/IdentificationRecord"
+        "500":
+          $ref: "#/components/responses/Problem"
         "400":
           $ref: "#/components/responses/Problem"
         "413":
@@ -914,6 +957,138 @@ paths:
             application/problem+json:
               schema:
                 $ref: "#/components/schemas/Problem"
+  /v1/identifications:
+    get:
+      tags: [identify]
+      operationId: listIdentifications
+      summary: Stored identifications, newest first
+      parameters:
+        - name: since
+          in: query
+          description: Created at or after this time (ISO 8601, e.g. `2026-12-14T08:00:00Z`).
+          schema:
+            type: string
+        - name: until
+          in: query
+          description: Created before this time (ISO 8601).
+          schema:
+            type: string
+        - name: state
+          in: query
+          schema:
+            type: string
+            enum: [queued, running, done, failed]
+        - name: status
+          in: query
+          schema:
+            type: string
+            enum: [complete, partial, ambiguous]
+        - name: serial
+          in: query
+          description: Only identifications that placed this module.
+          schema:
+            type: string
+        - name: limit
+          in: query
+          schema:
+            type: integer
+            minimum: 1
+            maximum: 500
+        - name: cursor
+          in: query
+          description: "`next_cursor` of the previous page."
+          schema:
+            type: string
+      responses:
+        "200":
+          description: One page.
+          content:
+            application/json:
+              schema:
+                $ref: "#/components/schemas/IdentificationPage"
+        "400":
+          $ref: "#/components/responses/Problem"
+  /v1/identifications/{id}:
+    parameters:
+      - $ref: "#/components/parameters/IdentificationId"
+    get:
+      tags: [identify]
+      operationId: getIdentification
+      summary: One identification, its state and, when done, its answer
+      responses:
+        "200":
+          description: The record.
+          content:
+            application/json:
+              schema:
+                $ref: "#/components/schemas/IdentificationRecord"
+        "404":
+          $ref: "#/components/responses/Problem"
+  /v1/identifications/{id}/urdf:
+    parameters:
+      - $ref: "#/components/parameters/IdentificationId"
+    get:
+      tags: [identify]
+      operationId: getIdentificationUrdf
+      summary: The URDF of a finished identification (made whatever the request asked)
+      responses:
+        "200":
+          description: URDF.
+          content:
+            application/xml:
+              schema:
+                type: string
+        "404":
+          $ref: "#/components/responses/Problem"
+        "409":
+          $ref: "#/components/responses/Problem"
+  /v1/identifications/{id}/xacro:
+    parameters:
+      - $ref: "#/components/parameters/IdentificationId"
+    get:
+      tags: [identify]
+      operationId: getIdentificationXacro
+      summary: The Xacro of a finished identification
+      responses:
+        "200":
+          description: Xacro.
+          content:
+            application/xml:
+              schema:
+                type: string
+        "404":
+          $ref: "#/components/responses/Problem"
+        "409":
+          $ref: "#/components/responses/Problem"
+  /v1/identifications/{id}/overlay.png:
+    parameters:
+      - $ref: "#/components/parameters/IdentificationId"
+    get:
+      tags: [identify]
+      operationId: getIdentificationOverlay
+      summary: The stored photo with tags, module labels and the chain drawn on it
+      description: |
+        Drawn from the stored answer on the stored photo, upright, at the photo's size: tag
+        outlines and IDs (green: used, red: rejected), each placed module's type and serial at
+        the centre of its tags, the chain as amber lines from each module to its parent, and
+        the chain string with its status in the top-left corner. Photos are kept
+        `CHAINSIGHT_PHOTO_RETENTION_S` seconds (in the database); after that this is a 410.
+      responses:
+        "200":
+          description: PNG.
+          content:
+            image/png:
+              schema:
+                type: string
+                format: binary
+        "404":
+          $ref: "#/components/responses/Problem"
+        "409":
+          $ref: "#/components/responses/Problem"
+        "410":
+          $ref: "#/components/responses/Problem"
+        "503":
+          $ref: "#/components/responses/Problem"
 components:
   parameters:
     TypeCode:
@@ -927,6 +1102,13 @@ components:
       name: serial
       in: path
       required: true
+      schema:
+        type: string
+    IdentificationId:
+      name: id
+      in: path
+      required: true
+      description: The identification's ID (a UUID, time-ordered).
       schema:
         type: string
     IfMatch:
@@ -987,6 +1169,10 @@ components:
         - `/problems/busy` (503): every worker is busy and the queue is full; `Retry-After`
           (and `retry_after`) says when to try again.
         - `/problems/deadline-exceeded` (503): the photo took longer than the job deadline.
+        - `/problems/idempotency-key-reused` (422): an `Idempotency-Key` sent again with a
+          different photo or options.
+        - `/problems/not-ready` (409): the identification is not done, or placed no module.
+        - `/problems/photo-expired` (410): the identification's photo is past its retention.
         - `/problems/unavailable` (503), `/problems/internal` (500).
       enum:
         - /problems/validation
@@ -1005,6 +1191,9 @@ components:
         - /problems/precondition-required
         - /problems/busy
         - /problems/deadline-exceeded
+        - /problems/idempotency-key-reused
+        - /problems/not-ready
+        - /problems/photo-expired
         - /problems/unavailable
         - /problems/internal
     Problem:
@@ -1614,6 +1803,9 @@ components:
       type: object
       additionalProperties: false
       properties:
+        async:
+          description: "Answer 202 at once (as `Prefer: respond-async`)."
+          type: boolean
         camera:
           type: string
         fx:
@@ -1656,11 +1848,113 @@ components:
           type: number
         ambiguity_margin:
           type: number
+    IdentificationSummary:
+      type: object
+      required: [id, state, status, chain, serials, photo_sha256, async, created_at, finished_at]
+      properties:
+        id:
+          type: string
+        state:
+          type: string
+          enum: [queued, running, done, failed]
+        status:
+          description: The answer's status once done.
+          type: [string, "null"]
+          enum: [complete, partial, ambiguous, null]
+        chain:
+          type: [string, "null"]
+        serials:
+          type: array
+          items:
+            type: string
+        photo_sha256:
+          type: string
+        async:
+          type: boolean
+        created_at:
+          type: string
+        finished_at:
+          type: [string, "null"]
+    IdentificationPage:
+      type: object
+      additionalProperties: false
+      required: [items, next_cursor]
+      properties:
+        items:
+          type: array
+          items:
+            allOf:
+              - $ref: "#/components/schemas/IdentificationSummary"
+              - type: object
+                required: [url]
+                properties:
+                  url:
+                    type: string
+        next_cursor:
+          type: [string, "null"]
+    IdentificationRecord:
+      allOf:
+        - $ref: "#/components/schemas/IdentificationSummary"
+        - type: object
+          required: [photo, options, result, problem, timings_ms, service_version, idempotency_key, started_at, links]
+          properties:
+            photo:
+              type: object
+              additionalProperties: false
+              required: [sha256, bytes, format, kept_until]
+              properties:
+                sha256:
+                  type: string
+                bytes:
+                  type: integer
+                format:
+                  type: string
+                kept_until:
+                  description: When the stored photo is deleted; null once it is, or when photos are not kept.
+                  type: [string, "null"]
+            options:
+              description: The options the request set (without the answer mode).
+              type: object
+            result:
+              oneOf:
+                - type: "null"
+                - $ref: "#/components/schemas/IdentifyAnswer"
+            problem:
+              oneOf:
+                - type: "null"
+                - $ref: "#/components/schemas/Problem"
+            timings_ms:
+              description: Stage times, plus `queue` (waiting for a worker), `worker` and `total`.
+              type: object
+              additionalProperties:
+                type: number
+            service_version:
+              type: string
+            idempotency_key:
+              type: [string, "null"]
+            started_at:
+              type: [string, "null"]
+            links:
+              type: object
+              additionalProperties: false
+              required: [self, urdf, xacro, overlay]
+              properties:
+                self:
+                  type: string
+                urdf:
+                  type: string
+                xacro:
+                  type: string
+                overlay:
+                  type: string
     IdentifyAnswer:
       type: object
       additionalProperties: false
-      required: [status, chain, serials, base, cost, modules, base_pose, joint_states, alternative, unattached, gaps, rejected, residuals, image, camera, tags, warnings, timings_ms, urdf, xacro]
+      required: [id, status, chain, serials, base, cost, modules, base_pose, joint_states, alternative, unattached, gaps, rejected, residuals, image, camera, tags, warnings, timings_ms, urdf, xacro]
       properties:
+        id:
+          description: The identification's ID (`/v1/identifications/{id}`).
+          type: string
         status:
           type: string
           enum: [complete, partial, ambiguous]

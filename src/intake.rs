@@ -15,6 +15,15 @@ pub enum Format {
     Png,
 }
 
+impl Format {
+    pub fn content_type(self) -> &'static str {
+        match self {
+            Format::Jpeg => "image/jpeg",
+            Format::Png => "image/png",
+        }
+    }
+}
+
 #[derive(Debug, Clone, Copy)]
 pub struct Limits {
     pub max_bytes: usize,
@@ -90,12 +99,15 @@ impl Orientation {
     }
 
     /// Turns a stored image upright.
-    pub fn apply(&self, stored: &GrayImage) -> GrayImage {
+    pub fn apply<P: image::Pixel>(
+        &self,
+        stored: &image::ImageBuffer<P, Vec<P::Subpixel>>,
+    ) -> image::ImageBuffer<P, Vec<P::Subpixel>> {
         if self.exif == 1 {
             return stored.clone();
         }
         let (w, h) = self.upright_size(stored.width(), stored.height());
-        GrayImage::from_fn(w, h, |i, j| {
+        image::ImageBuffer::from_fn(w, h, |i, j| {
             let (x, y) = self.source(i, j, w, h);
             *stored.get_pixel(x, y)
         })

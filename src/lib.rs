@@ -14,6 +14,7 @@ pub mod intake;
 pub mod labels;
 pub mod lookup;
 pub mod model;
+pub mod overlay;
 pub mod pipeline;
 pub mod pose;
 pub mod render;
@@ -35,6 +36,19 @@ pub async fn prepare(settings: Settings) -> anyhow::Result<http::AppState> {
     if db::seed_once(&pool, settings.seed_demo).await? {
         tracing::info!(database = %settings.database.display(), "seeded the default catalog");
     }
+    let interrupted = http::error::ApiError::Unavailable(
+        "the service stopped before this identification finished; send the photo again".into(),
+    )
+    .problem()
+    .1;
+    let failed = db::identifications::fail_unfinished(&pool, &interrupted).await?;
+    if failed > 0 {
+        tracing::warn!(
+            failed,
+            "identifications left unfinished by the last run marked failed"
+        );
+    }
+    db::identifications::purge_expired_photos(&pool).await?;
     let workers = Arc::new(workers::WorkerPool::new(
         settings.worker_count(),
         settings.queue_depth,
@@ -43,6 +57,7 @@ pub async fn prepare(settings: Settings) -> anyhow::Result<http::AppState> {
         pool,
         workers,
         settings: Arc::new(settings),
+        tasks: tokio_util::task::TaskTracker::new(),
     })
 }
 
@@ -55,9 +70,13 @@ pub async fn serve(
 ) -> anyhow::Result<()> {
     let pool = state.pool.clone();
     let workers = state.workers.clone();
+    let tasks = state.tasks.clone();
     axum::serve(listener, http::router(state))
         .with_graceful_shutdown(shutdown)
         .await?;
+    // Asynchronous identifications still queued or running are finished and stored.
+    tasks.close();
+    tasks.wait().await;
     tokio::task::spawn_blocking(move || workers.shutdown()).await?;
     pool.close().await;
     Ok(())

@@ -17,6 +17,10 @@ use crate::model::Catalog;
 use crate::pose::{self, LinkEstimate, TagObservation};
 use crate::workers::{Cancel, Cancelled, Worker};
 
+/// Looks tag IDs of a family up in the inventory (a function, so this module needs no
+/// database).
+pub type Resolver = dyn FnOnce(&str, &[u32]) -> Result<HashMap<u32, Resolved>, String> + Send;
+
 /// Request options; the same names work as query parameters and in a JSON `options` part.
 #[derive(Debug, Clone, Default, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
@@ -46,6 +50,10 @@ pub struct PhotoOptions {
     /// Identify only: chain search tolerances (see `ChainParams`).
     pub max_edge_cost: Option<f64>,
     pub ambiguity_margin: Option<f64>,
+    /// Identify only: answer 202 at once and run in the background (as `Prefer:
+    /// respond-async`).
+    #[serde(rename = "async", skip_serializing_if = "Option::is_none")]
+    pub respond_async: Option<bool>,
 }
 
 impl PhotoOptions {
@@ -78,6 +86,7 @@ impl PhotoOptions {
             ("xacro", self.xacro.is_some()),
             ("max_edge_cost", self.max_edge_cost.is_some()),
             ("ambiguity_margin", self.ambiguity_margin.is_some()),
+            ("async", self.respond_async.is_some()),
         ];
         set.iter().filter(|(_, s)| *s).map(|(n, _)| *n).collect()
     }

@@ -56,6 +56,16 @@ pub struct Settings {
     #[arg(long, env = "CHAINSIGHT_JOB_DEADLINE_MS", default_value_t = 60_000)]
     pub job_deadline_ms: u64,
 
+    /// How long the photo of an identification is kept (in the database, table
+    /// `identification_photos`) for its overlay, seconds; 0 keeps none. The record itself
+    /// is kept for good.
+    #[arg(
+        long,
+        env = "CHAINSIGHT_PHOTO_RETENTION_S",
+        default_value_t = 7 * 24 * 3600
+    )]
+    pub photo_retention_s: u64,
+
     /// Log filter (tracing's EnvFilter syntax).
     #[arg(long, env = "CHAINSIGHT_LOG", default_value = "info,sqlx=warn")]
     pub log: String,

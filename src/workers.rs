@@ -160,12 +160,64 @@ impl WorkerPool {
         T: Send + 'static,
         F: FnOnce(&mut Worker, &Cancel) -> T + Send + 'static,
     {
+        self.reserve()?.run(deadline, job).await
+    }
+
+    /// Takes an admission slot now, for a job given later (after its record is stored), or
+    /// refuses at once when the pool is full.
+    pub fn reserve(&self) -> Result<Reservation, PoolError> {
         let slot = self.admit()?;
+        let sender = self
+            .sender
+            .lock()
+            .unwrap_or_else(|e| e.into_inner())
+            .clone()
+            .ok_or(PoolError::ShuttingDown)?;
+        Ok(Reservation {
+            slot,
+            sender,
+            mean_us: self.mean_us.clone(),
+        })
+    }
+    /// Closes the queue and waits for the threads to finish every job already in it.
+    pub fn shutdown(&self) {
+        self.sender.lock().unwrap_or_else(|e| e.into_inner()).take();
+        let threads: Vec<JoinHandle<()>> = self
+            .threads
+            .lock()
+            .unwrap_or_else(|e| e.into_inner())
+            .drain(..)
+            .collect();
+        for t in threads {
+            let _ = t.join();
+        }
+    }
+}
+
+/// An admission slot held for one job.
+pub struct Reservation {
+    slot: Slot,
+    sender: crossbeam_channel::Sender<Job>,
+    mean_us: Arc<AtomicU64>,
+}
+
+impl Reservation {
+    /// Queues `job` and waits for it, at most `deadline` from now. Dropping the future
+    /// cancels the job and frees the slot.
+    pub async fn run<T, F>(self, deadline: Duration, job: F) -> Result<T, PoolError>
+    where
+        T: Send + 'static,
+        F: FnOnce(&mut Worker, &Cancel) -> T + Send + 'static,
+    {
+        let Reservation {
+            slot,
+            sender,
+            mean_us,
+        } = self;
         let cancel = Cancel::default();
         let guard = CancelOnDrop(cancel.clone());
         let (reply, answer) = tokio::sync::oneshot::channel();
         let expires = Instant::now() + deadline;
-        let mean_us = self.mean_us.clone();
         let boxed: Job = Box::new(move |worker: &mut Worker| {
             if cancel.check().is_err() || Instant::now() >= expires {
                 return;
@@ -181,13 +233,8 @@ impl WorkerPool {
             mean_us.store((old * 7 + took) / 8, Ordering::Relaxed);
             let _ = reply.send(outcome.map_err(|_| ()));
         });
-        {
-            let sender = self.sender.lock().unwrap_or_else(|e| e.into_inner());
-            let Some(sender) = sender.as_ref() else {
-                return Err(PoolError::ShuttingDown);
-            };
-            sender.send(boxed).map_err(|_| PoolError::ShuttingDown)?;
-        }
+        sender.send(boxed).map_err(|_| PoolError::ShuttingDown)?;
+        drop(sender);
         let result = match tokio::time::timeout(deadline, answer).await {
             Ok(Ok(Ok(value))) => Ok(value),
             Ok(Ok(Err(()))) => Err(PoolError::Panicked),
@@ -197,20 +244,6 @@ impl WorkerPool {
         drop(guard);
         drop(slot);
         result
-    }
-
-    /// Closes the queue and waits for the threads to finish every job already in it.
-    pub fn shutdown(&self) {
-        self.sender.lock().unwrap_or_else(|e| e.into_inner()).take();
-        let threads: Vec<JoinHandle<()>> = self
-            .threads
-            .lock()
-            .unwrap_or_else(|e| e.into_inner())
-            .drain(..)
-            .collect();
-        for t in threads {
-            let _ = t.join();
-        }
     }
 }
 

@@ -136,7 +136,7 @@ use refine::{AngleSource, Refined};
 use search::{BaseRule, Forest};
 
 /// What the image says about the robot, overall.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum ChainStatus {
     /// Every detected module placed in one tree, every connection within tolerance, no other

@@ -1,6 +1,7 @@
 //! SQLite storage of the inventory: connection, migrations, seeding and queries.
 
 pub mod cameras;
+pub mod identifications;
 pub mod module_types;
 pub mod modules;
 pub mod tags;

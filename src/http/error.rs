@@ -50,6 +50,18 @@ pub enum ApiError {
     Busy { retry_after_s: u64 },
     #[error("{0}")]
     DeadlineExceeded(String),
+    /// An `Idempotency-Key` sent again with a different photo or options.
+    #[error("{0}")]
+    IdempotencyKeyReused(String),
+    /// The identification has not finished, or finished without what was asked for.
+    #[error("{0}")]
+    NotReady(String),
+    /// The stored photo is past its retention.
+    #[error("{0}")]
+    PhotoExpired(String),
+    /// A problem answered before and stored with its identification, answered again as is.
+    #[error("{}", .0["detail"].as_str().unwrap_or("a stored problem"))]
+    Recorded(serde_json::Value),
     #[error("internal error")]
     Internal(#[source] anyhow::Error),
 }
@@ -127,6 +139,18 @@ impl ApiError {
                 "deadline-exceeded",
                 "Deadline exceeded",
             ),
+            IdempotencyKeyReused(_) => (
+                StatusCode::UNPROCESSABLE_ENTITY,
+                "idempotency-key-reused",
+                "Idempotency key reused",
+            ),
+            NotReady(_) => (StatusCode::CONFLICT, "not-ready", "Not ready"),
+            PhotoExpired(_) => (StatusCode::GONE, "photo-expired", "Photo expired"),
+            Recorded(_) => (
+                StatusCode::INTERNAL_SERVER_ERROR,
+                "internal",
+                "Internal server error",
+            ),
             Internal(_) => (
                 StatusCode::INTERNAL_SERVER_ERROR,
                 "internal",
@@ -139,19 +163,24 @@ impl ApiError {
 /// Problem `type` URIs are relative references under `/problems/`.
 pub const PROBLEM_BASE: &str = "/problems/";
 
-impl IntoResponse for ApiError {
-    fn into_response(self) -> Response {
-        let (status, slug, title) = self.parts();
-        if let ApiError::Internal(err) = &self {
-            tracing::error!(error = ?err, "internal error");
+impl ApiError {
+    /// The status and problem details body this error answers with.
+    pub fn problem(&self) -> (StatusCode, serde_json::Value) {
+        if let ApiError::Recorded(body) = self {
+            let status = body["status"]
+                .as_u64()
+                .and_then(|s| StatusCode::from_u16(s as u16).ok())
+                .unwrap_or(StatusCode::INTERNAL_SERVER_ERROR);
+            return (status, body.clone());
         }
+        let (status, slug, title) = self.parts();
         let mut body = json!({
             "type": format!("{PROBLEM_BASE}{slug}"),
             "title": title,
             "status": status.as_u16(),
             "detail": self.to_string(),
         });
-        match &self {
+        match self {
             ApiError::Validation(errors) => {
                 if let Some(first) = errors.first() {
                     body["detail"] = json!(format!("{}: {}", first.pointer, first.detail));
@@ -163,6 +192,16 @@ impl IntoResponse for ApiError {
             ApiError::Busy { retry_after_s } => body["retry_after"] = json!(retry_after_s),
             _ => {}
         }
+        (status, body)
+    }
+}
+
+impl IntoResponse for ApiError {
+    fn into_response(self) -> Response {
+        if let ApiError::Internal(err) = &self {
+            tracing::error!(error = ?err, "internal error");
+        }
+        let (status, body) = self.problem();
         let mut response = (status, axum::Json(body)).into_response();
         response.headers_mut().insert(
             header::CONTENT_TYPE,

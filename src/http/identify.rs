@@ -4,14 +4,11 @@
 use std::collections::BTreeMap;
 use std::time::Instant;
 
-use axum::Json;
 use axum::extract::State;
 use serde::Serialize;
 
 use super::AppState;
-use super::detections::{
-    ImageInfo, PhotoRequest, deadline, kept_tags, limits, requested_profile, resolver,
-};
+use super::detections::{ImageInfo, PhotoRequest, kept_tags, limits, requested_profile, resolver};
 use super::error::{ApiError, ApiResult};
 use crate::catalog::Pose;
 use crate::chain::refine::AngleSource;
@@ -77,6 +74,8 @@ pub struct Residuals {
 
 #[derive(Debug, Serialize)]
 pub struct IdentifyAnswer {
+    /// The identification's ID (`/v1/identifications/{id}`).
+    pub id: String,
     pub status: ChainStatus,
     /// The chain in the paper's notation, base first; `null` when nothing could be placed.
     pub chain: Option<String>,
@@ -177,6 +176,7 @@ fn answer(
     timings.insert("describe", ms(start));
     let tree = result.tree.as_ref();
     IdentifyAnswer {
+        id: String::new(),
         status: result.status,
         chain: tree.map(Tree::chain),
         serials: tree.map(Tree::serials).unwrap_or_default(),
@@ -206,42 +206,100 @@ fn answer(
     }
 }
 
-pub async fn identify(
-    State(state): State<AppState>,
-    request: PhotoRequest,
-) -> ApiResult<Json<IdentifyAnswer>> {
-    let options = request.options;
+/// What a worker hands back for one identification.
+pub struct Identified {
+    pub answer: IdentifyAnswer,
+    /// Always made, so `/urdf` and `/xacro` can serve them whatever the request asked for.
+    pub urdf: Option<String>,
+    pub xacro: Option<String>,
+}
+
+/// Runs the whole pipeline on `image` on a worker thread (the closure given to the pool).
+pub fn run_identification(
+    worker: &mut crate::workers::Worker,
+    cancel: &crate::workers::Cancel,
+    job: IdentifyJob,
+) -> Result<Identified, ApiError> {
+    let IdentifyJob {
+        image,
+        options,
+        profile,
+        catalog,
+        limits,
+        resolve,
+    } = job;
+    let params = options.chain_params();
+    let profile = profile.as_ref().map(|(n, c)| (n.as_str(), *c));
+    let mut photo = pipeline::examine(worker, cancel, &image, limits, &options, profile, resolve)?;
+    let start = Instant::now();
+    let chain = pipeline::chain_of(&photo, &catalog, &params, options.base.as_deref());
+    photo.timings.insert("chain", ms(start));
+    let mut answer = match chain {
+        Some((observed, result, warnings)) => {
+            answer(photo, &observed, result, warnings, true, true)
+        }
+        None => {
+            let reason = photo.poses_unavailable.clone().unwrap_or_default();
+            let empty = ChainResult::none(Vec::new(), vec![format!("no chain: {reason}")]);
+            answer(photo, &[], empty, Vec::new(), false, false)
+        }
+    };
+    let (urdf, xacro) = (answer.urdf.clone(), answer.xacro.take());
+    if !options.urdf.unwrap_or(true) {
+        answer.urdf = None;
+    }
+    if options.xacro.unwrap_or(false) {
+        answer.xacro = xacro.clone();
+    }
+    Ok(Identified {
+        answer,
+        urdf,
+        xacro,
+    })
+}
+
+/// Everything a worker needs for one identification, fetched on the runtime beforehand.
+pub struct IdentifyJob {
+    pub image: axum::body::Bytes,
+    pub options: crate::pipeline::PhotoOptions,
+    pub profile: Option<(String, crate::camera::Camera)>,
+    pub catalog: crate::model::Catalog,
+    pub limits: crate::intake::Limits,
+    pub resolve: Box<pipeline::Resolver>,
+}
+
+/// Checks the options and fetches what the job needs before it is queued.
+pub async fn prepare_job(
+    state: &AppState,
+    image: axum::body::Bytes,
+    options: crate::pipeline::PhotoOptions,
+) -> ApiResult<IdentifyJob> {
     options
         .detector()
         .validate()
         .map_err(|e| ApiError::BadQuery(e.to_string()))?;
-    let params = options.chain_params();
-    params.validate().map_err(ApiError::BadQuery)?;
-    let profile = requested_profile(&state, &options).await?;
+    options
+        .chain_params()
+        .validate()
+        .map_err(ApiError::BadQuery)?;
+    let profile = requested_profile(state, &options).await?;
     let catalog = db::load_catalog(&state.pool).await?;
-    let (limits, resolve, image) = (limits(&state), resolver(&state), request.image);
-    let answer = state
-        .workers
-        .run(deadline(&state), move |worker, cancel| {
-            let profile = profile.as_ref().map(|(n, c)| (n.as_str(), *c));
-            let mut photo =
-                pipeline::examine(worker, cancel, &image, limits, &options, profile, resolve)?;
-            let start = Instant::now();
-            let chain = pipeline::chain_of(&photo, &catalog, &params, options.base.as_deref());
-            photo.timings.insert("chain", ms(start));
-            let (want_urdf, want_xacro) =
-                (options.urdf.unwrap_or(true), options.xacro.unwrap_or(false));
-            Ok::<_, ApiError>(match chain {
-                Some((observed, result, warnings)) => {
-                    answer(photo, &observed, result, warnings, want_urdf, want_xacro)
-                }
-                None => {
-                    let reason = photo.poses_unavailable.clone().unwrap_or_default();
-                    let empty = ChainResult::none(Vec::new(), vec![format!("no chain: {reason}")]);
-                    answer(photo, &[], empty, Vec::new(), false, false)
-                }
-            })
-        })
-        .await??;
-    Ok(Json(answer))
+    Ok(IdentifyJob {
+        image,
+        options,
+        profile,
+        catalog,
+        limits: limits(state),
+        resolve: Box::new(resolver(state)),
+    })
+}
+
+/// `POST /v1/identify`: see `identifications::submit` for the records, the asynchronous mode
+/// and idempotency.
+pub async fn identify(
+    State(state): State<AppState>,
+    headers: axum::http::HeaderMap,
+    request: PhotoRequest,
+) -> ApiResult<axum::response::Response> {
+    super::identifications::submit(state, &headers, request).await
 }

@@ -5,6 +5,7 @@ mod detections;
 pub mod error;
 pub mod extract;
 mod health;
+mod identifications;
 mod identify;
 mod labels;
 mod module_types;
@@ -32,6 +33,8 @@ pub struct AppState {
     pub pool: SqlitePool,
     pub workers: Arc<crate::workers::WorkerPool>,
     pub settings: Arc<Settings>,
+    /// Identifications running in the background; shutdown waits for them.
+    pub tasks: tokio_util::task::TaskTracker,
 }
 
 /// A router that remembers what it routes, so tests can hold it against `openapi.yaml`.
@@ -120,6 +123,23 @@ fn api(image_limit: usize) -> Api {
             "/v1/identify",
             identify::identify,
             Some(image_limit),
+        )
+        .route(M::GET, "/v1/identifications", identifications::list)
+        .route(M::GET, "/v1/identifications/{id}", identifications::get)
+        .route(
+            M::GET,
+            "/v1/identifications/{id}/urdf",
+            identifications::urdf,
+        )
+        .route(
+            M::GET,
+            "/v1/identifications/{id}/xacro",
+            identifications::xacro,
+        )
+        .route(
+            M::GET,
+            "/v1/identifications/{id}/overlay.png",
+            identifications::overlay,
         )
 }
 

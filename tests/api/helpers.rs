@@ -150,12 +150,59 @@ impl TestApp {
         content_type: &str,
         body: Vec<u8>,
     ) -> Reply {
-        let request = self
+        self.send_raw_with(method, path, content_type, body, &[])
+            .await
+    }
+
+    /// Sends raw bytes with the given content type and extra headers.
+    pub async fn send_raw_with(
+        &self,
+        method: reqwest::Method,
+        path: &str,
+        content_type: &str,
+        body: Vec<u8>,
+        headers: &[(&str, &str)],
+    ) -> Reply {
+        let mut request = self
             .client
             .request(method.clone(), format!("{}{path}", self.base))
             .header("content-type", content_type)
             .body(body);
+        for (name, value) in headers {
+            request = request.header(*name, *value);
+        }
         self.finish(method, path, request).await
+    }
+
+    /// A GET whose body is binary (an image): status, content type and bytes, the status and
+    /// content type checked against `openapi.yaml`.
+    pub async fn get_bytes(&self, path: &str) -> (StatusCode, String, Vec<u8>) {
+        let response = self
+            .client
+            .get(format!("{}{path}", self.base))
+            .send()
+            .await
+            .expect("the server answers");
+        let status = response.status();
+        let headers = response.headers().clone();
+        let bytes = response.bytes().await.expect("a body").to_vec();
+        let content_type = headers
+            .get("content-type")
+            .and_then(|v| v.to_str().ok())
+            .unwrap_or("")
+            .to_string();
+        let body = if content_type.ends_with("json") {
+            serde_json::from_slice(&bytes).unwrap_or(Value::Null)
+        } else {
+            Value::String(String::new())
+        };
+        let reply = Reply {
+            status,
+            headers,
+            body,
+        };
+        spec().check(&reqwest::Method::GET, path, &reply);
+        (status, content_type, bytes)
     }
 
     async fn finish(

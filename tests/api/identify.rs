@@ -390,6 +390,9 @@ async fn overload_gets_503_with_retry_after_and_every_accepted_photo_is_right() 
         "{accepted} accepted, {refused} refused"
     );
     assert_eq!(app.get("/healthz").await.status, 200);
+    // Every accepted photo is an identification on record; a refused one left nothing.
+    let stored = app.get("/v1/identifications?state=done").await;
+    assert_eq!(stored.body["items"].as_array().unwrap().len(), accepted);
     let again = identify(&app, &query, png).await;
     assert_eq!(again.status, 200, "healthy afterwards: {}", again.body);
 }

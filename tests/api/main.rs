@@ -2,6 +2,7 @@
 
 mod helpers;
 
+mod identifications;
 mod identify;
 
 mod detection;

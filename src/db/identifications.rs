@@ -1,0 +1,391 @@
+//! Identification records: every photo the service was asked to identify, its options, its
+//! state (queued → running → done or failed), the answer or the problem, and the photo itself
+//! until its retention runs out.
+
+use serde::Serialize;
+use serde_json::Value;
+use sqlx::{Row, SqlitePool, sqlite::SqliteRow};
+
+use super::{Error, Result, conflict_on};
+
+/// Where an identification stands.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum State {
+    /// Accepted, waiting for a worker.
+    Queued,
+    /// On a worker.
+    Running,
+    /// Finished with an answer (whatever its chain status).
+    Done,
+    /// Finished with a problem (an unreadable image, a deadline, a shutdown).
+    Failed,
+}
+
+impl State {
+    pub fn as_str(self) -> &'static str {
+        match self {
+            State::Queued => "queued",
+            State::Running => "running",
+            State::Done => "done",
+            State::Failed => "failed",
+        }
+    }
+
+    fn parse(text: &str) -> Result<State> {
+        Ok(match text {
+            "queued" => State::Queued,
+            "running" => State::Running,
+            "done" => State::Done,
+            "failed" => State::Failed,
+            other => {
+                return Err(Error::Sqlx(sqlx::Error::Decode(
+                    format!("unknown identification state `{other}`").into(),
+                )));
+            }
+        })
+    }
+
+    pub fn finished(self) -> bool {
+        matches!(self, State::Done | State::Failed)
+    }
+}
+
+/// What is known of an identification when it is accepted.
+pub struct NewIdentification<'a> {
+    pub id: &'a str,
+    pub photo: &'a [u8],
+    pub photo_sha256: &'a str,
+    pub photo_format: &'a str,
+    pub options: &'a Value,
+    pub is_async: bool,
+    pub service_version: &'a str,
+    pub idempotency_key: Option<&'a str>,
+    pub request_hash: &'a str,
+    /// How long the photo is kept, seconds; 0 keeps none.
+    pub photo_retention_s: u64,
+}
+
+/// Stores a new identification in the `queued` state (with its photo, if kept). A second
+/// identification with the same idempotency key is a conflict on `Idempotency-Key`.
+pub async fn insert(pool: &SqlitePool, new: &NewIdentification<'_>) -> Result<()> {
+    let mut tx = pool.begin().await?;
+    sqlx::query(
+        "INSERT INTO identifications (id, state, photo_sha256, photo_bytes, photo_format, options,
+             async, service_version, idempotency_key, request_hash)
+         VALUES (?, 'queued', ?, ?, ?, ?, ?, ?, ?, ?)",
+    )
+    .bind(new.id)
+    .bind(new.photo_sha256)
+    .bind(new.photo.len() as i64)
+    .bind(new.photo_format)
+    .bind(new.options.to_string())
+    .bind(new.is_async)
+    .bind(new.service_version)
+    .bind(new.idempotency_key)
+    .bind(new.request_hash)
+    .execute(&mut *tx)
+    .await
+    .map_err(|e| {
+        conflict_on(e, |m| {
+            m.contains("idempotency_key").then(|| {
+                (
+                    "Idempotency-Key".to_string(),
+                    "an identification with this Idempotency-Key exists".to_string(),
+                )
+            })
+        })
+    })?;
+    if new.photo_retention_s > 0 {
+        sqlx::query(
+            "INSERT INTO identification_photos (identification_id, bytes, expires_at)
+             VALUES (?, ?, strftime('%Y-%m-%dT%H:%M:%fZ', 'now', ?))",
+        )
+        .bind(new.id)
+        .bind(new.photo)
+        .bind(format!("+{} seconds", new.photo_retention_s))
+        .execute(&mut *tx)
+        .await?;
+    }
+    tx.commit().await?;
+    Ok(())
+}
+
+/// Forgets an identification that never reached a worker (the pool refused it).
+pub async fn delete(pool: &SqlitePool, id: &str) -> Result<()> {
+    sqlx::query("DELETE FROM identifications WHERE id = ?")
+        .bind(id)
+        .execute(pool)
+        .await?;
+    Ok(())
+}
+
+/// The identification stored under an idempotency key: its ID and request hash.
+pub async fn by_idempotency_key(pool: &SqlitePool, key: &str) -> Result<Option<(String, String)>> {
+    Ok(
+        sqlx::query_as("SELECT id, request_hash FROM identifications WHERE idempotency_key = ?")
+            .bind(key)
+            .fetch_optional(pool)
+            .await?,
+    )
+}
+
+pub async fn mark_running(pool: &SqlitePool, id: &str) -> Result<()> {
+    sqlx::query(
+        "UPDATE identifications SET state = 'running',
+             started_at = strftime('%Y-%m-%dT%H:%M:%fZ', 'now')
+         WHERE id = ? AND state = 'queued'",
+    )
+    .bind(id)
+    .execute(pool)
+    .await?;
+    Ok(())
+}
+
+/// How an identification ended.
+pub struct Outcome {
+    pub state: State,
+    pub status: Option<&'static str>,
+    pub chain: Option<String>,
+    pub serials: Vec<String>,
+    pub result: Option<Value>,
+    pub problem: Option<Value>,
+    pub timings: Value,
+    pub urdf: Option<String>,
+    pub xacro: Option<String>,
+}
+
+pub async fn finish(pool: &SqlitePool, id: &str, outcome: &Outcome) -> Result<()> {
+    sqlx::query(
+        "UPDATE identifications SET state = ?, status = ?, chain = ?, serials = ?, result = ?,
+             problem = ?, timings = ?, urdf = ?, xacro = ?,
+             finished_at = strftime('%Y-%m-%dT%H:%M:%fZ', 'now')
+         WHERE id = ?",
+    )
+    .bind(outcome.state.as_str())
+    .bind(outcome.status)
+    .bind(outcome.chain.as_deref())
+    .bind(serde_json::to_string(&outcome.serials).unwrap_or_else(|_| "[]".into()))
+    .bind(outcome.result.as_ref().map(Value::to_string))
+    .bind(outcome.problem.as_ref().map(Value::to_string))
+    .bind(outcome.timings.to_string())
+    .bind(outcome.urdf.as_deref())
+    .bind(outcome.xacro.as_deref())
+    .bind(id)
+    .execute(pool)
+    .await?;
+    Ok(())
+}
+
+/// At start: identifications a previous run accepted but never finished (it was killed) are
+/// marked failed with `problem`, so no client polls forever.
+pub async fn fail_unfinished(pool: &SqlitePool, problem: &Value) -> Result<u64> {
+    let done = sqlx::query(
+        "UPDATE identifications SET state = 'failed', problem = ?,
+             finished_at = strftime('%Y-%m-%dT%H:%M:%fZ', 'now')
+         WHERE state IN ('queued', 'running')",
+    )
+    .bind(problem.to_string())
+    .execute(pool)
+    .await?;
+    Ok(done.rows_affected())
+}
+
+/// Deletes the photos whose retention has run out.
+pub async fn purge_expired_photos(pool: &SqlitePool) -> Result<u64> {
+    let done = sqlx::query(
+        "DELETE FROM identification_photos
+         WHERE expires_at <= strftime('%Y-%m-%dT%H:%M:%fZ', 'now')",
+    )
+    .execute(pool)
+    .await?;
+    Ok(done.rows_affected())
+}
+
+/// One identification as listed: what it is about, without the answer.
+#[derive(Debug, Clone, Serialize)]
+pub struct Summary {
+    pub id: String,
+    pub state: State,
+    pub status: Option<String>,
+    pub chain: Option<String>,
+    pub serials: Vec<String>,
+    pub photo_sha256: String,
+    #[serde(rename = "async")]
+    pub is_async: bool,
+    pub created_at: String,
+    pub finished_at: Option<String>,
+    #[serde(skip)]
+    seq: i64,
+}
+
+/// One identification in full.
+#[derive(Debug, Clone)]
+pub struct Record {
+    pub summary: Summary,
+    pub photo_bytes: i64,
+    pub photo_format: String,
+    /// When the stored photo is deleted; `None` once it is (or when none was kept).
+    pub photo_expires_at: Option<String>,
+    pub options: Value,
+    pub result: Option<Value>,
+    pub problem: Option<Value>,
+    pub timings: Value,
+    pub service_version: String,
+    pub idempotency_key: Option<String>,
+    pub started_at: Option<String>,
+}
+
+const SUMMARY_COLUMNS: &str =
+    "i.seq, i.id, i.state, i.status, i.chain, i.serials, i.photo_sha256, i.async, i.created_at,
+     i.finished_at";
+
+fn json_column(row: &SqliteRow, name: &str) -> Result<Option<Value>> {
+    let text: Option<String> = row.try_get(name)?;
+    text.map(|t| serde_json::from_str(&t).map_err(|e| Error::Sqlx(sqlx::Error::Decode(e.into()))))
+        .transpose()
+}
+
+fn summary_from_row(row: &SqliteRow) -> Result<Summary> {
+    let serials = json_column(row, "serials")?
+        .and_then(|v| serde_json::from_value(v).ok())
+        .unwrap_or_default();
+    Ok(Summary {
+        seq: row.try_get("seq")?,
+        id: row.try_get("id")?,
+        state: State::parse(&row.try_get::<String, _>("state")?)?,
+        status: row.try_get("status")?,
+        chain: row.try_get("chain")?,
+        serials,
+        photo_sha256: row.try_get("photo_sha256")?,
+        is_async: row.try_get("async")?,
+        created_at: row.try_get("created_at")?,
+        finished_at: row.try_get("finished_at")?,
+    })
+}
+
+pub async fn get(pool: &SqlitePool, id: &str) -> Result<Record> {
+    let row = sqlx::query(sqlx::AssertSqlSafe(format!(
+        "SELECT {SUMMARY_COLUMNS}, i.photo_bytes, i.photo_format, p.expires_at, i.options,
+             i.result, i.problem, i.timings, i.service_version, i.idempotency_key, i.started_at
+         FROM identifications i
+         LEFT JOIN identification_photos p
+             ON p.identification_id = i.id
+             AND p.expires_at > strftime('%Y-%m-%dT%H:%M:%fZ', 'now')
+         WHERE i.id = ?"
+    )))
+    .bind(id)
+    .fetch_optional(pool)
+    .await?
+    .ok_or_else(|| Error::NotFound(format!("identification `{id}`")))?;
+    Ok(Record {
+        summary: summary_from_row(&row)?,
+        photo_bytes: row.try_get("photo_bytes")?,
+        photo_format: row.try_get("photo_format")?,
+        photo_expires_at: row.try_get("expires_at")?,
+        options: json_column(&row, "options")?.unwrap_or(Value::Null),
+        result: json_column(&row, "result")?,
+        problem: json_column(&row, "problem")?,
+        timings: json_column(&row, "timings")?.unwrap_or(Value::Null),
+        service_version: row.try_get("service_version")?,
+        idempotency_key: row.try_get("idempotency_key")?,
+        started_at: row.try_get("started_at")?,
+    })
+}
+
+/// Which document of a finished identification.
+#[derive(Debug, Clone, Copy)]
+pub enum Document {
+    Urdf,
+    Xacro,
+}
+
+/// The state of an identification and its URDF or Xacro, if it has one.
+pub async fn document(
+    pool: &SqlitePool,
+    id: &str,
+    which: Document,
+) -> Result<(State, Option<String>)> {
+    let sql = match which {
+        Document::Urdf => "SELECT state, urdf FROM identifications WHERE id = ?",
+        Document::Xacro => "SELECT state, xacro FROM identifications WHERE id = ?",
+    };
+    let (state, text): (String, Option<String>) = sqlx::query_as(sql)
+        .bind(id)
+        .fetch_optional(pool)
+        .await?
+        .ok_or_else(|| Error::NotFound(format!("identification `{id}`")))?;
+    Ok((State::parse(&state)?, text))
+}
+
+/// The stored photo of an identification, while its retention lasts.
+pub async fn photo(pool: &SqlitePool, id: &str) -> Result<Option<Vec<u8>>> {
+    Ok(sqlx::query_scalar(
+        "SELECT bytes FROM identification_photos
+         WHERE identification_id = ? AND expires_at > strftime('%Y-%m-%dT%H:%M:%fZ', 'now')",
+    )
+    .bind(id)
+    .fetch_optional(pool)
+    .await?)
+}
+
+/// A time in any form SQLite's date functions read (ISO 8601 with an optional offset or `Z`),
+/// in the stored form; `None` when it is not a time.
+pub async fn normalize_time(pool: &SqlitePool, text: &str) -> Result<Option<String>> {
+    Ok(
+        sqlx::query_scalar("SELECT strftime('%Y-%m-%dT%H:%M:%fZ', ?)")
+            .bind(text)
+            .fetch_one(pool)
+            .await?,
+    )
+}
+
+#[derive(Debug, Clone, Default)]
+pub struct ListFilter {
+    /// Created at or after (stored form).
+    pub since: Option<String>,
+    /// Created before (stored form).
+    pub until: Option<String>,
+    pub state: Option<State>,
+    pub status: Option<String>,
+    /// Has this serial among its placed modules.
+    pub serial: Option<String>,
+}
+
+/// One page of identifications, newest first, before the one with sequence number `before`.
+/// Returns the page and, when more follow, the sequence number to continue before.
+pub async fn list(
+    pool: &SqlitePool,
+    filter: &ListFilter,
+    before: Option<i64>,
+    limit: u32,
+) -> Result<(Vec<Summary>, Option<i64>)> {
+    let rows = sqlx::query(sqlx::AssertSqlSafe(format!(
+        "SELECT {SUMMARY_COLUMNS} FROM identifications i
+         WHERE (?1 IS NULL OR i.created_at >= ?1) AND (?2 IS NULL OR i.created_at < ?2)
+           AND (?3 IS NULL OR i.state = ?3) AND (?4 IS NULL OR i.status = ?4)
+           AND (?5 IS NULL OR EXISTS (SELECT 1 FROM json_each(i.serials) WHERE value = ?5))
+           AND (?6 IS NULL OR i.seq < ?6)
+         ORDER BY i.seq DESC LIMIT ?7"
+    )))
+    .bind(filter.since.as_deref())
+    .bind(filter.until.as_deref())
+    .bind(filter.state.map(State::as_str))
+    .bind(filter.status.as_deref())
+    .bind(filter.serial.as_deref())
+    .bind(before)
+    .bind(i64::from(limit) + 1)
+    .fetch_all(pool)
+    .await?;
+    let mut items = rows
+        .iter()
+        .map(summary_from_row)
+        .collect::<Result<Vec<_>>>()?;
+    let next = if items.len() > limit as usize {
+        items.truncate(limit as usize);
+        items.last().map(|s| s.seq)
+    } else {
+        None
+    };
+    Ok((items, next))
+}
