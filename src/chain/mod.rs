@@ -624,4 +624,49 @@ mod tests {
             checked += 1;
         }
     }
+
+    #[test]
+    fn refinement_leaves_a_wrong_valley_for_the_angle_the_tags_show() {
+        let catalog = catalog();
+        let assembly = crate::model::parse("I-T0-T0-I0-A0-g0").unwrap().assembly;
+        let mut robot = Robot::from_assembly(&assembly, &catalog).unwrap();
+        for (k, m) in robot.modules.iter_mut().enumerate() {
+            m.serial = Some(format!("{}-{k:03}", m.code()));
+        }
+        let angles: Vec<f64> = robot
+            .modules
+            .iter()
+            .map(|m| m.spec.joint.as_ref().map_or(0.0, |_| 0.7))
+            .collect();
+        let camera = Camera::with_fov(2000, 1500, 1.0);
+        let view = View {
+            azimuth: 0.6,
+            elevation: 0.5,
+            distance: None,
+        };
+        let camera_pose = place_camera(&robot, &angles, &camera, view);
+        let observed = observe(&robot, &angles, &camera, &camera_pose);
+        let of: Vec<usize> = (0..robot.modules.len()).collect();
+        // The second I joint starts 2.5 rad off, as from a tag's mirror pose.
+        let last = 3;
+        assert_eq!(robot.modules[last].code(), "I");
+        let start: Vec<(f64, refine::AngleSource)> = angles
+            .iter()
+            .enumerate()
+            .map(|(i, a)| {
+                let a = if i == last { a - 2.5 } else { *a };
+                (a, refine::AngleSource::TwoBundles)
+            })
+            .collect();
+        let refined = refine::refine(&camera, &robot, &observed, &of, &start, 0.15);
+        let joint = refined.joints[last].as_ref().unwrap();
+        assert!(
+            (joint.angle - angles[last]).abs() < 1e-4,
+            "{} instead of {}",
+            joint.angle,
+            angles[last]
+        );
+        assert!(joint.determined);
+        assert!(refined.rms < 1e-3, "{}", refined.rms);
+    }
 }

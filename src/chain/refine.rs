@@ -57,6 +57,15 @@ fn wrap(angle: f64) -> f64 {
     if a > std::f64::consts::PI { a - tau } else { a }
 }
 
+/// Samples of the scan over each joint's range for other valleys of the cost.
+const SCAN_SAMPLES: usize = 36;
+const SCAN_PASSES: usize = 4;
+/// Two solutions of a joint closer than this (radians) are one valley.
+const VALLEY_SEPARATION: f64 = 0.2;
+/// A runner-up valley within this many residual variances of the best makes the joint
+/// ambiguous (about three standard deviations).
+const RIVAL_CHI2: f64 = 9.0;
+
 /// One tag corner set placed on a robot link.
 struct Placed<'a> {
     module: usize,
@@ -87,7 +96,7 @@ pub fn refine(
             })
         })
         .collect();
-    let mut angles: Vec<f64> = start.iter().map(|(a, _)| *a).collect();
+    let angles: Vec<f64> = start.iter().map(|(a, _)| *a).collect();
 
     // The base pose from the best-observed link: T_cam_base = T_cam_link · T_base_link⁻¹.
     let kinematics = robot.forward(&angles);
@@ -99,7 +108,7 @@ pub fn refine(
                 .map(move |(name, link)| (i, name, link))
         })
         .max_by_key(|(_, _, link)| link.tags.len());
-    let mut base_pose = match anchor {
+    let base_pose = match anchor {
         Some((i, name, link)) => {
             link.pose
                 * kinematics
@@ -154,11 +163,6 @@ pub fn refine(
         (b, a)
     };
     let dim = 6 + free.len();
-    let mut r = DVector::from_vec(model(&base_pose, &angles, true));
-    let mut cost = r.norm_squared();
-    let mut lambda = 1e-3;
-    let mut iterations = 0;
-    let mut jacobian = DMatrix::<f64>::zeros(r.len(), dim);
     let fill_jacobian =
         |base: &Isometry3<f64>, angles: &[f64], r: &DVector<f64>, j: &mut DMatrix<f64>| {
             for c in 0..dim {
@@ -176,9 +180,17 @@ pub fn refine(
                 j.set_column(c, &((rc - r) / h));
             }
         };
-    if !r.is_empty() {
+    // Levenberg–Marquardt from (base, angles): the solution, its residuals and cost.
+    let solve = |mut base_pose: Isometry3<f64>, mut angles: Vec<f64>, iterations: &mut usize| {
+        let mut r = DVector::from_vec(model(&base_pose, &angles, true));
+        let mut cost = r.norm_squared();
+        if r.is_empty() {
+            return (base_pose, angles, r, cost);
+        }
+        let mut jacobian = DMatrix::<f64>::zeros(r.len(), dim);
+        let mut lambda = 1e-3;
         for _ in 0..50 {
-            iterations += 1;
+            *iterations += 1;
             fill_jacobian(&base_pose, &angles, &r, &mut jacobian);
             let jt_j = jacobian.transpose() * &jacobian;
             let jt_r = jacobian.transpose() * &r;
@@ -210,12 +222,92 @@ pub fn refine(
                 break;
             }
         }
+        (base_pose, angles, r, cost)
+    };
+    let mut iterations = 0;
+    let (mut base_pose, mut angles, mut r, mut cost) = solve(base_pose, angles, &mut iterations);
+
+    // A first angle from a tag seen at a grazing angle can start in the wrong valley (the
+    // tag's mirror pose). Scan each free joint over its range with everything else held; solve
+    // again from every other valley the scan finds, keep the lowest solution, and remember how
+    // close the runner-up came: a joint with two valleys of about the same cost is ambiguous.
+    // Passes until none moves to another valley (a joint fixed late can let earlier ones find
+    // theirs); the runner-ups of the last pass are those of the final solution.
+    let mut rival: Vec<Option<f64>> = vec![None; n];
+    for _ in 0..SCAN_PASSES {
+        rival.iter_mut().for_each(|r| *r = None);
+        let mut moved = false;
+        for &j in &free {
+            let Some(joint) = robot.modules[j].spec.joint.as_ref() else {
+                continue;
+            };
+            // Each sample holds either the base or the anchor link where they are now, whichever
+            // fits better (turning a joint before the anchor moves the base with it).
+            let current = robot.forward(&angles);
+            let samples: Vec<(f64, f64, Isometry3<f64>)> = (0..SCAN_SAMPLES)
+                .map(|k| {
+                    joint.lower + (joint.upper - joint.lower) * k as f64 / (SCAN_SAMPLES - 1) as f64
+                })
+                .map(|theta| {
+                    let mut trial = angles.clone();
+                    trial[j] = theta;
+                    let mut bases = vec![base_pose];
+                    if let Some((i, name, _)) = anchor
+                        && let (Some(now), Some(then)) =
+                            (current.link(i, name), robot.forward(&trial).link(i, name))
+                    {
+                        bases.push(base_pose * now * then.inverse());
+                    }
+                    bases
+                        .into_iter()
+                        .map(|b| {
+                            let c: f64 = model(&b, &trial, true).iter().map(|v| v * v).sum();
+                            (theta, c, b)
+                        })
+                        .min_by(|x, y| x.1.total_cmp(&y.1))
+                        .expect("at least the held base")
+                })
+                .collect();
+            let mut valleys: Vec<(f64, f64, Isometry3<f64>)> = (0..samples.len())
+                .filter(|&k| {
+                    let c = samples[k].1;
+                    (k == 0 || samples[k - 1].1 >= c) && samples.get(k + 1).is_none_or(|s| s.1 >= c)
+                })
+                .map(|k| samples[k])
+                .filter(|(theta, c, _)| {
+                    wrap(theta - angles[j]).abs() > VALLEY_SEPARATION && *c < 2.0 * cost + 1.0
+                })
+                .collect();
+            valleys.sort_by(|a, b| a.1.total_cmp(&b.1));
+            for (theta, _, base) in valleys.into_iter().take(2) {
+                let mut trial = angles.clone();
+                trial[j] = theta;
+                let (b, a, rr, cc) = solve(base, trial, &mut iterations);
+                if wrap(a[j] - angles[j]).abs() <= VALLEY_SEPARATION {
+                    continue;
+                }
+                let runner_up = if cc < cost {
+                    let old = cost;
+                    (base_pose, angles, r, cost) = (b, a, rr, cc);
+                    moved = true;
+                    old
+                } else {
+                    cc
+                };
+                rival[j] = Some(rival[j].map_or(runner_up, |v: f64| v.min(runner_up)));
+            }
+        }
+        if !moved {
+            break;
+        }
     }
 
     // Covariance at the solution: s² (JᵀJ)⁻¹, with a tiny ridge so a direction the image does
     // not fix shows up as a huge σ instead of a failed inverse.
     let mut sigma: Vec<Option<f64>> = vec![None; n];
+    let mut ambiguous = vec![false; n];
     if !r.is_empty() && r.len() > dim {
+        let mut jacobian = DMatrix::<f64>::zeros(r.len(), dim);
         fill_jacobian(&base_pose, &angles, &r, &mut jacobian);
         let mut jt_j = jacobian.transpose() * &jacobian;
         let scale = (0..dim)
@@ -227,6 +319,13 @@ pub fn refine(
         }
         // Corner noise is never below a tenth of a pixel, even on a perfect fit.
         let s2 = (cost / (r.len() - dim) as f64).max(MIN_CORNER_SIGMA * MIN_CORNER_SIGMA);
+        // A second valley whose cost is within RIVAL_CHI2 of the best (in units of the
+        // residual variance) explains the image about as well: the angle is not determined.
+        for j in &free {
+            if rival[*j].is_some_and(|c| (c - cost) / s2 < RIVAL_CHI2) {
+                ambiguous[*j] = true;
+            }
+        }
         if let Some(inverse) = jt_j.clone().try_inverse() {
             for (k, j) in free.iter().enumerate() {
                 let c = 6 + k;
@@ -254,7 +353,8 @@ pub fn refine(
         .map(|i| {
             robot.modules[i].spec.joint.as_ref()?;
             let s = sigma[i];
-            let determined = free.contains(&i) && s.is_some_and(|s| s <= max_joint_sigma);
+            let determined =
+                free.contains(&i) && !ambiguous[i] && s.is_some_and(|s| s <= max_joint_sigma);
             Some(JointEstimate {
                 angle: wrap(angles[i]),
                 sigma: s,
