@@ -11,7 +11,12 @@
 //!
 //!     cargo bench --bench accuracy -- --jobs 2
 //!
+//! `--per-level 20` (the default) makes 600 scenes; `--only INDEX` runs one scene and writes
+//! its photo, for looking into a failure.
+//!
 //! Not a test: it asserts nothing, it measures.
+
+mod common;
 
 use std::collections::{BTreeMap, HashMap};
 use std::path::PathBuf;
@@ -40,7 +45,7 @@ use serde_json::json;
 #[command(about = "Exact-chain rate and joint-angle error against graded nuisances")]
 struct Args {
     /// Scenes per nuisance level (6 nuisances × 5 levels × this many scenes).
-    #[arg(long, default_value_t = 7)]
+    #[arg(long, default_value_t = 20)]
     per_level: usize,
     /// Threads, each with its own detector; by default one per core.
     #[arg(long)]
@@ -195,8 +200,14 @@ struct Built {
 
 fn build_robot(catalog: &Catalog, rng: &mut ChaCha8Rng) -> Built {
     let available: HashMap<String, usize> = catalog.types.keys().map(|k| (k.clone(), 3)).collect();
-    let mut assembly =
-        random_assembly(rng, catalog, 9, &available).expect("the default catalog builds robots");
+    // Two modules at least: a lone module has no neighbour to tell which way up it stands.
+    let mut assembly = loop {
+        let assembly = random_assembly(rng, catalog, 9, &available)
+            .expect("the default catalog builds robots");
+        if assembly.modules.len() >= 2 {
+            break assembly;
+        }
+    };
     let mut counts: HashMap<String, usize> = HashMap::new();
     for m in &mut assembly.modules {
         let n = counts.entry(m.code.clone()).or_default();
@@ -204,28 +215,22 @@ fn build_robot(catalog: &Catalog, rng: &mut ChaCha8Rng) -> Built {
         m.serial = Some(format!("{}-{:03}", m.code, n));
     }
     let robot = Robot::from_assembly(&assembly, catalog).expect("a random assembly is valid");
-    let (mut tags, mut inventory, mut next) = (Vec::new(), HashMap::new(), 0u32);
-    for (index, m) in robot.modules.iter().enumerate() {
-        for slot in &m.spec.tag_slots {
-            tags.push(SceneTag {
-                module: index,
-                slot: slot.name.clone(),
-                family: "tag36h11".into(),
-                id: next,
-            });
-            inventory.insert(
-                next,
-                Resolved {
-                    serial: m.serial.clone().unwrap_or_default(),
-                    type_code: m.code().to_string(),
-                    status: Status::Active,
-                    bus_id: Some(index as i64),
-                    slot: slot.clone(),
-                },
-            );
-            next += 1;
-        }
-    }
+    let tags = common::numbered_tags(&robot);
+    let inventory = tags
+        .iter()
+        .filter_map(|t| {
+            let m = &robot.modules[t.module];
+            let slot = m.spec.tag_slots.iter().find(|s| s.name == t.slot)?;
+            let resolved = Resolved {
+                serial: m.serial.clone().unwrap_or_default(),
+                type_code: m.code().to_string(),
+                status: Status::Active,
+                bus_id: Some(t.module as i64),
+                slot: slot.clone(),
+            };
+            Some((t.id, resolved))
+        })
+        .collect();
     // Two thirds of each joint's range, as `chainsight render` draws them.
     let mut angles = vec![0.0; robot.modules.len()];
     for index in robot.joint_modules() {
@@ -493,12 +498,17 @@ fn quantile(sorted: &[f64], q: f64) -> Option<f64> {
 
 #[derive(Debug, Clone, Serialize)]
 struct LevelSummary {
-    axis: Axis,
-    level: usize,
-    value: f64,
+    /// `None` for the summary over every scene.
+    axis: Option<Axis>,
+    level: Option<usize>,
+    value: Option<f64>,
     unit: &'static str,
     scenes: usize,
     exact_chain_rate: f64,
+    /// The exact-chain rate of the scenes where every module had a tag detected: the chain
+    /// search's share, apart from what detection missed.
+    exact_rate_all_seen: Option<f64>,
+    scenes_all_seen: usize,
     wrong_complete: usize,
     /// Of those, every module had a tag detected.
     wrong_complete_all_seen: usize,
@@ -535,14 +545,19 @@ fn summarise(axis: Option<Axis>, level: Option<usize>, results: &[&SceneResult])
             quantile(&v, 0.5).map(|m| (k, m))
         })
         .collect();
-    let axis_value = axis.unwrap_or(Axis::Distance);
     LevelSummary {
-        axis: axis_value,
-        level: level.unwrap_or(0),
-        value: level.map_or(f64::NAN, |l| axis_value.values()[l]),
+        axis,
+        level,
+        value: axis.zip(level).map(|(a, l)| a.values()[l]),
         unit: axis.map_or("", Axis::unit),
         scenes: results.len(),
         exact_chain_rate: results.iter().filter(|r| r.exact).count() as f64 / n,
+        exact_rate_all_seen: {
+            let seen: Vec<_> = results.iter().filter(|r| r.all_modules_seen).collect();
+            (!seen.is_empty())
+                .then(|| seen.iter().filter(|r| r.exact).count() as f64 / seen.len() as f64)
+        },
+        scenes_all_seen: results.iter().filter(|r| r.all_modules_seen).count(),
         wrong_complete: results.iter().filter(|r| r.wrong_complete).count(),
         wrong_complete_all_seen: results
             .iter()
@@ -571,16 +586,21 @@ fn markdown(levels: &[LevelSummary], overall: &LevelSummary, args: &Args, jobs: 
          catalog, `--seed {}`, {jobs} threads.\n\n",
         overall.scenes, args.per_level, args.width, args.height, args.seed
     );
-    md += "| nuisance | level | scenes | exact chain | wrong `complete` (all seen) | connection angles | \
+    md += "| nuisance | level | scenes | exact chain | exact, all modules seen | wrong `complete` (all seen) | connection angles | \
            joint error median (°) | p95 (°) | tag recall | decode ms | detect ms | pose ms | \
            chain ms |\n";
-    md += "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+    md += "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     let stage = |s: &LevelSummary, k: &str| fmt(s.stage_ms.get(k).copied(), 1);
     let row = |name: String, level: String, s: &LevelSummary| {
         format!(
-            "| {name} | {level} | {} | {:.0} % | {} ({}) | {} | {} | {} | {:.0} % | {} | {} | {} | {} |\n",
+            "| {name} | {level} | {} | {:.0} % | {} | {} ({}) | {} | {} | {} | {:.0} % | {} | {} | {} | {} |\n",
             s.scenes,
             s.exact_chain_rate * 100.0,
+            s.exact_rate_all_seen.map_or("–".into(), |r| format!(
+                "{:.0} % of {}",
+                r * 100.0,
+                s.scenes_all_seen
+            )),
             s.wrong_complete,
             s.wrong_complete_all_seen,
             s.connection_angle_accuracy
@@ -595,9 +615,11 @@ fn markdown(levels: &[LevelSummary], overall: &LevelSummary, args: &Args, jobs: 
         )
     };
     for s in levels {
-        let value = s.value;
+        let (Some(axis), Some(value)) = (s.axis, s.value) else {
+            continue;
+        };
         md += &row(
-            format!("{:?}", s.axis).to_lowercase(),
+            format!("{axis:?}").to_lowercase(),
             format!("{value} {}", s.unit),
             s,
         );
@@ -633,7 +655,8 @@ fn plot(
             .fold(0.1_f64, f64::max)
             * 1.15;
         for (column, axis) in AXES.iter().enumerate() {
-            let rows: Vec<&LevelSummary> = levels.iter().filter(|l| l.axis == *axis).collect();
+            let rows: Vec<&LevelSummary> =
+                levels.iter().filter(|l| l.axis == Some(*axis)).collect();
             let values = axis.values();
             let label = move |x: &f64| {
                 let k = x.round() as usize;
@@ -653,18 +676,42 @@ fn plot(
                 .map_err(|e| e.to_string())?;
             top.configure_mesh()
                 .x_labels(LEVELS)
+                .light_line_style(WHITE)
                 .x_label_formatter(&label)
                 .y_desc(if column == 0 { "exact chain rate" } else { "" })
                 .draw()
                 .map_err(|e| e.to_string())?;
             let points: Vec<(f64, f64)> = rows
                 .iter()
-                .map(|l| (l.level as f64, l.exact_chain_rate))
+                .map(|l| (l.level.unwrap_or(0) as f64, l.exact_chain_rate))
                 .collect();
             top.draw_series(LineSeries::new(points.clone(), BLUE.stroke_width(2)))
-                .map_err(|e| e.to_string())?;
+                .map_err(|e| e.to_string())?
+                .label("all scenes")
+                .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 16, y)], BLUE));
             top.draw_series(points.iter().map(|p| Circle::new(*p, 4, BLUE.filled())))
                 .map_err(|e| e.to_string())?;
+            let seen: Vec<(f64, f64)> = rows
+                .iter()
+                .filter_map(|l| {
+                    l.exact_rate_all_seen
+                        .map(|r| (l.level.unwrap_or(0) as f64, r))
+                })
+                .collect();
+            top.draw_series(LineSeries::new(seen.clone(), GREEN.stroke_width(2)))
+                .map_err(|e| e.to_string())?
+                .label("every module seen")
+                .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 16, y)], GREEN));
+            top.draw_series(seen.iter().map(|p| Circle::new(*p, 3, GREEN.filled())))
+                .map_err(|e| e.to_string())?;
+            if column == 0 {
+                top.configure_series_labels()
+                    .position(SeriesLabelPosition::LowerLeft)
+                    .background_style(WHITE.mix(0.8))
+                    .border_style(BLACK)
+                    .draw()
+                    .map_err(|e| e.to_string())?;
+            }
 
             let mut bottom = ChartBuilder::on(&panels[AXES.len() + column])
                 .margin(8)
@@ -675,6 +722,7 @@ fn plot(
             bottom
                 .configure_mesh()
                 .x_labels(LEVELS)
+                .light_line_style(WHITE)
                 .x_label_formatter(&label)
                 .y_desc(if column == 0 { "joint error (°)" } else { "" })
                 .draw()
@@ -690,7 +738,7 @@ fn plot(
             ] {
                 let points: Vec<(f64, f64)> = rows
                     .iter()
-                    .filter_map(|l| pick(l).map(|v| (l.level as f64, v)))
+                    .filter_map(|l| pick(l).map(|v| (l.level.unwrap_or(0) as f64, v)))
                     .collect();
                 bottom
                     .draw_series(LineSeries::new(points.clone(), colour.stroke_width(2)))
@@ -712,10 +760,20 @@ fn plot(
         }
         root.present().map_err(|e| e.to_string())?;
     }
-    image::RgbImage::from_raw(width, height, buffer)
-        .ok_or("plot buffer size")?
-        .save(path)
-        .map_err(|e| e.to_string())
+    let file = std::fs::File::create(path).map_err(|e| e.to_string())?;
+    let encoder = image::codecs::png::PngEncoder::new_with_quality(
+        std::io::BufWriter::new(file),
+        image::codecs::png::CompressionType::Best,
+        image::codecs::png::FilterType::Adaptive,
+    );
+    image::ImageEncoder::write_image(
+        encoder,
+        &buffer,
+        width,
+        height,
+        image::ExtendedColorType::Rgb8,
+    )
+    .map_err(|e| e.to_string())
 }
 
 fn main() -> anyhow::Result<()> {

@@ -19,19 +19,7 @@ pub struct BenchScene {
 pub fn scene(chain: &str, width: u32, height: u32, distance: Option<f64>, seed: u64) -> BenchScene {
     let catalog: Catalog = DefaultCatalog::load().unwrap().into();
     let robot = Robot::from_assembly(&parse(chain).unwrap().assembly, &catalog).unwrap();
-    let mut tags = Vec::new();
-    let mut next = 0;
-    for (index, m) in robot.modules.iter().enumerate() {
-        for slot in &m.spec.tag_slots {
-            tags.push(SceneTag {
-                module: index,
-                slot: slot.name.clone(),
-                family: "tag36h11".into(),
-                id: next,
-            });
-            next += 1;
-        }
-    }
+    let tags = numbered_tags(&robot);
     let angles: Vec<f64> = (0..robot.modules.len())
         .map(|i| 0.35 * ((i as f64 + seed as f64) * 1.3).sin())
         .collect();
@@ -61,4 +49,20 @@ pub fn scene(chain: &str, width: u32, height: u32, distance: Option<f64>, seed: 
         robot,
         camera,
     }
+}
+
+/// One tag36h11 tag on every slot of every module, IDs counted from 0 in slot order.
+pub fn numbered_tags(robot: &Robot) -> Vec<SceneTag> {
+    let mut tags = Vec::new();
+    for (index, m) in robot.modules.iter().enumerate() {
+        for slot in &m.spec.tag_slots {
+            tags.push(SceneTag {
+                module: index,
+                slot: slot.name.clone(),
+                family: "tag36h11".into(),
+                id: tags.len() as u32,
+            });
+        }
+    }
+    tags
 }

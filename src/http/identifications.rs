@@ -14,8 +14,6 @@ use axum::Json;
 use axum::extract::State;
 use axum::http::{HeaderMap, HeaderValue, StatusCode, header};
 use axum::response::{IntoResponse, Response};
-use base64::Engine;
-use base64::engine::general_purpose::URL_SAFE_NO_PAD;
 use serde::{Deserialize, Serialize};
 use serde_json::Value;
 use sha2::{Digest, Sha256};
@@ -23,7 +21,7 @@ use sha2::{Digest, Sha256};
 use super::AppState;
 use super::detections::{PhotoRequest, deadline};
 use super::error::{ApiError, ApiResult};
-use super::extract::{ApiPath, ApiQuery};
+use super::extract::{ApiPath, ApiQuery, decode_cursor, encode_cursor};
 use super::identify::{Identified, prepare_job, run_identification};
 use crate::db::identifications::{
     self as records, Document, ListFilter, NewIdentification, Outcome, Record, State as JobState,
@@ -412,20 +410,6 @@ pub struct IdentificationPage {
     next_cursor: Option<String>,
 }
 
-/// Cursors are opaque to clients: the sequence number to continue before, in base64url.
-fn encode_cursor(before: i64) -> String {
-    URL_SAFE_NO_PAD.encode(format!("before:{before}"))
-}
-
-fn decode_cursor(cursor: &str) -> Option<i64> {
-    let bytes = URL_SAFE_NO_PAD.decode(cursor).ok()?;
-    String::from_utf8(bytes)
-        .ok()?
-        .strip_prefix("before:")?
-        .parse()
-        .ok()
-}
-
 async fn time_bound(
     state: &AppState,
     name: &str,
@@ -454,13 +438,11 @@ pub async fn list(
             "limit must be 1 to {MAX_PAGE_SIZE}, got {limit}"
         )));
     }
-    let before = match &query.cursor {
-        Some(cursor) => Some(
-            decode_cursor(cursor)
-                .ok_or_else(|| ApiError::BadQuery("cursor is not one this server issued".into()))?,
-        ),
-        None => None,
-    };
+    let before = query
+        .cursor
+        .as_deref()
+        .map(|cursor| decode_cursor("before", cursor))
+        .transpose()?;
     let filter = ListFilter {
         since: time_bound(&state, "since", query.since).await?,
         until: time_bound(&state, "until", query.until).await?,
@@ -482,7 +464,7 @@ pub async fn list(
                 summary,
             })
             .collect(),
-        next_cursor: next.map(encode_cursor),
+        next_cursor: next.map(|row| encode_cursor("before", row)),
     }))
 }
 

@@ -4,13 +4,13 @@ use axum::Json;
 use axum::extract::State;
 use axum::http::{HeaderMap, StatusCode};
 use axum::response::{IntoResponse, Response};
-use base64::Engine;
-use base64::engine::general_purpose::URL_SAFE_NO_PAD;
 use serde::{Deserialize, Deserializer, Serialize};
 
 use super::AppState;
 use super::error::{ApiError, ApiResult};
-use super::extract::{ApiJson, ApiPath, ApiQuery, if_match, versioned};
+use super::extract::{
+    ApiJson, ApiPath, ApiQuery, decode_cursor, encode_cursor, if_match, versioned,
+};
 use crate::db::modules::{self, ListFilter, Module, ModulePatch, NewModule, Status, TagRequest};
 
 const MAX_PAGE_SIZE: u32 = 500;
@@ -82,20 +82,6 @@ struct ModulePage {
     next_cursor: Option<String>,
 }
 
-/// Cursors are opaque to clients: the row ID to continue after, in base64url.
-fn encode_cursor(after: i64) -> String {
-    URL_SAFE_NO_PAD.encode(format!("after:{after}"))
-}
-
-fn decode_cursor(cursor: &str) -> Option<i64> {
-    let bytes = URL_SAFE_NO_PAD.decode(cursor).ok()?;
-    String::from_utf8(bytes)
-        .ok()?
-        .strip_prefix("after:")?
-        .parse()
-        .ok()
-}
-
 pub async fn list(
     State(state): State<AppState>,
     ApiQuery(query): ApiQuery<ListQuery>,
@@ -107,8 +93,7 @@ pub async fn list(
         )));
     }
     let after = match &query.cursor {
-        Some(cursor) => decode_cursor(cursor)
-            .ok_or_else(|| ApiError::BadQuery("cursor is not one this server issued".into()))?,
+        Some(cursor) => decode_cursor("after", cursor)?,
         None => 0,
     };
     let filter = ListFilter {
@@ -118,7 +103,7 @@ pub async fn list(
     let (items, next) = modules::list(&state.pool, &filter, after, limit).await?;
     Ok(Json(ModulePage {
         items,
-        next_cursor: next.map(encode_cursor),
+        next_cursor: next.map(|row| encode_cursor("after", row)),
     })
     .into_response())
 }
