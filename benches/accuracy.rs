@@ -161,6 +161,8 @@ struct SceneResult {
     joint_errors_deg: Vec<f64>,
     visible_tags: usize,
     detected_tags: usize,
+    /// Modules the answer left out, with the reason it gave.
+    unattached: Vec<chainsight::chain::Unattached>,
     timings_ms: BTreeMap<String, f64>,
     error: Option<String>,
 }
@@ -184,6 +186,7 @@ impl SceneResult {
             joint_errors_deg: Vec::new(),
             visible_tags: 0,
             detected_tags: 0,
+            unattached: Vec::new(),
             timings_ms: BTreeMap::new(),
             error: None,
         }
@@ -387,6 +390,19 @@ fn run_scene(
         resolve,
     )
     .map_err(|e| e.to_string())?;
+    if args.only.is_some() {
+        for e in &photo.estimates {
+            eprintln!(
+                "{} {}: {} tags, rms {:.2} px, ambiguous {} (other {:?})",
+                e.serial,
+                e.link,
+                e.used.len(),
+                e.pose.rms,
+                e.pose.ambiguous,
+                e.pose.alternative_rms
+            );
+        }
+    }
     let chain_start = Instant::now();
     let outcome = pipeline::chain_of(&photo, catalog, &ChainParams::default(), Some(&base));
     photo.timings.insert("chain", pipeline::ms(chain_start));
@@ -436,6 +452,7 @@ fn run_scene(
         return Ok(result);
     };
     result.status = Some(chain.status);
+    result.unattached = chain.unattached.clone();
     let (Some(tree), Some(refined)) = (&chain.tree, &chain.refined) else {
         return Ok(result);
     };

@@ -226,11 +226,17 @@ async fn a_shutdown_finishes_accepted_identifications_before_it_stops() {
     let (png, truth) = scene(&app, dir.path(), 5).await;
     let query = format!("{}&async=true", intrinsics(&truth));
     let mut locations = Vec::new();
+    let mut states = Vec::new();
     for _ in 0..3 {
         let reply = identify(&app, &query, &png, &[]).await;
         assert_eq!(reply.status, 202, "{}", reply.body);
         locations.push(reply.header("location").unwrap().to_string());
+        states.push(reply.body["state"].as_str().unwrap().to_string());
     }
+    // One worker, three photos sent at once: the last waits behind the others.
+    assert_eq!(states[2], "queued", "{states:?}");
+    let listed = app.get("/v1/identifications?state=queued").await;
+    assert!(!listed.body["items"].as_array().unwrap().is_empty());
     // Queued behind one worker when the service is told to stop: they finish first.
     let app = app.restart().await;
     let mut answers = Vec::new();
