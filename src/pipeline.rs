@@ -373,6 +373,7 @@ pub fn observed_modules(
             e.link.clone(),
             ObservedLink {
                 pose: e.pose.pose,
+                alternative: e.pose.alternative,
                 tags,
             },
         );

@@ -43,6 +43,8 @@ pub struct LinkPose {
     pub ambiguous: bool,
     /// The RMS of that other pose, when ambiguous.
     pub alternative_rms: Option<f64>,
+    /// That other pose (T_camera_link), when ambiguous: the chain search tries it too.
+    pub alternative: Option<Isometry3<f64>>,
 }
 
 /// A tag whose corners are this far (RMS, pixels) from the link's pose, and several times
@@ -330,15 +332,18 @@ pub fn link_pose(camera: &Camera, tags: &[TagObservation]) -> Option<LinkPose> {
         let alternative = solutions
             .iter()
             .find(|(p, _)| p.rotation.angle_to(&pose.rotation) > DISTINCT_ANGLE)
-            .map(|(_, r)| *r);
-        let ambiguous = alternative.is_some_and(|alt| alt <= (best_rms * 1.5).max(best_rms + 0.5));
+            .copied();
+        let ambiguous =
+            alternative.is_some_and(|(_, alt)| alt <= (best_rms * 1.5).max(best_rms + 0.5));
+        let alternative = alternative.filter(|_| ambiguous);
         return Some(LinkPose {
             pose,
             rms: best_rms,
             tag_rms,
             outliers,
             ambiguous,
-            alternative_rms: alternative.filter(|_| ambiguous),
+            alternative_rms: alternative.map(|(_, r)| r),
+            alternative: alternative.map(|(p, _)| p),
         });
     }
 }

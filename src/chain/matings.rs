@@ -20,7 +20,7 @@ use std::collections::HashMap;
 use nalgebra::{Isometry3, Translation3, Unit, UnitQuaternion, Vector3};
 use serde::Serialize;
 
-use super::{ChainParams, ObservedModule};
+use super::{ChainParams, ObservedLink, ObservedModule};
 use crate::catalog::{InterfaceSize, ModuleTypeSpec};
 use crate::model::kinematics::connection_rotation;
 
@@ -140,8 +140,30 @@ impl FlangeView {
 }
 
 /// How `flange` of `module` looks from the camera; `as_port` picks the frame the connection
-/// uses (the port frame of a parent, the attach frame of a child).
-fn view(module: &ObservedModule, flange: &Flange, as_port: bool) -> Option<FlangeView> {
+/// uses (the port frame of a parent, the attach frame of a child). One view per pose of the
+/// observed link: two when its tag's mirror pose fits about as well.
+fn views(module: &ObservedModule, flange: &Flange, as_port: bool) -> Vec<FlangeView> {
+    let Some(first) = view(module, flange, as_port, false) else {
+        return Vec::new();
+    };
+    let mut all = vec![first];
+    all.extend(view(module, flange, as_port, true));
+    all
+}
+
+fn view(
+    module: &ObservedModule,
+    flange: &Flange,
+    as_port: bool,
+    alternative: bool,
+) -> Option<FlangeView> {
+    let pose_of = |link: &ObservedLink| {
+        if alternative {
+            link.alternative
+        } else {
+            Some(link.pose)
+        }
+    };
     // A port at the input, or an attach frame at an output, faces the other way.
     let frame = if as_port == flange.is_input {
         flange.pose * flip()
@@ -150,7 +172,7 @@ fn view(module: &ObservedModule, flange: &Flange, as_port: bool) -> Option<Flang
     };
     if let Some(link) = module.links.get(&flange.link) {
         return Some(FlangeView {
-            near: link.pose,
+            near: pose_of(link)?,
             joint: None,
             far: frame,
         });
@@ -162,7 +184,7 @@ fn view(module: &ObservedModule, flange: &Flange, as_port: bool) -> Option<Flang
     } else {
         (&joint.child, -joint.axis_vector())
     };
-    let near = module.links.get(observed)?.pose;
+    let near = pose_of(module.links.get(observed)?)?;
     Some(FlangeView {
         near,
         joint: Some((Unit::new_normalize(axis), joint.lower, joint.upper)),
@@ -280,28 +302,36 @@ pub fn candidates(
                     let Some(size) = sizes.get(&flange_a.size) else {
                         continue;
                     };
-                    let (Some(va), Some(vb)) =
-                        (view(ma, flange_a, true), view(mb, flange_b, false))
-                    else {
+                    let (views_a, views_b) =
+                        (views(ma, flange_a, true), views(mb, flange_b, false));
+                    let (Some(va), Some(vb)) = (views_a.first(), views_b.first()) else {
                         continue;
                     };
                     let bounds: Vec<(f64, f64)> =
                         va.bounds().into_iter().chain(vb.bounds()).collect();
+                    let split = |t: &[f64]| {
+                        let mut it = t.iter().copied();
+                        let ta = va.joint.as_ref().map(|_| it.next().unwrap_or(0.0));
+                        let tb = vb.joint.as_ref().map(|_| it.next().unwrap_or(0.0));
+                        (ta, tb)
+                    };
                     for angle in size.allowed_angles() {
                         let rz = connection_rotation(angle);
-                        let split = |t: &[f64]| {
-                            let mut it = t.iter().copied();
-                            let ta = va.joint.as_ref().map(|_| it.next().unwrap_or(0.0));
-                            let tb = vb.joint.as_ref().map(|_| it.next().unwrap_or(0.0));
-                            (ta, tb)
-                        };
-                        let cost_at = |t: &[f64]| {
-                            let (ta, tb) = split(t);
-                            let x = va.at(ta.unwrap_or(0.0)) * rz;
-                            let y = vb.at(tb.unwrap_or(0.0));
-                            mismatch(&x, &y, params.rotation_tolerance, sigma_t)
-                        };
-                        let (theta, cost) = minimize(cost_at, &bounds);
+                        // The best over the poses each observed link may have.
+                        let (theta, cost) = views_a
+                            .iter()
+                            .flat_map(|va| views_b.iter().map(move |vb| (va, vb)))
+                            .map(|(va, vb)| {
+                                let cost_at = |t: &[f64]| {
+                                    let (ta, tb) = split(t);
+                                    let x = va.at(ta.unwrap_or(0.0)) * rz;
+                                    let y = vb.at(tb.unwrap_or(0.0));
+                                    mismatch(&x, &y, params.rotation_tolerance, sigma_t)
+                                };
+                                minimize(cost_at, &bounds)
+                            })
+                            .min_by(|x, y| x.1.total_cmp(&y.1))
+                            .expect("one view each at least");
                         for (me, other) in [(a, b), (b, a)] {
                             if nearest[me].is_none_or(|n| cost < n.cost) {
                                 nearest[me] = Some(Nearest { other, cost });

@@ -100,6 +100,9 @@ impl ChainParams {
 pub struct ObservedLink {
     /// T_camera_link.
     pub pose: Isometry3<f64>,
+    /// The tag's mirror pose, when one small tag cannot tell the two apart; connections
+    /// are tried with both.
+    pub alternative: Option<Isometry3<f64>>,
     /// The tags that gave the pose, with their IDs.
     pub tags: Vec<(u32, TagObservation)>,
 }
@@ -492,6 +495,7 @@ mod tests {
     use super::*;
     use crate::catalog::DefaultCatalog;
     use crate::render::{View, place_camera, square_corners};
+    use nalgebra::{Translation3, UnitQuaternion, Vector3};
     use rand::{Rng, SeedableRng};
     use rand_chacha::ChaCha8Rng;
 
@@ -528,6 +532,7 @@ mod tests {
                         .entry(slot.link.clone())
                         .or_insert_with(|| ObservedLink {
                             pose,
+                            alternative: None,
                             tags: Vec::new(),
                         })
                         .tags
@@ -668,5 +673,48 @@ mod tests {
         );
         assert!(joint.determined);
         assert!(refined.rms < 1e-3, "{}", refined.rms);
+    }
+
+    #[test]
+    fn a_link_in_its_mirror_pose_still_connects_through_the_other_pose() {
+        let catalog = catalog();
+        let assembly = crate::model::parse("I-T0-T0-A0-g0").unwrap().assembly;
+        let mut robot = Robot::from_assembly(&assembly, &catalog).unwrap();
+        for (k, m) in robot.modules.iter_mut().enumerate() {
+            m.serial = Some(format!("{}-{k:03}", m.code()));
+        }
+        let angles = vec![0.3, -0.5, 0.6, 0.0, 0.0];
+        let camera = Camera::with_fov(2000, 1500, 1.0);
+        let view = View {
+            azimuth: 0.8,
+            elevation: 0.5,
+            distance: None,
+        };
+        let camera_pose = place_camera(&robot, &angles, &camera, view);
+        let mut observed = observe(&robot, &angles, &camera, &camera_pose);
+        // The A module's body as a wrongly chosen mirror pose would have it, the true pose
+        // only as the alternative.
+        let a = observed.iter_mut().find(|m| m.spec.code == "A").unwrap();
+        let link = a.links.values_mut().next().unwrap();
+        let mirror = Isometry3::from_parts(
+            Translation3::identity(),
+            UnitQuaternion::from_axis_angle(&Vector3::x_axis(), 0.7),
+        );
+        let true_pose = link.pose;
+        link.pose = true_pose * mirror;
+        let base = Some("I-000");
+        let params = ChainParams::default();
+        let without = identify(&camera, &observed, &catalog, &params, base);
+        assert_ne!(
+            without.status,
+            ChainStatus::Complete,
+            "the wrong pose alone breaks it"
+        );
+
+        let a = observed.iter_mut().find(|m| m.spec.code == "A").unwrap();
+        a.links.values_mut().next().unwrap().alternative = Some(true_pose);
+        let with = identify(&camera, &observed, &catalog, &params, base);
+        assert_eq!(with.status, ChainStatus::Complete, "{:?}", with.unattached);
+        assert_eq!(with.tree.unwrap().robot.chain(), robot.chain());
     }
 }

@@ -182,9 +182,9 @@ async fn random_robots_with_trees_and_distractors_come_back_exactly() {
             ambiguous += 1;
             continue;
         }
-        // A link whose only tags are small and nearly face-on can take the wrong one of its
-        // two poses; its connections then fail and the answer is partial. It must still be
-        // honest: every connection it does report is real.
+        // A connection over the cost limit (a link seen through one poor tag, both of whose
+        // poses fit badly) leaves the answer partial. It must still be honest: every
+        // connection it does report is real.
         if reply.body["status"] == "partial" {
             every_connection_is_true(&app, &reply.body, &truth, &format!("seed {seed} {chain}"))
                 .await;
