@@ -630,27 +630,39 @@ mod tests {
         }
     }
 
-    #[test]
-    fn refinement_leaves_a_wrong_valley_for_the_angle_the_tags_show() {
-        let catalog = catalog();
-        let assembly = crate::model::parse("I-T0-T0-I0-A0-g0").unwrap().assembly;
-        let mut robot = Robot::from_assembly(&assembly, &catalog).unwrap();
+    /// `chain` with serials `<code>-<index>`, every joint at `joint_angle`, seen exactly
+    /// from `azimuth`.
+    fn seen(
+        catalog: &Catalog,
+        chain: &str,
+        joint_angle: f64,
+        azimuth: f64,
+    ) -> (Robot, Vec<f64>, Camera, Vec<ObservedModule>) {
+        let assembly = crate::model::parse(chain).unwrap().assembly;
+        let mut robot = Robot::from_assembly(&assembly, catalog).unwrap();
         for (k, m) in robot.modules.iter_mut().enumerate() {
             m.serial = Some(format!("{}-{k:03}", m.code()));
         }
         let angles: Vec<f64> = robot
             .modules
             .iter()
-            .map(|m| m.spec.joint.as_ref().map_or(0.0, |_| 0.7))
+            .map(|m| m.spec.joint.as_ref().map_or(0.0, |_| joint_angle))
             .collect();
         let camera = Camera::with_fov(2000, 1500, 1.0);
         let view = View {
-            azimuth: 0.6,
+            azimuth,
             elevation: 0.5,
             distance: None,
         };
         let camera_pose = place_camera(&robot, &angles, &camera, view);
         let observed = observe(&robot, &angles, &camera, &camera_pose);
+        (robot, angles, camera, observed)
+    }
+
+    #[test]
+    fn refinement_leaves_a_wrong_valley_for_the_angle_the_tags_show() {
+        let catalog = catalog();
+        let (robot, angles, camera, observed) = seen(&catalog, "I-T0-T0-I0-A0-g0", 0.7, 0.6);
         let of: Vec<usize> = (0..robot.modules.len()).collect();
         // The second I joint starts 2.5 rad off, as from a tag's mirror pose.
         let last = 3;
@@ -678,20 +690,7 @@ mod tests {
     #[test]
     fn a_link_in_its_mirror_pose_still_connects_through_the_other_pose() {
         let catalog = catalog();
-        let assembly = crate::model::parse("I-T0-T0-A0-g0").unwrap().assembly;
-        let mut robot = Robot::from_assembly(&assembly, &catalog).unwrap();
-        for (k, m) in robot.modules.iter_mut().enumerate() {
-            m.serial = Some(format!("{}-{k:03}", m.code()));
-        }
-        let angles = vec![0.3, -0.5, 0.6, 0.0, 0.0];
-        let camera = Camera::with_fov(2000, 1500, 1.0);
-        let view = View {
-            azimuth: 0.8,
-            elevation: 0.5,
-            distance: None,
-        };
-        let camera_pose = place_camera(&robot, &angles, &camera, view);
-        let mut observed = observe(&robot, &angles, &camera, &camera_pose);
+        let (robot, _, camera, mut observed) = seen(&catalog, "I-T0-T0-A0-g0", 0.4, 0.8);
         // The A module's body as a wrongly chosen mirror pose would have it, the true pose
         // only as the alternative.
         let a = observed.iter_mut().find(|m| m.spec.code == "A").unwrap();
