@@ -151,6 +151,17 @@ pub enum ChainStatus {
     Ambiguous,
 }
 
+impl ChainStatus {
+    /// The name it is serialised and stored under.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            ChainStatus::Complete => "complete",
+            ChainStatus::Partial => "partial",
+            ChainStatus::Ambiguous => "ambiguous",
+        }
+    }
+}
+
 /// The main tree as a robot, with which observation each of its modules is.
 #[derive(Debug, Clone)]
 pub struct Tree {

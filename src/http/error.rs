@@ -146,6 +146,7 @@ impl ApiError {
             ),
             NotReady(_) => (StatusCode::CONFLICT, "not-ready", "Not ready"),
             PhotoExpired(_) => (StatusCode::GONE, "photo-expired", "Photo expired"),
+            // Never used: `problem()` answers a recorded problem with its own status and body.
             Recorded(_) => (
                 StatusCode::INTERNAL_SERVER_ERROR,
                 "internal",

@@ -263,11 +263,7 @@ fn finished(
         map.insert("worker".into(), worked.into());
         map.insert("total".into(), total.into());
     }
-    let status = match answer.status {
-        crate::chain::ChainStatus::Complete => "complete",
-        crate::chain::ChainStatus::Partial => "partial",
-        crate::chain::ChainStatus::Ambiguous => "ambiguous",
-    };
+    let status = answer.status.as_str();
     let result = match serde_json::to_value(&answer) {
         Ok(result) => result,
         Err(e) => return failed(ApiError::Internal(e.into())),
@@ -447,12 +443,7 @@ pub async fn list(
         since: time_bound(&state, "since", query.since).await?,
         until: time_bound(&state, "until", query.until).await?,
         state: query.state,
-        status: query.status.map(|s| {
-            serde_json::to_value(s)
-                .ok()
-                .and_then(|v| v.as_str().map(str::to_string))
-                .unwrap_or_default()
-        }),
+        status: query.status.map(|s| s.as_str().to_string()),
         serial: query.serial,
     };
     let (items, next) = records::list(&state.pool, &filter, before, limit).await?;

@@ -110,14 +110,13 @@ fn alternative(best: &Tree, other: &Tree) -> AlternativeAnswer {
     }
 }
 
-/// Builds the answer from the examined photo and the chain stage.
+/// Builds the answer from the examined photo and the chain stage, with the URDF and Xacro
+/// whenever a tree was found (the caller drops what the request did not ask for).
 fn answer(
     photo: Photo,
     observed: &[ObservedModule],
     result: ChainResult,
     mut warnings: Vec<String>,
-    want_urdf: bool,
-    want_xacro: bool,
 ) -> IdentifyAnswer {
     let start = Instant::now();
     let mut modules = Vec::new();
@@ -164,12 +163,8 @@ fn answer(
                 .collect(),
         });
         base_pose = Some(Pose::from_isometry(&refined.base_pose));
-        if want_urdf {
-            urdf = Some(describe::to_urdf(robot, "robot", &bus_ids));
-        }
-        if want_xacro {
-            xacro = Some(describe::to_xacro(robot, "robot", &bus_ids));
-        }
+        urdf = Some(describe::to_urdf(robot, "robot", &bus_ids));
+        xacro = Some(describe::to_xacro(robot, "robot", &bus_ids));
     }
     warnings.extend(result.warnings.iter().cloned());
     let mut timings = photo.timings.clone();
@@ -235,13 +230,11 @@ pub fn run_identification(
     let chain = pipeline::chain_of(&photo, &catalog, &params, options.base.as_deref());
     photo.timings.insert("chain", ms(start));
     let mut answer = match chain {
-        Some((observed, result, warnings)) => {
-            answer(photo, &observed, result, warnings, true, true)
-        }
+        Some((observed, result, warnings)) => answer(photo, &observed, result, warnings),
         None => {
             let reason = photo.poses_unavailable.clone().unwrap_or_default();
             let empty = ChainResult::none(Vec::new(), vec![format!("no chain: {reason}")]);
-            answer(photo, &[], empty, Vec::new(), false, false)
+            answer(photo, &[], empty, Vec::new())
         }
     };
     let (urdf, xacro) = (answer.urdf.clone(), answer.xacro.take());
