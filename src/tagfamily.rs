@@ -137,10 +137,10 @@ mod tests {
     fn tag36h11_matches_the_official_bitmaps_bit_for_bit() {
         let path = concat!(
             env!("CARGO_MANIFEST_DIR"),
-            "/../shared/data/tag36h11-official/tag36h11.txt"
+            "/tests/data/tag36h11-official/tag36h11.txt"
         );
         let text =
-            std::fs::read_to_string(path).expect("the official tag36h11 bitmaps in ../shared");
+            std::fs::read_to_string(path).expect("the official tag36h11 bitmaps in tests/data");
         let family = TagFamilyCodes::get("tag36h11").unwrap();
         assert_eq!(family.codes.len(), 587);
         let mut checked = 0;

@@ -27,7 +27,7 @@ fn expected(path: &std::path::Path) -> Vec<(u32, [[f64; 2]; 4])> {
 #[test]
 fn every_expected_tag_of_the_real_photos_is_found_within_a_fifth_of_a_pixel() {
     let dir =
-        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/data/apriltag-photos");
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/apriltag-photos");
     // The library's own test settings; it corrects up to two bits, as by default.
     let config = DetectorConfig {
         decimate: 1.0,
