@@ -5,8 +5,8 @@ mod common;
 
 use std::time::Instant;
 
-use chainsight::detect::{AprilTagDetector, DetectorConfig, TagDetector};
-use chainsight::intake::{Limits, intake};
+use chainsight::pipeline::detect::{AprilTagDetector, DetectorConfig, TagDetector};
+use chainsight::pipeline::intake::{Limits, intake};
 
 fn main() {
     let limits = Limits {

@@ -4,14 +4,14 @@
 mod common;
 
 use chainsight::catalog::DefaultCatalog;
-use chainsight::chain::{self, ChainParams};
-use chainsight::db::modules::Status;
-use chainsight::detect::{AprilTagDetector, DetectorConfig, TagDetector};
-use chainsight::intake::{Limits, intake};
-use chainsight::lookup::LocatedTag;
+use chainsight::pipeline::lookup::ModuleStatus;
 use chainsight::model::Catalog;
+use chainsight::pipeline::chain::{self, ChainParams};
+use chainsight::pipeline::detect::{AprilTagDetector, DetectorConfig, TagDetector};
+use chainsight::pipeline::intake::{Limits, intake};
+use chainsight::pipeline::lookup::LocatedTag;
 use chainsight::pipeline::observed_modules;
-use chainsight::pose::estimate_links;
+use chainsight::pipeline::pose::estimate_links;
 use criterion::{Criterion, criterion_group, criterion_main};
 
 fn stages(c: &mut Criterion) {
@@ -44,7 +44,7 @@ fn stages(c: &mut Criterion) {
                     type_code: m.code().into(),
                     link: slot.link.clone(),
                     slot: slot.name.clone(),
-                    module_status: Status::Active,
+                    module_status: ModuleStatus::Active,
                     bus_id: None,
                     slot_geometry: slot,
                 })

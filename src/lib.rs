@@ -1,22 +1,19 @@
 //! chainsight: from a photo of a modular robot to its kinematic model.
 //!
-//! The pure core (`catalog`, and the pipeline stages as they arrive) knows nothing of HTTP or
-//! SQL; `db` stores the inventory and `http` serves it.
+//! The pure core (`catalog`, `model`, `describe`, `render` and the stages of `pipeline`) knows
+//! nothing of HTTP or SQL; `db` stores the inventory and the identifications, `workers` runs
+//! the pipeline on threads, and `http` serves it all.
 
 pub mod camera;
 pub mod catalog;
-pub mod chain;
 pub mod db;
 pub mod describe;
-pub mod detect;
 pub mod http;
-pub mod intake;
 pub mod labels;
-pub mod lookup;
+pub mod least_squares;
 pub mod model;
 pub mod overlay;
 pub mod pipeline;
-pub mod pose;
 pub mod render;
 pub mod scenes;
 pub mod settings;

@@ -8,57 +8,27 @@
 //! Shutting down closes the queue and lets the threads finish what is in it.
 
 use std::panic::AssertUnwindSafe;
-use std::sync::atomic::{AtomicBool, AtomicU64, AtomicUsize, Ordering};
+use std::sync::atomic::{AtomicU64, AtomicUsize, Ordering};
 use std::sync::{Arc, Mutex};
 use std::thread::JoinHandle;
 use std::time::{Duration, Instant};
 
-use crate::detect::{AprilTagDetector, DetectorConfig, DetectorError};
+use crate::pipeline::Cancel;
+use crate::pipeline::detect::Detectors;
 
 type Job = Box<dyn FnOnce(&mut Worker) + Send>;
 
 /// What a worker thread owns across jobs.
 #[derive(Default)]
 pub struct Worker {
-    detector: Option<AprilTagDetector>,
-}
-
-impl Worker {
-    /// This thread's detector, made again only when the settings change.
-    pub fn detector(
-        &mut self,
-        config: &DetectorConfig,
-    ) -> Result<&mut AprilTagDetector, DetectorError> {
-        if self.detector.as_ref().is_none_or(|d| d.config() != config) {
-            self.detector = Some(AprilTagDetector::new(config.clone())?);
-        }
-        Ok(self.detector.as_mut().expect("just set"))
-    }
-}
-
-/// Set when the request behind a job has stopped waiting for it.
-#[derive(Clone, Default)]
-pub struct Cancel(Arc<AtomicBool>);
-
-#[derive(Debug, thiserror::Error)]
-#[error("the request was cancelled or ran past its deadline")]
-pub struct Cancelled;
-
-impl Cancel {
-    pub fn check(&self) -> Result<(), Cancelled> {
-        if self.0.load(Ordering::Relaxed) {
-            Err(Cancelled)
-        } else {
-            Ok(())
-        }
-    }
+    pub detectors: Detectors,
 }
 
 struct CancelOnDrop(Cancel);
 
 impl Drop for CancelOnDrop {
     fn drop(&mut self) {
-        self.0.0.store(true, Ordering::Relaxed);
+        self.0.cancel();
     }
 }
 

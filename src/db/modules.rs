@@ -8,33 +8,11 @@ use sqlx::{Row, Sqlite, SqlitePool, Transaction};
 use super::{Error, Result, conflict_on};
 use crate::catalog::{FieldError, ModuleTypeSpec};
 
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum Status {
-    Active,
-    Damaged,
-    Retired,
-}
+pub use crate::pipeline::lookup::ModuleStatus as Status;
 
-impl Status {
-    pub fn as_str(self) -> &'static str {
-        match self {
-            Status::Active => "active",
-            Status::Damaged => "damaged",
-            Status::Retired => "retired",
-        }
-    }
-
-    fn parse(s: &str) -> Result<Self> {
-        match s {
-            "active" => Ok(Status::Active),
-            "damaged" => Ok(Status::Damaged),
-            "retired" => Ok(Status::Retired),
-            other => Err(Error::Sqlx(sqlx::Error::Decode(
-                format!("bad status {other}").into(),
-            ))),
-        }
-    }
+fn parse_status(text: &str) -> Result<Status> {
+    Status::parse(text)
+        .ok_or_else(|| Error::Sqlx(sqlx::Error::Decode(format!("bad status {text}").into())))
 }
 
 /// A tag stuck on a module: which family and ID, on which of the type's slots.
@@ -279,7 +257,7 @@ fn from_row(row: &sqlx::sqlite::SqliteRow) -> Result<Module> {
         serial: row.try_get("serial")?,
         type_code: row.try_get("type_code")?,
         bus_id: row.try_get("bus_id")?,
-        status: Status::parse(row.try_get("status")?)?,
+        status: parse_status(row.try_get("status")?)?,
         notes: row.try_get("notes")?,
         version: row.try_get("version")?,
         created_at: row.try_get("created_at")?,

@@ -5,6 +5,7 @@ use sqlx::{Row, SqlitePool};
 
 use super::{Error, Result, module_types, modules};
 use crate::catalog::{ModuleKind, TagSlot};
+use crate::pipeline::lookup::{ModuleStatus, Resolved, TagInventory};
 
 #[derive(Debug, Clone, Serialize)]
 pub struct TypeSummary {
@@ -56,16 +57,6 @@ pub async fn lookup(pool: &SqlitePool, family: &str, tag_id: i64) -> Result<TagL
     })
 }
 
-/// A detected tag's place in the inventory.
-#[derive(Debug, Clone)]
-pub struct Resolved {
-    pub serial: String,
-    pub type_code: String,
-    pub status: modules::Status,
-    pub bus_id: Option<i64>,
-    pub slot: TagSlot,
-}
-
 /// Resolves many tag IDs of one family at once; IDs not in the inventory are absent.
 pub async fn resolve(
     pool: &SqlitePool,
@@ -97,11 +88,7 @@ pub async fn resolve(
             continue;
         };
         let status: String = row.try_get("status")?;
-        let status = match status.as_str() {
-            "damaged" => modules::Status::Damaged,
-            "retired" => modules::Status::Retired,
-            _ => modules::Status::Active,
-        };
+        let status = ModuleStatus::parse(&status).unwrap_or(ModuleStatus::Active);
         let id: i64 = row.try_get("tag_id")?;
         out.insert(
             u32::try_from(id).unwrap_or(u32::MAX),
@@ -115,4 +102,33 @@ pub async fn resolve(
         );
     }
     Ok(out)
+}
+
+/// The inventory as the pipeline's lookup reads it on a worker thread: the query runs on the
+/// service's runtime while the worker (not a runtime thread) waits for it.
+pub struct BlockingInventory {
+    pool: SqlitePool,
+    runtime: tokio::runtime::Handle,
+}
+
+impl BlockingInventory {
+    /// Must be made on the runtime (it keeps a handle to it).
+    pub fn new(pool: &SqlitePool) -> Self {
+        BlockingInventory {
+            pool: pool.clone(),
+            runtime: tokio::runtime::Handle::current(),
+        }
+    }
+}
+
+impl TagInventory for BlockingInventory {
+    fn resolve(
+        &self,
+        family: &str,
+        ids: &[u32],
+    ) -> std::result::Result<std::collections::HashMap<u32, Resolved>, String> {
+        self.runtime
+            .block_on(resolve(&self.pool, family, ids))
+            .map_err(|e| e.to_string())
+    }
 }

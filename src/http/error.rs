@@ -245,8 +245,8 @@ impl From<crate::workers::PoolError> for ApiError {
 
 impl From<crate::pipeline::PipelineError> for ApiError {
     fn from(err: crate::pipeline::PipelineError) -> Self {
-        use crate::intake::IntakeError;
         use crate::pipeline::PipelineError as P;
+        use crate::pipeline::intake::IntakeError;
         match err {
             P::Intake(IntakeError::UnsupportedFormat) => {
                 ApiError::UnsupportedMediaType("the image is neither JPEG nor PNG".into())
@@ -261,6 +261,7 @@ impl From<crate::pipeline::PipelineError> for ApiError {
             }
             e @ P::ProfileShape { .. } => ApiError::Unprocessable(e.to_string()),
             P::Lookup(text) => ApiError::Internal(anyhow::anyhow!(text)),
+            e @ P::ViewCount(_) => ApiError::MalformedBody(e.to_string()),
             e @ P::Cancelled(_) => ApiError::DeadlineExceeded(e.to_string()),
         }
     }

@@ -144,21 +144,3 @@ pub fn versioned<T: serde::Serialize>(
     }
     response
 }
-
-/// Cursors are opaque to clients: the row to continue from, labelled with the direction, in
-/// base64url.
-pub fn encode_cursor(label: &str, row: i64) -> String {
-    use base64::Engine;
-    base64::engine::general_purpose::URL_SAFE_NO_PAD.encode(format!("{label}:{row}"))
-}
-
-/// The row of a cursor `encode_cursor(label, row)` made.
-pub fn decode_cursor(label: &str, cursor: &str) -> Result<i64, ApiError> {
-    use base64::Engine;
-    base64::engine::general_purpose::URL_SAFE_NO_PAD
-        .decode(cursor)
-        .ok()
-        .and_then(|bytes| String::from_utf8(bytes).ok())
-        .and_then(|text| text.strip_prefix(label)?.strip_prefix(':')?.parse().ok())
-        .ok_or_else(|| ApiError::BadQuery("cursor is not one this server issued".into()))
-}

@@ -19,17 +19,17 @@ use serde_json::Value;
 use sha2::{Digest, Sha256};
 
 use super::AppState;
-use super::detections::{PhotoRequest, deadline};
 use super::error::{ApiError, ApiResult};
-use super::extract::{ApiPath, ApiQuery, decode_cursor, encode_cursor};
-use super::identify::{Identified, prepare_job, run_identification};
+use super::extract::{ApiPath, ApiQuery};
+use super::paging::{decode_cursor, encode_cursor, page_size};
+use super::photo_job::{PhotoJob, Purpose, deadline};
+use super::photo_request::PhotoRequest;
 use crate::db::identifications::{
     self as records, Document, ListFilter, NewIdentification, Outcome, Record, State as JobState,
     Summary,
 };
-use crate::pipeline::{PhotoOptions, ms};
+use crate::pipeline::{Identification, PhotoOptions, ms};
 
-const MAX_PAGE_SIZE: u32 = 500;
 const MAX_IDEMPOTENCY_KEY: usize = 255;
 pub const SERVICE_VERSION: &str = env!("CARGO_PKG_VERSION");
 
@@ -123,12 +123,13 @@ async fn replay(state: &AppState, id: &str, respond_async: bool) -> ApiResult<Re
     Ok(with_location(response, id))
 }
 
-/// `POST /v1/identify`.
+/// `POST /v1/identify`: the photo is stored as an identification and run on the worker pool.
 pub async fn submit(
-    state: AppState,
-    headers: &HeaderMap,
+    State(state): State<AppState>,
+    headers: HeaderMap,
     request: PhotoRequest,
 ) -> ApiResult<Response> {
+    let headers = &headers;
     let respond_async = request.options.respond_async.unwrap_or(false) || prefers_async(headers);
     let key = idempotency_key(headers)?;
     let options = stored_options(&request.options);
@@ -140,11 +141,11 @@ pub async fn submit(
         return Ok(response);
     }
     let image = request.image.clone();
-    let job = prepare_job(&state, request.image, request.options).await?;
+    let job = PhotoJob::prepare(&state, request.image, request.options, Purpose::Identify).await?;
     // Admission before the record: a refused request leaves nothing behind.
     let reservation = state.workers.reserve()?;
     let id = uuid::Uuid::now_v7().to_string();
-    let format = crate::intake::sniff(&image).map_or("unknown", |f| f.content_type());
+    let format = crate::pipeline::intake::sniff(&image).map_or("unknown", |f| f.content_type());
     let new = NewIdentification {
         id: &id,
         photo: &image,
@@ -211,7 +212,7 @@ async fn run_in_background(
     state: AppState,
     id: String,
     reservation: crate::workers::Reservation,
-    job: super::identify::IdentifyJob,
+    job: PhotoJob,
     reply: tokio::sync::oneshot::Sender<Result<Value, ApiError>>,
 ) {
     let submitted = Instant::now();
@@ -227,7 +228,7 @@ async fn run_in_background(
                 tracing::warn!(error = %e, "could not mark the identification running");
             }
             let start = Instant::now();
-            let result = run_identification(worker, cancel, job);
+            let result = job.identify(worker, cancel);
             (queued, ms(start), result)
         })
         .await;
@@ -235,7 +236,7 @@ async fn run_in_background(
         Ok((queued, worked, Ok(identified))) => {
             finished(&id, identified, queued, worked, ms(submitted))
         }
-        Ok((_, _, Err(err))) => failed(err),
+        Ok((_, _, Err(err))) => failed(err.into()),
         Err(err) => failed(err.into()),
     };
     if let Err(e) = records::finish(&state.pool, &id, &outcome).await {
@@ -246,15 +247,16 @@ async fn run_in_background(
 
 fn finished(
     id: &str,
-    identified: Identified,
+    identified: Identification,
     queued: f64,
     worked: f64,
     total: f64,
 ) -> (Outcome, Result<Value, ApiError>) {
-    let Identified {
+    let Identification {
         mut answer,
         urdf,
         xacro,
+        ..
     } = identified;
     answer.id = id.to_string();
     let mut timings = serde_json::to_value(&answer.timings_ms).unwrap_or(Value::Null);
@@ -386,7 +388,7 @@ pub struct ListQuery {
     /// Created before this time (ISO 8601).
     until: Option<String>,
     state: Option<JobState>,
-    status: Option<crate::chain::ChainStatus>,
+    status: Option<crate::pipeline::chain::ChainStatus>,
     serial: Option<String>,
     limit: Option<u32>,
     cursor: Option<String>,
@@ -428,12 +430,7 @@ pub async fn list(
     State(state): State<AppState>,
     ApiQuery(query): ApiQuery<ListQuery>,
 ) -> ApiResult<Json<IdentificationPage>> {
-    let limit = query.limit.unwrap_or(state.settings.default_page_size);
-    if !(1..=MAX_PAGE_SIZE).contains(&limit) {
-        return Err(ApiError::BadQuery(format!(
-            "limit must be 1 to {MAX_PAGE_SIZE}, got {limit}"
-        )));
-    }
+    let limit = page_size(query.limit, state.settings.default_page_size)?;
     let before = query
         .cursor
         .as_deref()
@@ -524,7 +521,7 @@ fn draw_overlay(photo: &[u8], result: &Value) -> ApiResult<Vec<u8>> {
         .map_err(|e| ApiError::Internal(anyhow::anyhow!("stored photo: {e}")))?
         .to_rgb8();
     let exif = result["image"]["orientation"].as_u64().unwrap_or(1) as u16;
-    let mut upright = crate::intake::Orientation::from_exif(exif).apply(&decoded);
+    let mut upright = crate::pipeline::intake::Orientation::from_exif(exif).apply(&decoded);
     crate::overlay::draw(&mut upright, &overlay);
     let mut png = Vec::new();
     image::DynamicImage::ImageRgb8(upright)

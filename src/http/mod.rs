@@ -6,10 +6,12 @@ pub mod error;
 pub mod extract;
 mod health;
 mod identifications;
-mod identify;
 mod labels;
 mod module_types;
 mod modules;
+mod paging;
+mod photo_job;
+mod photo_request;
 mod robots;
 mod tags;
 
@@ -121,7 +123,7 @@ fn api(image_limit: usize) -> Api {
         .route_limited(
             M::POST,
             "/v1/identify",
-            identify::identify,
+            identifications::submit,
             Some(image_limit),
         )
         .route(M::GET, "/v1/identifications", identifications::list)

@@ -8,12 +8,9 @@ use serde::{Deserialize, Deserializer, Serialize};
 
 use super::AppState;
 use super::error::{ApiError, ApiResult};
-use super::extract::{
-    ApiJson, ApiPath, ApiQuery, decode_cursor, encode_cursor, if_match, versioned,
-};
+use super::extract::{ApiJson, ApiPath, ApiQuery, if_match, versioned};
+use super::paging::{decode_cursor, encode_cursor, page_size};
 use crate::db::modules::{self, ListFilter, Module, ModulePatch, NewModule, Status, TagRequest};
-
-const MAX_PAGE_SIZE: u32 = 500;
 
 fn module_response(status: StatusCode, module: Module) -> Response {
     let location = format!("/v1/modules/{}", module.serial);
@@ -86,12 +83,7 @@ pub async fn list(
     State(state): State<AppState>,
     ApiQuery(query): ApiQuery<ListQuery>,
 ) -> ApiResult<Response> {
-    let limit = query.limit.unwrap_or(state.settings.default_page_size);
-    if !(1..=MAX_PAGE_SIZE).contains(&limit) {
-        return Err(ApiError::BadQuery(format!(
-            "limit must be 1 to {MAX_PAGE_SIZE}, got {limit}"
-        )));
-    }
+    let limit = page_size(query.limit, state.settings.default_page_size)?;
     let after = match &query.cursor {
         Some(cursor) => decode_cursor("after", cursor)?,
         None => 0,

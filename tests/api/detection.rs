@@ -1,6 +1,6 @@
 //! Detection on real photos, against the C library's expected output.
 
-use chainsight::detect::{AprilTagDetector, DetectorConfig, TagDetector};
+use chainsight::pipeline::detect::{AprilTagDetector, DetectorConfig, TagDetector};
 
 fn expected(path: &std::path::Path) -> Vec<(u32, [[f64; 2]; 4])> {
     std::fs::read_to_string(path)
@@ -26,8 +26,7 @@ fn expected(path: &std::path::Path) -> Vec<(u32, [[f64; 2]; 4])> {
 
 #[test]
 fn every_expected_tag_of_the_real_photos_is_found_within_a_fifth_of_a_pixel() {
-    let dir =
-        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/apriltag-photos");
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/apriltag-photos");
     // The library's own test settings; it corrects up to two bits, as by default.
     let config = DetectorConfig {
         decimate: 1.0,
@@ -44,11 +43,13 @@ fn every_expected_tag_of_the_real_photos_is_found_within_a_fifth_of_a_pixel() {
             continue;
         }
         let bytes = std::fs::read(&path).unwrap();
-        let limits = chainsight::intake::Limits {
+        let limits = chainsight::pipeline::intake::Limits {
             max_bytes: 1 << 26,
             max_pixels: 1 << 26,
         };
-        let gray = chainsight::intake::intake(&bytes, limits).unwrap().gray;
+        let gray = chainsight::pipeline::intake::intake(&bytes, limits)
+            .unwrap()
+            .gray;
         let found = detector.detect(&gray);
         for (id, corners) in expected(&path.with_extension("txt")) {
             let best = found

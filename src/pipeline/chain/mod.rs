@@ -20,7 +20,7 @@ use nalgebra::Isometry3;
 use serde::{Deserialize, Serialize};
 
 use crate::catalog::ModuleTypeSpec;
-use crate::pose::TagObservation;
+use crate::pipeline::pose::TagObservation;
 
 /// Tolerances and limits of the chain search. Not properties of the modules (those are in
 /// the catalog) but of how well poses are measured; each can be set per request.

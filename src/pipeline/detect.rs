@@ -152,3 +152,19 @@ impl TagDetector for AprilTagDetector {
             .collect()
     }
 }
+
+/// A thread's detector, kept across jobs and made again only when the settings change (the
+/// C detector's decode tables take a while to build). Owned by one worker thread.
+#[derive(Default)]
+pub struct Detectors {
+    current: Option<AprilTagDetector>,
+}
+
+impl Detectors {
+    pub fn get(&mut self, config: &DetectorConfig) -> Result<&mut AprilTagDetector, DetectorError> {
+        if self.current.as_ref().is_none_or(|d| d.config() != config) {
+            self.current = Some(AprilTagDetector::new(config.clone())?);
+        }
+        Ok(self.current.as_mut().expect("just set"))
+    }
+}

@@ -3,12 +3,64 @@
 
 use std::collections::HashMap;
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use crate::catalog::TagSlot;
-use crate::db::modules::Status;
-use crate::db::tags::Resolved;
-use crate::detect::Detection;
+use crate::pipeline::detect::Detection;
+
+/// Where a fabricated module stands in its life.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ModuleStatus {
+    Active,
+    Damaged,
+    Retired,
+}
+
+impl ModuleStatus {
+    pub fn as_str(self) -> &'static str {
+        match self {
+            ModuleStatus::Active => "active",
+            ModuleStatus::Damaged => "damaged",
+            ModuleStatus::Retired => "retired",
+        }
+    }
+
+    pub fn parse(text: &str) -> Option<Self> {
+        match text {
+            "active" => Some(ModuleStatus::Active),
+            "damaged" => Some(ModuleStatus::Damaged),
+            "retired" => Some(ModuleStatus::Retired),
+            _ => None,
+        }
+    }
+}
+
+/// What the inventory knows of one tag ID: the module it is on and where.
+#[derive(Debug, Clone)]
+pub struct Resolved {
+    pub serial: String,
+    pub type_code: String,
+    pub status: ModuleStatus,
+    pub bus_id: Option<i64>,
+    pub slot: TagSlot,
+}
+
+/// The inventory as the lookup sees it: tag IDs of one family to where they are. The service
+/// answers from its database, the benchmarks from a map.
+pub trait TagInventory {
+    /// Every ID of `ids` the inventory has; absent IDs are unknown.
+    fn resolve(&self, family: &str, ids: &[u32]) -> Result<HashMap<u32, Resolved>, String>;
+}
+
+impl TagInventory for HashMap<u32, Resolved> {
+    fn resolve(&self, _family: &str, ids: &[u32]) -> Result<HashMap<u32, Resolved>, String> {
+        Ok(ids
+            .iter()
+            .filter_map(|id| self.get(id).map(|r| (*id, r.clone())))
+            .collect())
+    }
+}
 
 /// A detection the inventory knows.
 #[derive(Debug, Clone, Serialize)]
@@ -20,7 +72,7 @@ pub struct LocatedTag {
     pub type_code: String,
     pub link: String,
     pub slot: String,
-    pub module_status: Status,
+    pub module_status: ModuleStatus,
     pub bus_id: Option<i64>,
     #[serde(skip)]
     pub slot_geometry: TagSlot,

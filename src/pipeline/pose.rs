@@ -3,11 +3,12 @@
 //! every corner through the full camera model, distortion included).
 
 use nalgebra::{
-    Isometry3, Matrix3, Matrix6, Point2, Point3, Rotation3, SMatrix, SVector, Translation3,
-    UnitQuaternion, Vector3, Vector6,
+    Isometry3, Matrix3, Point2, Point3, Rotation3, SMatrix, SVector, Translation3, UnitQuaternion,
+    Vector3,
 };
 
 use crate::camera::Camera;
+use crate::least_squares;
 use crate::render::square_corners;
 
 /// One tag seen on a link: its detected corners and where it sits on the link.
@@ -141,69 +142,58 @@ pub fn perturb(pose: &Isometry3<f64>, d: &[f64]) -> Isometry3<f64> {
     )
 }
 
-/// Levenberg–Marquardt over the 6 pose parameters (left rotation perturbation, translation),
-/// with a forward-difference Jacobian (the residual is cheap and smooth), on the weighted
-/// residuals; the RMS it returns is the plain one, in pixels.
+/// One link's pose as a least-squares problem: the 6 pose parameters (left rotation
+/// perturbation, translation) against the weighted residuals of its tags' corners.
+struct PoseProblem<'a> {
+    camera: &'a Camera,
+    tags: &'a [&'a TagObservation],
+}
+
+impl least_squares::Problem for PoseProblem<'_> {
+    type Point = Isometry3<f64>;
+
+    fn dim(&self) -> usize {
+        6
+    }
+
+    fn residuals(&self, at: &Isometry3<f64>) -> Vec<f64> {
+        weighted_residuals(self.camera, at, self.tags)
+    }
+
+    fn moved(&self, at: &Isometry3<f64>, step: &[f64]) -> Isometry3<f64> {
+        perturb(at, step)
+    }
+
+    fn difference_step(&self, at: &Isometry3<f64>, k: usize) -> f64 {
+        pose_difference_step(at, k)
+    }
+}
+
+/// The forward-difference step for parameter `k` of `perturb`: radians for the rotation,
+/// metres scaled with the distance for the translation.
+pub fn pose_difference_step(pose: &Isometry3<f64>, k: usize) -> f64 {
+    if k < 3 {
+        1e-7
+    } else {
+        1e-7 * pose.translation.vector.norm().max(0.1)
+    }
+}
+
+/// When the pose solver stops; a single link converges in a handful of iterations.
+const POSE_SOLVER: least_squares::Settings = least_squares::Settings {
+    max_iterations: 60,
+    relative_tolerance: 1e-12,
+};
+
+/// The pose (T_camera_link) that best explains `tags`' corners from `start`, and the plain RMS
+/// of its corners, pixels (the solver works on the weighted residuals).
 pub fn refine(
     camera: &Camera,
     start: Isometry3<f64>,
     tags: &[&TagObservation],
 ) -> (Isometry3<f64>, f64) {
-    let mut pose = start;
-    let mut r = weighted_residuals(camera, &pose, tags);
-    let mut cost: f64 = r.iter().map(|v| v * v).sum();
-    let mut lambda = 1e-3;
-    for _ in 0..60 {
-        let n = r.len();
-        let mut jt_j = Matrix6::<f64>::zeros();
-        let mut jt_r = Vector6::<f64>::zeros();
-        let mut columns: Vec<Vec<f64>> = Vec::with_capacity(6);
-        for k in 0..6 {
-            let h = if k < 3 {
-                1e-7
-            } else {
-                1e-7 * pose.translation.vector.norm().max(0.1)
-            };
-            let mut d = Vector6::zeros();
-            d[k] = h;
-            let rk = weighted_residuals(camera, &perturb(&pose, d.as_slice()), tags);
-            columns.push((0..n).map(|i| (rk[i] - r[i]) / h).collect());
-        }
-        for a in 0..6 {
-            jt_r[a] = (0..n).map(|i| columns[a][i] * r[i]).sum();
-            for b in a..6 {
-                let v: f64 = (0..n).map(|i| columns[a][i] * columns[b][i]).sum();
-                jt_j[(a, b)] = v;
-                jt_j[(b, a)] = v;
-            }
-        }
-        let mut improved = false;
-        for _ in 0..10 {
-            let mut damped = jt_j;
-            for k in 0..6 {
-                damped[(k, k)] += lambda * jt_j[(k, k)].max(1e-9);
-            }
-            let Some(step) = damped.lu().solve(&(-jt_r)) else {
-                break;
-            };
-            let candidate = perturb(&pose, step.as_slice());
-            let rc = weighted_residuals(camera, &candidate, tags);
-            let c: f64 = rc.iter().map(|v| v * v).sum();
-            if c < cost {
-                let converged = (cost - c) < 1e-12 * cost.max(1e-12) || step.norm() < 1e-12;
-                pose = candidate;
-                r = rc;
-                cost = c;
-                lambda = (lambda / 3.0).max(1e-9);
-                improved = !converged;
-                break;
-            }
-            lambda *= 8.0;
-        }
-        if !improved {
-            break;
-        }
-    }
+    let problem = PoseProblem { camera, tags };
+    let pose = least_squares::minimise(&problem, start, POSE_SOLVER).point;
     (pose, rms(&residuals(camera, &pose, tags)))
 }
 
@@ -362,7 +352,10 @@ pub struct LinkEstimate {
 }
 
 /// Every link's pose from the located tags on it.
-pub fn estimate_links(camera: &Camera, located: &[crate::lookup::LocatedTag]) -> Vec<LinkEstimate> {
+pub fn estimate_links(
+    camera: &Camera,
+    located: &[crate::pipeline::lookup::LocatedTag],
+) -> Vec<LinkEstimate> {
     let mut groups: std::collections::BTreeMap<(String, String), Vec<usize>> = Default::default();
     for (i, tag) in located.iter().enumerate() {
         groups

@@ -1,23 +1,112 @@
-//! `POST /v1/identify`: the whole pipeline on a photo, on a worker thread; the answer is the
-//! kinematic chain with joint angles, what could not be placed and why, and the URDF.
+//! Answer: the JSON a client gets, assembled from what the stages found. For detections the
+//! tags and link poses; for an identification the chain with joint angles, what could not be
+//! placed and why, the residuals and the URDF and Xacro (made whenever a tree was found).
 
 use std::collections::BTreeMap;
 use std::time::Instant;
 
-use axum::extract::State;
 use serde::Serialize;
 
-use super::AppState;
-use super::detections::{ImageInfo, PhotoRequest, kept_tags, limits, requested_profile, resolver};
-use super::error::{ApiError, ApiResult};
+use super::camera::CameraUsed;
+use super::chain::refine::AngleSource;
+use super::chain::search::BaseRule;
+use super::chain::{ChainResult, ChainStatus, Gap, ObservedModule, Tree, Unattached};
+use super::intake::Format;
+use super::lookup::{LocatedTag, RejectedTag};
+use super::{Photo, ms};
 use crate::catalog::Pose;
-use crate::chain::refine::AngleSource;
-use crate::chain::search::BaseRule;
-use crate::chain::{ChainResult, ChainStatus, Gap, ObservedModule, Tree, Unattached};
-use crate::db;
 use crate::describe::{self, ModuleDescription};
-use crate::lookup::{LocatedTag, RejectedTag};
-use crate::pipeline::{self, CameraUsed, Photo, ms};
+
+#[derive(Debug, Serialize)]
+pub struct ImageInfo {
+    pub format: Format,
+    /// Upright size.
+    pub width: u32,
+    pub height: u32,
+    /// The EXIF orientation applied (1 = as stored).
+    pub orientation: u16,
+}
+
+#[derive(Debug, Serialize)]
+pub struct LinkAnswer {
+    pub serial: String,
+    #[serde(rename = "type")]
+    pub type_code: String,
+    pub link: String,
+    /// The link's pose in the camera frame (x right, y down, z forward).
+    pub pose: Pose,
+    pub rms_px: f64,
+    pub tags: Vec<u32>,
+    pub ambiguous: bool,
+    pub alternative_rms_px: Option<f64>,
+}
+
+#[derive(Debug, Serialize)]
+pub struct DetectionAnswer {
+    pub image: ImageInfo,
+    pub camera: Option<CameraUsed>,
+    /// Why there are no link poses, when there are none.
+    pub poses_unavailable: Option<String>,
+    pub tags: Vec<LocatedTag>,
+    pub rejected: Vec<RejectedTag>,
+    pub links: Vec<LinkAnswer>,
+    pub warnings: Vec<String>,
+    pub timings_ms: BTreeMap<&'static str, f64>,
+}
+
+impl ImageInfo {
+    pub fn of(photo: &Photo) -> Self {
+        ImageInfo {
+            format: photo.intake.format,
+            width: photo.intake.gray.width(),
+            height: photo.intake.gray.height(),
+            orientation: photo.intake.orientation.exif,
+        }
+    }
+}
+
+/// The tags left after those the pose stage rejected.
+pub fn kept_tags(photo: &Photo) -> Vec<LocatedTag> {
+    let disagreeing: Vec<u32> = photo.rejected.iter().map(|r| r.id).collect();
+    photo
+        .located
+        .iter()
+        .filter(|t| !disagreeing.contains(&t.detection.id))
+        .cloned()
+        .collect()
+}
+
+/// The answer of `/v1/detections`: the examined photo as it is.
+pub fn detections(photo: Photo) -> DetectionAnswer {
+    let links = photo
+        .estimates
+        .iter()
+        .map(|e| LinkAnswer {
+            serial: e.serial.clone(),
+            type_code: e.type_code.clone(),
+            link: e.link.clone(),
+            pose: Pose::from_isometry(&e.pose.pose),
+            rms_px: e.pose.rms,
+            tags: e
+                .used
+                .iter()
+                .map(|i| photo.located[*i].detection.id)
+                .collect(),
+            ambiguous: e.pose.ambiguous,
+            alternative_rms_px: e.pose.alternative_rms,
+        })
+        .collect();
+    DetectionAnswer {
+        image: ImageInfo::of(&photo),
+        tags: kept_tags(&photo),
+        camera: photo.camera,
+        poses_unavailable: photo.poses_unavailable,
+        rejected: photo.rejected,
+        links,
+        warnings: photo.warnings,
+        timings_ms: photo.timings,
+    }
+}
 
 #[derive(Debug, Serialize)]
 pub struct JointAngle {
@@ -112,10 +201,10 @@ fn alternative(best: &Tree, other: &Tree) -> AlternativeAnswer {
 
 /// Builds the answer from the examined photo and the chain stage, with the URDF and Xacro
 /// whenever a tree was found (the caller drops what the request did not ask for).
-fn answer(
-    photo: Photo,
+pub fn identification(
+    photo: &Photo,
     observed: &[ObservedModule],
-    result: ChainResult,
+    result: &ChainResult,
     mut warnings: Vec<String>,
 ) -> IdentifyAnswer {
     let start = Instant::now();
@@ -189,110 +278,14 @@ fn answer(
         },
         unattached: result.unattached.clone(),
         gaps: result.gaps.clone(),
-        tags: kept_tags(&photo),
+        tags: kept_tags(photo),
         rejected: photo.rejected.clone(),
         residuals,
-        image: ImageInfo::of(&photo),
+        image: ImageInfo::of(photo),
         camera: photo.camera.clone(),
         warnings: photo.warnings.iter().cloned().chain(warnings).collect(),
         timings_ms: timings,
         urdf,
         xacro,
     }
-}
-
-/// What a worker hands back for one identification.
-pub struct Identified {
-    pub answer: IdentifyAnswer,
-    /// Always made, so `/urdf` and `/xacro` can serve them whatever the request asked for.
-    pub urdf: Option<String>,
-    pub xacro: Option<String>,
-}
-
-/// Runs the whole pipeline on `image` on a worker thread (the closure given to the pool).
-pub fn run_identification(
-    worker: &mut crate::workers::Worker,
-    cancel: &crate::workers::Cancel,
-    job: IdentifyJob,
-) -> Result<Identified, ApiError> {
-    let IdentifyJob {
-        image,
-        options,
-        profile,
-        catalog,
-        limits,
-        resolve,
-    } = job;
-    let params = options.chain_params();
-    let profile = profile.as_ref().map(|(n, c)| (n.as_str(), *c));
-    let mut photo = pipeline::examine(worker, cancel, &image, limits, &options, profile, resolve)?;
-    let start = Instant::now();
-    let chain = pipeline::chain_of(&photo, &catalog, &params, options.base.as_deref());
-    photo.timings.insert("chain", ms(start));
-    let mut answer = match chain {
-        Some((observed, result, warnings)) => answer(photo, &observed, result, warnings),
-        None => {
-            let reason = photo.poses_unavailable.clone().unwrap_or_default();
-            let empty = ChainResult::none(Vec::new(), vec![format!("no chain: {reason}")]);
-            answer(photo, &[], empty, Vec::new())
-        }
-    };
-    let (urdf, xacro) = (answer.urdf.clone(), answer.xacro.take());
-    if !options.urdf.unwrap_or(true) {
-        answer.urdf = None;
-    }
-    if options.xacro.unwrap_or(false) {
-        answer.xacro = xacro.clone();
-    }
-    Ok(Identified {
-        answer,
-        urdf,
-        xacro,
-    })
-}
-
-/// Everything a worker needs for one identification, fetched on the runtime beforehand.
-pub struct IdentifyJob {
-    pub image: axum::body::Bytes,
-    pub options: crate::pipeline::PhotoOptions,
-    pub profile: Option<(String, crate::camera::Camera)>,
-    pub catalog: crate::model::Catalog,
-    pub limits: crate::intake::Limits,
-    pub resolve: Box<pipeline::Resolver>,
-}
-
-/// Checks the options and fetches what the job needs before it is queued.
-pub async fn prepare_job(
-    state: &AppState,
-    image: axum::body::Bytes,
-    options: crate::pipeline::PhotoOptions,
-) -> ApiResult<IdentifyJob> {
-    options
-        .detector()
-        .validate()
-        .map_err(|e| ApiError::BadQuery(e.to_string()))?;
-    options
-        .chain_params()
-        .validate()
-        .map_err(ApiError::BadQuery)?;
-    let profile = requested_profile(state, &options).await?;
-    let catalog = db::load_catalog(&state.pool).await?;
-    Ok(IdentifyJob {
-        image,
-        options,
-        profile,
-        catalog,
-        limits: limits(state),
-        resolve: Box::new(resolver(state)),
-    })
-}
-
-/// `POST /v1/identify`: see `identifications::submit` for the records, the asynchronous mode
-/// and idempotency.
-pub async fn identify(
-    State(state): State<AppState>,
-    headers: axum::http::HeaderMap,
-    request: PhotoRequest,
-) -> ApiResult<axum::response::Response> {
-    super::identifications::submit(state, &headers, request).await
 }

@@ -7,7 +7,7 @@ use nalgebra::{DMatrix, DVector, Isometry3, UnitQuaternion, Vector3};
 use super::ObservedModule;
 use crate::camera::Camera;
 use crate::model::Robot;
-use crate::pose::{TagObservation, perturb, residuals, rms, weighted_residuals};
+use crate::pipeline::pose::{TagObservation, perturb, residuals, rms, weighted_residuals};
 
 /// Pixels: the floor on the corner noise used for the joint angles' σ.
 const MIN_CORNER_SIGMA: f64 = 0.1;

@@ -1,0 +1,139 @@
+//! A photo job: everything a worker needs to run the pipeline on a request's photo, fetched on
+//! the runtime before the job is queued (options checked, the named camera profile, the
+//! catalog), so the worker thread only computes and reads the inventory.
+
+use std::time::Duration;
+
+use axum::body::Bytes;
+
+use super::AppState;
+use super::error::{ApiError, ApiResult};
+use crate::db;
+use crate::db::tags::BlockingInventory;
+use crate::model::Catalog;
+use crate::pipeline::camera::NamedCamera;
+use crate::pipeline::intake::Limits;
+use crate::pipeline::{
+    self, Cancel, Context, DetectionAnswer, Identification, PhotoOptions, PipelineError, View,
+};
+use crate::workers::Worker;
+
+pub struct PhotoJob {
+    image: Bytes,
+    options: PhotoOptions,
+    profile: Option<NamedCamera>,
+    catalog: Catalog,
+    limits: Limits,
+    inventory: BlockingInventory,
+}
+
+/// Which pipeline entry the job is for; detections need no catalog.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Purpose {
+    Detections,
+    Identify,
+}
+
+impl PhotoJob {
+    /// Checks the options and fetches what the job needs; a refusal here stores nothing.
+    pub async fn prepare(
+        state: &AppState,
+        image: Bytes,
+        options: PhotoOptions,
+        purpose: Purpose,
+    ) -> ApiResult<Self> {
+        if purpose == Purpose::Detections
+            && let Some(name) = options.identify_only().first()
+        {
+            return Err(ApiError::BadQuery(format!(
+                "`{name}` is an option of /v1/identify, not of /v1/detections"
+            )));
+        }
+        options.validate().map_err(ApiError::BadQuery)?;
+        let profile = requested_profile(state, &options).await?;
+        let catalog = match purpose {
+            Purpose::Identify => db::load_catalog(&state.pool).await?,
+            Purpose::Detections => Catalog::new([], []),
+        };
+        Ok(PhotoJob {
+            image,
+            options,
+            profile,
+            catalog,
+            limits: Limits {
+                max_bytes: state.settings.max_image_bytes,
+                max_pixels: state.settings.max_image_pixels,
+            },
+            inventory: BlockingInventory::new(&state.pool),
+        })
+    }
+
+    /// On a worker thread: the pipeline's `detections` or `identify` entry.
+    fn with_context<T>(
+        &self,
+        worker: &mut Worker,
+        cancel: &Cancel,
+        run: impl FnOnce(&[View], &PhotoOptions, &mut Context) -> Result<T, PipelineError>,
+    ) -> Result<T, PipelineError> {
+        let view = View {
+            image: &self.image,
+            intrinsics: self.options.intrinsics(),
+            profile: self.profile.as_ref(),
+        };
+        let mut context = Context {
+            catalog: &self.catalog,
+            inventory: &self.inventory,
+            limits: self.limits,
+            detectors: &mut worker.detectors,
+            cancel,
+        };
+        run(&[view], &self.options, &mut context)
+    }
+
+    pub fn identify(
+        &self,
+        worker: &mut Worker,
+        cancel: &Cancel,
+    ) -> Result<Identification, PipelineError> {
+        self.with_context(worker, cancel, pipeline::identify)
+    }
+
+    pub fn detections(
+        &self,
+        worker: &mut Worker,
+        cancel: &Cancel,
+    ) -> Result<DetectionAnswer, PipelineError> {
+        self.with_context(worker, cancel, |views, options, context| {
+            pipeline::detections(&views[0], options, context)
+        })
+    }
+}
+
+/// The stored camera profile a request names (used only when it gives no `fx`).
+async fn requested_profile(
+    state: &AppState,
+    options: &PhotoOptions,
+) -> ApiResult<Option<NamedCamera>> {
+    match &options.camera {
+        Some(name) if options.fx.is_none() => {
+            let record = db::cameras::get(&state.pool, name)
+                .await
+                .map_err(|e| match e {
+                    db::Error::NotFound(_) => {
+                        ApiError::BadQuery(format!("no camera profile `{name}`"))
+                    }
+                    other => other.into(),
+                })?;
+            Ok(Some(NamedCamera {
+                name: name.clone(),
+                camera: record.profile.camera,
+            }))
+        }
+        _ => Ok(None),
+    }
+}
+
+/// How long a photo may take, queue included.
+pub fn deadline(state: &AppState) -> Duration {
+    Duration::from_millis(state.settings.job_deadline_ms)
+}

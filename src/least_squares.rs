@@ -1,0 +1,203 @@
+//! The one nonlinear least-squares solver: Levenberg–Marquardt with a forward-difference
+//! Jacobian, used by the link pose (6 parameters) and the chain-wide refinement (base pose and
+//! joint angles).
+//!
+//! Written here rather than taken from a crate: the problems are small (6 to ~30 parameters),
+//! their parameters live on a manifold (a rotation moved by a rotation vector), and both
+//! callers also need the Jacobian at the solution (for the covariance), while the
+//! `levenberg-marquardt` crate takes a plain parameter vector and an analytic Jacobian.
+
+use nalgebra::{DMatrix, DVector};
+
+/// A least-squares problem over points of some parameter space, moved by steps in ℝⁿ.
+pub trait Problem {
+    type Point: Clone;
+    /// Parameters of a step (n).
+    fn dim(&self) -> usize;
+    /// The residuals the solver squares and sums.
+    fn residuals(&self, at: &Self::Point) -> Vec<f64>;
+    /// `at` moved by `step` (n entries).
+    fn moved(&self, at: &Self::Point, step: &[f64]) -> Self::Point;
+    /// The forward-difference step for parameter `k` at `at`.
+    fn difference_step(&self, at: &Self::Point, k: usize) -> f64;
+}
+
+/// When the solver stops.
+#[derive(Debug, Clone, Copy)]
+pub struct Settings {
+    pub max_iterations: usize,
+    /// A step that lowers the cost by less than this fraction of it is the last one.
+    pub relative_tolerance: f64,
+}
+
+/// The solver's answer: the point, its residuals and their sum of squares.
+#[derive(Debug, Clone)]
+pub struct Solution<P> {
+    pub point: P,
+    pub residuals: DVector<f64>,
+    pub cost: f64,
+    /// Jacobian evaluations (outer iterations) it took.
+    pub iterations: usize,
+}
+
+/// Damping at the start, and how it shrinks on a good step and grows on a bad one.
+const INITIAL_DAMPING: f64 = 1e-3;
+const DAMPING_DOWN: f64 = 3.0;
+const DAMPING_UP: f64 = 8.0;
+const MIN_DAMPING: f64 = 1e-9;
+/// Tries with growing damping before an iteration gives up.
+const DAMPING_TRIES: usize = 10;
+/// Diagonal entries below this are damped as if they were this (a parameter the residuals do
+/// not see still gets a bounded step).
+const MIN_DIAGONAL: f64 = 1e-9;
+
+/// The Jacobian of the residuals at `at` (rows: residuals, columns: parameters), by forward
+/// differences from the residuals `r` already computed there.
+pub fn jacobian<P: Problem>(problem: &P, at: &P::Point, r: &DVector<f64>) -> DMatrix<f64> {
+    let dim = problem.dim();
+    let mut jacobian = DMatrix::<f64>::zeros(r.len(), dim);
+    let mut step = vec![0.0; dim];
+    for c in 0..dim {
+        let h = problem.difference_step(at, c);
+        step[c] = h;
+        let moved = DVector::from_vec(problem.residuals(&problem.moved(at, &step)));
+        step[c] = 0.0;
+        jacobian.set_column(c, &((moved - r) / h));
+    }
+    jacobian
+}
+
+/// Levenberg–Marquardt from `start`, with damping scaled by the diagonal of JᵀJ (Marquardt's
+/// form, so parameters of different units are treated alike).
+pub fn minimise<P: Problem>(
+    problem: &P,
+    start: P::Point,
+    settings: Settings,
+) -> Solution<P::Point> {
+    let mut point = start;
+    let mut r = DVector::from_vec(problem.residuals(&point));
+    let mut cost = r.norm_squared();
+    let mut iterations = 0;
+    if r.is_empty() {
+        return Solution {
+            point,
+            residuals: r,
+            cost,
+            iterations,
+        };
+    }
+    let dim = problem.dim();
+    let mut lambda = INITIAL_DAMPING;
+    for _ in 0..settings.max_iterations {
+        iterations += 1;
+        let jacobian = jacobian(problem, &point, &r);
+        let jt_j = jacobian.transpose() * &jacobian;
+        let jt_r = jacobian.transpose() * &r;
+        let mut improved = false;
+        for _ in 0..DAMPING_TRIES {
+            let mut damped = jt_j.clone();
+            for k in 0..dim {
+                damped[(k, k)] += lambda * jt_j[(k, k)].max(MIN_DIAGONAL);
+            }
+            let Some(step) = damped.lu().solve(&(-&jt_r)) else {
+                break;
+            };
+            let candidate = problem.moved(&point, step.as_slice());
+            let rc = DVector::from_vec(problem.residuals(&candidate));
+            let c = rc.norm_squared();
+            if c < cost {
+                let converged =
+                    cost - c < settings.relative_tolerance * cost.max(1e-12) || step.norm() < 1e-12;
+                point = candidate;
+                r = rc;
+                cost = c;
+                lambda = (lambda / DAMPING_DOWN).max(MIN_DAMPING);
+                improved = !converged;
+                break;
+            }
+            lambda *= DAMPING_UP;
+        }
+        if !improved {
+            break;
+        }
+    }
+    Solution {
+        point,
+        residuals: r,
+        cost,
+        iterations,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Fits y = a·exp(b·x) to exact samples.
+    struct Exponential {
+        samples: Vec<(f64, f64)>,
+    }
+
+    impl Problem for Exponential {
+        type Point = [f64; 2];
+        fn dim(&self) -> usize {
+            2
+        }
+        fn residuals(&self, at: &[f64; 2]) -> Vec<f64> {
+            self.samples
+                .iter()
+                .map(|(x, y)| at[0] * (at[1] * x).exp() - y)
+                .collect()
+        }
+        fn moved(&self, at: &[f64; 2], step: &[f64]) -> [f64; 2] {
+            [at[0] + step[0], at[1] + step[1]]
+        }
+        fn difference_step(&self, _: &[f64; 2], _: usize) -> f64 {
+            1e-7
+        }
+    }
+
+    #[test]
+    fn a_curve_fit_from_far_off_reaches_the_true_parameters() {
+        let samples = (0..20)
+            .map(|k| {
+                let x = k as f64 / 10.0;
+                (x, 2.5 * (-1.3 * x).exp())
+            })
+            .collect();
+        let problem = Exponential { samples };
+        let settings = Settings {
+            max_iterations: 100,
+            relative_tolerance: 1e-14,
+        };
+        let solution = minimise(&problem, [1.0, 0.5], settings);
+        assert!(
+            (solution.point[0] - 2.5).abs() < 1e-6,
+            "{:?}",
+            solution.point
+        );
+        assert!(
+            (solution.point[1] + 1.3).abs() < 1e-6,
+            "{:?}",
+            solution.point
+        );
+        assert!(solution.cost < 1e-12);
+        let j = jacobian(&problem, &solution.point, &solution.residuals);
+        // ∂r/∂a at x = 0 is exp(0) = 1.
+        assert!((j[(0, 0)] - 1.0).abs() < 1e-5);
+    }
+
+    #[test]
+    fn no_residuals_is_a_solution_at_the_start() {
+        let problem = Exponential {
+            samples: Vec::new(),
+        };
+        let settings = Settings {
+            max_iterations: 10,
+            relative_tolerance: 1e-12,
+        };
+        let solution = minimise(&problem, [1.0, 2.0], settings);
+        assert_eq!(solution.point, [1.0, 2.0]);
+        assert_eq!(solution.iterations, 0);
+    }
+}

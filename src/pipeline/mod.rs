@@ -1,0 +1,347 @@
+//! The pipeline from photo bytes to a kinematic model, as a worker thread runs it:
+//!
+//! 1. intake — sniff, size limits, EXIF orientation, decode to gray (`intake`)
+//! 2. detect — AprilTags in the gray image (`detect`)
+//! 3. lookup — every tag ID through the inventory to its module, link and slot (`lookup`)
+//! 4. camera — which intrinsics the photo is measured with (`camera`)
+//! 5. pose — every link's pose from all its tags (`pose`)
+//! 6. chain — which module bolts to which, joint angles, chain-wide refinement (`chain`)
+//! 7. answer — the JSON, the URDF and the Xacro (`answer`)
+//!
+//! [`identify`] runs them all, [`examine`] the first five (what `/v1/detections` answers).
+//! Each stage's time is stamped as it ends. Nothing here knows HTTP or SQL: the inventory comes
+//! in as a [`lookup::TagInventory`], the catalog and limits in the [`Context`].
+
+pub mod answer;
+pub mod camera;
+pub mod chain;
+pub mod detect;
+pub mod intake;
+pub mod lookup;
+pub mod options;
+pub mod pose;
+
+use std::collections::BTreeMap;
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::time::Instant;
+
+pub use answer::{DetectionAnswer, IdentifyAnswer};
+pub use options::PhotoOptions;
+
+use camera::{CameraUsed, Intrinsics, NamedCamera};
+use chain::{ChainParams, ChainResult, ObservedLink, ObservedModule};
+use detect::{DetectorError, Detectors, TagDetector};
+use intake::{Intake, IntakeError, Limits};
+use lookup::{LocatedTag, ModuleStatus, RejectedTag, TagInventory};
+use pose::{LinkEstimate, TagObservation};
+
+use crate::model::Catalog;
+
+/// One photo with what is known of its camera.
+#[derive(Debug, Clone, Copy)]
+pub struct View<'a> {
+    pub image: &'a [u8],
+    /// Intrinsics given with the photo, for the image as stored.
+    pub intrinsics: Intrinsics,
+    /// The stored camera profile named for the photo, already fetched.
+    pub profile: Option<&'a NamedCamera>,
+}
+
+/// What the stages need besides the photos and the options.
+pub struct Context<'a> {
+    pub catalog: &'a Catalog,
+    pub inventory: &'a dyn TagInventory,
+    pub limits: Limits,
+    /// This thread's detectors (the C detector is not `Send`).
+    pub detectors: &'a mut Detectors,
+    /// Checked between stages: a job whose request gave up stops at the next one.
+    pub cancel: &'a Cancel,
+}
+
+/// Set when the request behind a job has stopped waiting for it.
+#[derive(Debug, Clone, Default)]
+pub struct Cancel(Arc<AtomicBool>);
+
+#[derive(Debug, thiserror::Error)]
+#[error("the request was cancelled or ran past its deadline")]
+pub struct Cancelled;
+
+impl Cancel {
+    pub fn cancel(&self) {
+        self.0.store(true, Ordering::Relaxed);
+    }
+
+    pub fn check(&self) -> Result<(), Cancelled> {
+        if self.0.load(Ordering::Relaxed) {
+            Err(Cancelled)
+        } else {
+            Ok(())
+        }
+    }
+}
+
+#[derive(Debug, thiserror::Error)]
+pub enum PipelineError {
+    #[error(transparent)]
+    Intake(#[from] IntakeError),
+    #[error("{0}")]
+    Options(String),
+    #[error(transparent)]
+    Detector(#[from] DetectorError),
+    #[error(
+        "camera profile `{name}` is for {pw} × {ph} images; this image is {w} × {h}, another shape"
+    )]
+    ProfileShape {
+        name: String,
+        pw: u32,
+        ph: u32,
+        w: u32,
+        h: u32,
+    },
+    #[error("inventory lookup failed: {0}")]
+    Lookup(String),
+    #[error("an identification takes exactly one photo for now; {0} were given")]
+    ViewCount(usize),
+    #[error(transparent)]
+    Cancelled(#[from] Cancelled),
+}
+
+/// Stage name → milliseconds.
+pub type Timings = BTreeMap<&'static str, f64>;
+
+/// Milliseconds since `since`, to the microsecond.
+pub fn ms(since: Instant) -> f64 {
+    (since.elapsed().as_secs_f64() * 1e6).round() / 1e3
+}
+
+/// What the first five stages make of a photo: tags, where they are in the inventory, the
+/// camera and every link's pose.
+pub struct Photo {
+    pub intake: Intake,
+    pub camera: Option<CameraUsed>,
+    /// Why there are no link poses, when there are none.
+    pub poses_unavailable: Option<String>,
+    pub located: Vec<LocatedTag>,
+    pub rejected: Vec<RejectedTag>,
+    pub estimates: Vec<LinkEstimate>,
+    pub warnings: Vec<String>,
+    pub timings: Timings,
+}
+
+/// The whole job's result.
+pub struct Identification {
+    /// With the URDF and Xacro as the options ask.
+    pub answer: IdentifyAnswer,
+    /// Always made when a module was placed, whatever the options ask, so a record can serve
+    /// them later.
+    pub urdf: Option<String>,
+    pub xacro: Option<String>,
+    /// What the stages found, for benchmarks and diagnostics.
+    pub photos: Vec<Photo>,
+    pub chain: Option<ChainResult>,
+}
+
+/// Stages 1–5 on one photo: intake, detect, lookup, camera, pose.
+pub fn examine(
+    view: &View,
+    options: &PhotoOptions,
+    context: &mut Context,
+) -> Result<Photo, PipelineError> {
+    let config = options.detector();
+    let mut timings = Timings::new();
+
+    let start = Instant::now();
+    let intake = intake::intake(view.image, context.limits)?;
+    timings.insert("decode", ms(start));
+    context.cancel.check()?;
+
+    let start = Instant::now();
+    let detections = context.detectors.get(&config)?.detect(&intake.gray);
+    timings.insert("detect", ms(start));
+    context.cancel.check()?;
+
+    let start = Instant::now();
+    let ids: Vec<u32> = detections.iter().map(|d| d.id).collect();
+    let resolved = context
+        .inventory
+        .resolve(&config.family, &ids)
+        .map_err(PipelineError::Lookup)?;
+    let (located, mut rejected) = lookup::lookup(&detections, &resolved);
+    timings.insert("lookup", ms(start));
+    let warnings = status_warnings(&located);
+
+    let camera = camera::choose(&intake, &view.intrinsics, view.profile)?;
+    let poses_unavailable = camera.is_none().then(|| camera::NO_CAMERA.to_string());
+
+    let mut estimates = Vec::new();
+    if let Some(used) = &camera {
+        let start = Instant::now();
+        estimates = pose::estimate_links(&used.camera, &located);
+        timings.insert("pose", ms(start));
+        rejected.extend(disagreeing_tags(&estimates, &located));
+    }
+    context.cancel.check()?;
+    Ok(Photo {
+        intake,
+        camera,
+        poses_unavailable,
+        located,
+        rejected,
+        estimates,
+        warnings,
+        timings,
+    })
+}
+
+/// The `/v1/detections` answer for one photo.
+pub fn detections(
+    view: &View,
+    options: &PhotoOptions,
+    context: &mut Context,
+) -> Result<DetectionAnswer, PipelineError> {
+    examine(view, options, context).map(answer::detections)
+}
+
+/// The whole pipeline: stages 1–5 on the photo, then the chain and the answer.
+pub fn identify(
+    views: &[View],
+    options: &PhotoOptions,
+    context: &mut Context,
+) -> Result<Identification, PipelineError> {
+    let [view] = views else {
+        return Err(PipelineError::ViewCount(views.len()));
+    };
+    let mut photo = examine(view, options, context)?;
+
+    let start = Instant::now();
+    let params = options.chain_params();
+    let chain = chain_of(&photo, context.catalog, &params, options.base.as_deref());
+    photo.timings.insert("chain", ms(start));
+    context.cancel.check()?;
+
+    let mut answer = match &chain {
+        Some((observed, result, warnings)) => {
+            answer::identification(&photo, observed, result, warnings.clone())
+        }
+        None => {
+            let reason = photo.poses_unavailable.clone().unwrap_or_default();
+            let empty = ChainResult::none(Vec::new(), vec![format!("no chain: {reason}")]);
+            answer::identification(&photo, &[], &empty, Vec::new())
+        }
+    };
+    let (urdf, xacro) = (answer.urdf.clone(), answer.xacro.take());
+    if !options.urdf.unwrap_or(true) {
+        answer.urdf = None;
+    }
+    if options.xacro.unwrap_or(false) {
+        answer.xacro = xacro.clone();
+    }
+    Ok(Identification {
+        answer,
+        urdf,
+        xacro,
+        photos: vec![photo],
+        chain: chain.map(|(_, result, _)| result),
+    })
+}
+
+/// A warning for every tag on a module that is not in service.
+fn status_warnings(located: &[LocatedTag]) -> Vec<String> {
+    located
+        .iter()
+        .filter(|tag| tag.module_status != ModuleStatus::Active)
+        .map(|tag| {
+            format!(
+                "tag {} is on {}, which is {}",
+                tag.detection.id,
+                tag.serial,
+                tag.module_status.as_str()
+            )
+        })
+        .collect()
+}
+
+/// The tags the pose stage left out of their link, as rejections with the reason.
+fn disagreeing_tags(estimates: &[LinkEstimate], located: &[LocatedTag]) -> Vec<RejectedTag> {
+    estimates
+        .iter()
+        .flat_map(|e| {
+            e.disagreeing.iter().map(move |(i, off)| {
+                RejectedTag::new(
+                    &located[*i].detection,
+                    format!(
+                        "its pose disagrees with the rest of link {} of {} ({off:.1} px off)",
+                        e.link, e.serial
+                    ),
+                )
+            })
+        })
+        .collect()
+}
+
+/// The detected modules with their observed links, for the chain search.
+pub fn observed_modules(
+    estimates: &[LinkEstimate],
+    located: &[LocatedTag],
+    catalog: &Catalog,
+) -> (Vec<ObservedModule>, Vec<String>) {
+    let mut by_serial: BTreeMap<String, ObservedModule> = BTreeMap::new();
+    let mut warnings = Vec::new();
+    for e in estimates {
+        let Some(spec) = catalog.types.get(&e.type_code) else {
+            warnings.push(format!(
+                "{} is of type {}, which the catalog no longer has",
+                e.serial, e.type_code
+            ));
+            continue;
+        };
+        let bus_id = e.used.first().and_then(|i| located[*i].bus_id);
+        let module = by_serial
+            .entry(e.serial.clone())
+            .or_insert_with(|| ObservedModule {
+                serial: e.serial.clone(),
+                spec: spec.clone(),
+                bus_id,
+                links: BTreeMap::new(),
+            });
+        let tags = e
+            .used
+            .iter()
+            .map(|i| {
+                let t = &located[*i];
+                (
+                    t.detection.id,
+                    TagObservation {
+                        corners: t.detection.corners,
+                        size: t.slot_geometry.size,
+                        slot: t.slot_geometry.origin.isometry(),
+                    },
+                )
+            })
+            .collect();
+        module.links.insert(
+            e.link.clone(),
+            ObservedLink {
+                pose: e.pose.pose,
+                alternative: e.pose.alternative,
+                tags,
+            },
+        );
+    }
+    (by_serial.into_values().collect(), warnings)
+}
+
+/// Stage 6 on an examined photo: the observed modules, the chain, and warnings about modules
+/// the catalog no longer has; `None` without a camera (no poses, no chain).
+fn chain_of(
+    photo: &Photo,
+    catalog: &Catalog,
+    params: &ChainParams,
+    base: Option<&str>,
+) -> Option<(Vec<ObservedModule>, ChainResult, Vec<String>)> {
+    let camera = photo.camera.as_ref()?;
+    let (observed, warnings) = observed_modules(&photo.estimates, &photo.located, catalog);
+    let result = chain::identify(&camera.camera, &observed, catalog, params, base);
+    Some((observed, result, warnings))
+}
