@@ -4,12 +4,12 @@
 mod common;
 
 use chainsight::catalog::DefaultCatalog;
-use chainsight::pipeline::lookup::ModuleStatus;
 use chainsight::model::Catalog;
 use chainsight::pipeline::chain::{self, ChainParams};
 use chainsight::pipeline::detect::{AprilTagDetector, DetectorConfig, TagDetector};
 use chainsight::pipeline::intake::{Limits, intake};
 use chainsight::pipeline::lookup::LocatedTag;
+use chainsight::pipeline::lookup::ModuleStatus;
 use chainsight::pipeline::observed_modules;
 use chainsight::pipeline::pose::estimate_links;
 use criterion::{Criterion, criterion_group, criterion_main};

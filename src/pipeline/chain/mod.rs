@@ -46,6 +46,13 @@ pub struct ChainParams {
     pub max_joint_sigma: f64,
     /// Nodes the tree search may visit before it settles for the best trees found so far.
     pub search_budget: usize,
+    /// Forests the search keeps, best first: the best and the runner-ups the ambiguity check
+    /// looks through for a different tree (several runner-ups are the same tree read with
+    /// another edge left out, so one is not enough).
+    pub forests_kept: usize,
+    /// A tag whose corners are further than this from where the refined chain puts them gets a
+    /// warning, pixels (a good fit is well under one; this flags a misplaced or moved tag).
+    pub tag_warning_rms: f64,
 }
 
 impl Default for ChainParams {
@@ -59,6 +66,8 @@ impl Default for ChainParams {
             neighbour_slack: 0.05,
             max_joint_sigma: 0.15,
             search_budget: 200_000,
+            forests_kept: 6,
+            tag_warning_rms: 4.0,
         }
     }
 }
@@ -71,6 +80,7 @@ impl ChainParams {
             ("min_translation_tolerance", self.min_translation_tolerance),
             ("max_edge_cost", self.max_edge_cost),
             ("max_joint_sigma", self.max_joint_sigma),
+            ("tag_warning_rms", self.tag_warning_rms),
         ];
         for (name, value) in positive {
             if !(value.is_finite() && value > 0.0) {
@@ -84,6 +94,12 @@ impl ChainParams {
             if !(value.is_finite() && value >= 0.0) {
                 return Err(format!("{name} must be zero or more, got {value}"));
             }
+        }
+        if !(1..=100).contains(&self.forests_kept) {
+            return Err(format!(
+                "forests_kept must be 1 to 100, got {}",
+                self.forests_kept
+            ));
         }
         if !(1..=10_000_000).contains(&self.search_budget) {
             return Err(format!(
@@ -322,8 +338,15 @@ fn main_component(
     (0..components.len()).max_by_key(|k| (components[*k].len(), std::cmp::Reverse(*k)))
 }
 
-/// The chain from the observed modules: candidates, the best forest, its main tree oriented
-/// from its base, joint angles and the chain-wide refinement.
+/// The chain from the observed modules:
+///
+/// 1. candidate connections between every pair of nearby modules (`matings`),
+/// 2. the best forests over them (`search`),
+/// 3. the main tree, oriented from its base,
+/// 4. the modules left out, and gaps where a hidden module would fit,
+/// 5. a different tree nearly as good (ambiguity),
+/// 6. joint angles and the chain-wide refinement (`refine`),
+/// 7. the status.
 pub fn identify(
     camera: &Camera,
     observed: &[ObservedModule],
@@ -333,7 +356,12 @@ pub fn identify(
 ) -> ChainResult {
     let mut warnings = Vec::new();
     let (candidates, nearest) = matings::candidates(observed, &catalog.sizes, params);
-    let (forests, finished) = search::best_forests(observed, &candidates, 6, params.search_budget);
+    let (forests, finished) = search::best_forests(
+        observed,
+        &candidates,
+        params.forests_kept,
+        params.search_budget,
+    );
     if !finished {
         warnings.push(format!(
             "the tree search stopped after {} nodes; the best tree found is not proven best",
@@ -351,6 +379,7 @@ pub fn identify(
     let Some(best) = forests.first() else {
         return ChainResult::none(candidates, warnings);
     };
+
     let components = search::components(observed.len(), &candidates, &best.edges);
     let main = main_component(observed, &components, base);
     let tree =
@@ -364,117 +393,20 @@ pub fn identify(
         ));
     }
 
-    // Modules outside the main tree, and where a hidden module would close the gap.
-    let mut unattached = Vec::new();
-    let mut gaps = Vec::new();
-    let max_span = catalog
-        .types
-        .values()
-        .map(|t| 2.0 * matings::reach(t))
-        .fold(0.0, f64::max);
-    for (k, component) in components.iter().enumerate() {
-        if Some(k) == main {
-            continue;
-        }
-        for m in component {
-            let module = &observed[*m];
-            let reason = if component.len() > 1 {
-                "connected to other detected modules, but not to the main chain".to_string()
-            } else {
-                match nearest[*m] {
-                    Some(n) => format!(
-                        "no connection fits within tolerance (closest: {} at cost {:.1}, limit {:.1})",
-                        observed[n.other].serial, n.cost, params.max_edge_cost
-                    ),
-                    None => "no detected module is near enough to be connected to it".into(),
-                }
-            };
-            unattached.push(Unattached {
-                serial: module.serial.clone(),
-                type_code: module.spec.code.clone(),
-                reason,
-            });
-        }
-        if let Some(main) = main {
-            let closest = component
-                .iter()
-                .flat_map(|a| components[main].iter().map(move |b| (*a, *b)))
-                .map(|(a, b)| {
-                    let (ma, mb) = (&observed[a], &observed[b]);
-                    let free = (ma.origin() - mb.origin()).norm()
-                        - matings::reach(&ma.spec)
-                        - matings::reach(&mb.spec);
-                    (a, b, free)
-                })
-                .min_by(|x, y| x.2.total_cmp(&y.2));
-            if let Some((a, b, free)) = closest
-                && free <= max_span + params.neighbour_slack
-            {
-                gaps.push(Gap {
-                    between: [observed[b].serial.clone(), observed[a].serial.clone()],
-                    distance: free.max(0.0),
-                    reason: format!(
-                        "{} and {} are close enough for a module the image does not show to sit between them",
-                        observed[b].serial, observed[a].serial
-                    ),
-                });
-            }
-        }
-    }
-
-    // A different tree nearly as good?
-    let alternative = tree.as_ref().and_then(|t| {
-        forests[1..]
-            .iter()
-            .filter(|f| {
-                f.edges.len() == best.edges.len() && f.cost - best.cost <= params.ambiguity_margin
-            })
-            .filter_map(|f| {
-                let components = search::components(observed.len(), &candidates, &f.edges);
-                let k = main_component(observed, &components, base)?;
-                build_tree(observed, &candidates, f, &components[k], base, catalog)
-            })
-            .find(|other| other.robot.chain() != t.robot.chain())
+    let unattached = unattached(observed, &components, main, &nearest, params);
+    let gaps = main.map_or_else(Vec::new, |main| {
+        gaps(observed, &components, main, catalog, params)
     });
-
-    let refined = tree.as_ref().map(|t| {
-        let from_connections: Vec<Option<f64>> = (0..t.robot.modules.len())
-            .map(|i| {
-                let m = t.observed[i];
-                best.edges
-                    .iter()
-                    .map(|e| &candidates[*e])
-                    .filter(|c| c.flange_of(m).is_some())
-                    .filter_map(|c| c.theta_of(m).map(|theta| (c.cost, theta)))
-                    .min_by(|x, y| x.0.total_cmp(&y.0))
-                    .map(|(_, theta)| theta)
-            })
-            .collect();
-        let start = refine::first_angles(&t.robot, observed, &t.observed, &from_connections);
-        refine::refine(
-            camera,
-            &t.robot,
-            observed,
-            &t.observed,
-            &start,
-            params.max_joint_sigma,
-        )
-    });
+    let alternative = tree
+        .as_ref()
+        .and_then(|t| alternative_tree(observed, &candidates, &forests, t, base, catalog, params));
+    let refined = tree
+        .as_ref()
+        .map(|t| refine_tree(camera, t, observed, &candidates, best, params));
     if let Some(r) = &refined {
-        for (id, module, rms) in &r.tag_rms {
-            if *rms > 4.0 {
-                warnings.push(format!(
-                    "tag {id} on module {module} is {rms:.1} px from where the refined chain puts it"
-                ));
-            }
-        }
-        if refined_angles_unknown(r) {
-            warnings.push(
-                "some joint angles are not determined by the image (see each joint's `determined`)"
-                    .into(),
-            );
-        }
+        warnings.extend(refinement_warnings(r, params));
     }
+
     let status = if alternative.is_some() || !finished {
         ChainStatus::Ambiguous
     } else if !unattached.is_empty() || tree.is_none() || base_missing {
@@ -492,6 +424,170 @@ pub fn identify(
         candidates,
         warnings,
     }
+}
+
+/// Every module outside the main tree, with why it is not attached.
+fn unattached(
+    observed: &[ObservedModule],
+    components: &[Vec<usize>],
+    main: Option<usize>,
+    nearest: &[Option<matings::Nearest>],
+    params: &ChainParams,
+) -> Vec<Unattached> {
+    let mut out = Vec::new();
+    for (k, component) in components.iter().enumerate() {
+        if Some(k) == main {
+            continue;
+        }
+        for m in component {
+            let module = &observed[*m];
+            let reason = if component.len() > 1 {
+                "connected to other detected modules, but not to the main chain".to_string()
+            } else {
+                match nearest[*m] {
+                    Some(n) => format!(
+                        "no connection fits within tolerance (closest: {} at cost {:.1}, limit {:.1})",
+                        observed[n.other].serial, n.cost, params.max_edge_cost
+                    ),
+                    None => "no detected module is near enough to be connected to it".into(),
+                }
+            };
+            out.push(Unattached {
+                serial: module.serial.clone(),
+                type_code: module.spec.code.clone(),
+                reason,
+            });
+        }
+    }
+    out
+}
+
+/// For every piece outside the main tree, its closest pair of modules to the main tree, when
+/// they are near enough for a module the image does not show to sit between them.
+fn gaps(
+    observed: &[ObservedModule],
+    components: &[Vec<usize>],
+    main: usize,
+    catalog: &Catalog,
+    params: &ChainParams,
+) -> Vec<Gap> {
+    // The longest module of the catalog, flange to flange.
+    let max_span = catalog
+        .types
+        .values()
+        .map(|t| 2.0 * matings::reach(t))
+        .fold(0.0, f64::max);
+    let mut out = Vec::new();
+    for (k, component) in components.iter().enumerate() {
+        if k == main {
+            continue;
+        }
+        let closest = component
+            .iter()
+            .flat_map(|a| components[main].iter().map(move |b| (*a, *b)))
+            .map(|(a, b)| {
+                let (ma, mb) = (&observed[a], &observed[b]);
+                let free = (ma.origin() - mb.origin()).norm()
+                    - matings::reach(&ma.spec)
+                    - matings::reach(&mb.spec);
+                (a, b, free)
+            })
+            .min_by(|x, y| x.2.total_cmp(&y.2));
+        if let Some((a, b, free)) = closest
+            && free <= max_span + params.neighbour_slack
+        {
+            out.push(Gap {
+                between: [observed[b].serial.clone(), observed[a].serial.clone()],
+                distance: free.max(0.0),
+                reason: format!(
+                    "{} and {} are close enough for a module the image does not show to sit between them",
+                    observed[b].serial, observed[a].serial
+                ),
+            });
+        }
+    }
+    out
+}
+
+/// A runner-up forest with as many connections, within the ambiguity margin of the best,
+/// whose main tree is a different chain.
+fn alternative_tree(
+    observed: &[ObservedModule],
+    candidates: &[Mating],
+    forests: &[Forest],
+    tree: &Tree,
+    base: Option<&str>,
+    catalog: &Catalog,
+    params: &ChainParams,
+) -> Option<Tree> {
+    let best = &forests[0];
+    forests[1..]
+        .iter()
+        .filter(|f| {
+            f.edges.len() == best.edges.len() && f.cost - best.cost <= params.ambiguity_margin
+        })
+        .filter_map(|f| {
+            let components = search::components(observed.len(), candidates, &f.edges);
+            let k = main_component(observed, &components, base)?;
+            build_tree(observed, candidates, f, &components[k], base, catalog)
+        })
+        .find(|other| other.robot.chain() != tree.robot.chain())
+}
+
+/// First joint angles (from two tag bundles, else from the connection that fixed them) and
+/// the chain-wide refinement of the tree.
+fn refine_tree(
+    camera: &Camera,
+    tree: &Tree,
+    observed: &[ObservedModule],
+    candidates: &[Mating],
+    forest: &Forest,
+    params: &ChainParams,
+) -> Refined {
+    let from_connections: Vec<Option<f64>> = tree
+        .observed
+        .iter()
+        .map(|&m| {
+            forest
+                .edges
+                .iter()
+                .map(|e| &candidates[*e])
+                .filter(|c| c.flange_of(m).is_some())
+                .filter_map(|c| c.theta_of(m).map(|theta| (c.cost, theta)))
+                .min_by(|x, y| x.0.total_cmp(&y.0))
+                .map(|(_, theta)| theta)
+        })
+        .collect();
+    let start = refine::first_angles(&tree.robot, observed, &tree.observed, &from_connections);
+    refine::refine(
+        camera,
+        &tree.robot,
+        observed,
+        &tree.observed,
+        &start,
+        params.max_joint_sigma,
+    )
+}
+
+/// Tags far from where the refined chain puts them, and joints the image leaves open.
+fn refinement_warnings(refined: &Refined, params: &ChainParams) -> Vec<String> {
+    let mut warnings: Vec<String> = refined
+        .tag_rms
+        .iter()
+        .filter(|(_, _, rms)| *rms > params.tag_warning_rms)
+        .map(|(id, module, rms)| {
+            format!(
+                "tag {id} on module {module} is {rms:.1} px from where the refined chain puts it"
+            )
+        })
+        .collect();
+    if refined_angles_unknown(refined) {
+        warnings.push(
+            "some joint angles are not determined by the image (see each joint's `determined`)"
+                .into(),
+        );
+    }
+    warnings
 }
 
 fn refined_angles_unknown(r: &Refined) -> bool {
