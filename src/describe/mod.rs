@@ -246,3 +246,98 @@ pub fn describe(robot: &Robot, name: &str, angles: &[f64], bus_ids: &[Option<i64
         joint_states,
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::catalog::DefaultCatalog;
+    use crate::model::{Catalog, parse};
+
+    fn arm() -> Robot {
+        let catalog: Catalog = DefaultCatalog::load().unwrap().into();
+        let mut robot =
+            Robot::from_assembly(&parse("I-T0-T0-A-i0-t180-g90").unwrap().assembly, &catalog)
+                .unwrap();
+        for (k, m) in robot.modules.iter_mut().enumerate() {
+            m.serial = Some(format!("S-{k}"));
+        }
+        robot
+    }
+
+    #[test]
+    fn the_description_gives_parents_connection_angles_and_every_joint_state() {
+        let robot = arm();
+        let angles: Vec<f64> = (0..robot.modules.len()).map(|k| 0.1 * k as f64).collect();
+        let d = describe(&robot, "arm", &angles, &[]);
+        let parents: Vec<Option<usize>> = d.modules.iter().map(|m| m.parent).collect();
+        assert_eq!(
+            parents,
+            [None, Some(0), Some(1), Some(2), Some(3), Some(4), Some(5)]
+        );
+        let connection: Vec<Option<i32>> = d.modules.iter().map(|m| m.connection_angle).collect();
+        assert_eq!(
+            connection,
+            [
+                None,
+                Some(0),
+                Some(0),
+                Some(0),
+                Some(0),
+                Some(180),
+                Some(90)
+            ]
+        );
+        let joints = robot.joint_modules();
+        assert_eq!(d.joint_states.len(), joints.len());
+        for j in joints {
+            let joint = d.modules[j].joint.as_ref().expect("a joint module");
+            assert_eq!(joint.angle, angles[j]);
+            assert_eq!(d.joint_states[&joint.name], serde_json::json!(angles[j]));
+        }
+        assert_eq!(d.modules[6].serial.as_deref(), Some("S-6"));
+    }
+
+    #[test]
+    fn the_urdf_is_one_tree_of_its_links_with_a_revolute_joint_per_joint_module() {
+        let robot = arm();
+        let urdf = to_urdf(&robot, "arm", &[]);
+        let doc = roxmltree::Document::parse(&urdf).unwrap();
+        let links: Vec<&str> = doc
+            .descendants()
+            .filter(|n| n.has_tag_name("link"))
+            .filter_map(|n| n.attribute("name"))
+            .collect();
+        let unique: std::collections::HashSet<&&str> = links.iter().collect();
+        assert_eq!(unique.len(), links.len(), "link names are unique");
+        let joints: Vec<roxmltree::Node> = doc
+            .root_element()
+            .children()
+            .filter(|n| n.has_tag_name("joint"))
+            .collect();
+        let mut children = std::collections::HashSet::new();
+        for joint in &joints {
+            let end = |tag: &str| {
+                joint
+                    .children()
+                    .find(|c| c.has_tag_name(tag))
+                    .and_then(|c| c.attribute("link"))
+                    .unwrap()
+            };
+            assert!(links.contains(&end("parent")) && links.contains(&end("child")));
+            assert!(children.insert(end("child")), "a link has one parent");
+        }
+        // A tree: every link but the root is some joint's child.
+        assert_eq!(children.len(), links.len() - 1);
+        let revolute = joints
+            .iter()
+            .filter(|j| j.attribute("type") == Some("revolute"))
+            .count();
+        assert_eq!(revolute, robot.joint_modules().len());
+
+        let xacro = to_xacro(&robot, "arm", &[]);
+        assert!(
+            xacro.contains("xacro:macro name=\"chainsight_T\""),
+            "{xacro}"
+        );
+    }
+}

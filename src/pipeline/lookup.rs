@@ -133,3 +133,79 @@ pub fn lookup(
     }
     (located, rejected)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::catalog::DefaultCatalog;
+
+    fn detection(id: u32) -> Detection {
+        Detection {
+            family: "tag36h11".into(),
+            id,
+            hamming: 0,
+            decision_margin: 50.0,
+            corners: [[0.0, 0.0], [10.0, 0.0], [10.0, 10.0], [0.0, 10.0]],
+            center: [5.0, 5.0],
+        }
+    }
+
+    #[test]
+    fn known_tags_are_placed_and_unknown_or_repeated_ones_rejected_with_the_reason() {
+        let catalog = DefaultCatalog::load().unwrap();
+        let t = catalog.module_types.iter().find(|t| t.code == "T").unwrap();
+        let slot = t.tag_slots[1].clone();
+        let inventory: HashMap<u32, Resolved> = [(
+            5,
+            Resolved {
+                serial: "T-001".into(),
+                type_code: "T".into(),
+                status: ModuleStatus::Damaged,
+                bus_id: Some(3),
+                slot: slot.clone(),
+            },
+        )]
+        .into();
+        let detections: Vec<Detection> = [5, 7, 9, 9].into_iter().map(detection).collect();
+        let ids: Vec<u32> = detections.iter().map(|d| d.id).collect();
+        let resolved = inventory.resolve("tag36h11", &ids).unwrap();
+        assert_eq!(resolved.len(), 1);
+        let (located, rejected) = lookup(&detections, &resolved);
+
+        assert_eq!(located.len(), 1);
+        let tag = &located[0];
+        assert_eq!(
+            (tag.serial.as_str(), tag.type_code.as_str()),
+            ("T-001", "T")
+        );
+        assert_eq!(
+            (tag.link.as_str(), tag.slot.as_str()),
+            (slot.link.as_str(), slot.name.as_str())
+        );
+        assert_eq!(tag.module_status, ModuleStatus::Damaged);
+        assert_eq!(tag.bus_id, Some(3));
+
+        let reasons: Vec<(u32, &str)> =
+            rejected.iter().map(|r| (r.id, r.reason.as_str())).collect();
+        assert_eq!(
+            reasons,
+            vec![
+                (7, "not in the inventory"),
+                (9, "the same ID was detected more than once"),
+                (9, "the same ID was detected more than once"),
+            ]
+        );
+    }
+
+    #[test]
+    fn module_status_names_round_trip() {
+        for status in [
+            ModuleStatus::Active,
+            ModuleStatus::Damaged,
+            ModuleStatus::Retired,
+        ] {
+            assert_eq!(ModuleStatus::parse(status.as_str()), Some(status));
+        }
+        assert_eq!(ModuleStatus::parse("lost"), None);
+    }
+}

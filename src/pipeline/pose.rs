@@ -397,3 +397,76 @@ pub fn estimate_links(
     }
     out
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn camera() -> Camera {
+        Camera::with_fov(1280, 960, 1.0)
+    }
+
+    /// The exact corners of a tag of `size` at `pose` (T_camera_tag).
+    fn corners_of(camera: &Camera, pose: &Isometry3<f64>, size: f64) -> [[f64; 2]; 4] {
+        square_corners(size).map(|c| {
+            let p = camera.project(&(pose * c)).expect("in front of the camera");
+            [p.x, p.y]
+        })
+    }
+
+    fn at(x: f64, y: f64, z: f64, roll: f64, pitch: f64, yaw: f64) -> Isometry3<f64> {
+        Isometry3::from_parts(
+            Translation3::new(x, y, z),
+            UnitQuaternion::from_euler_angles(roll, pitch, yaw),
+        )
+    }
+
+    #[test]
+    fn a_tilted_tag_gives_its_true_pose_first_and_its_mirror_second() {
+        let camera = camera();
+        let truth = at(0.05, -0.02, 0.6, 0.5, -0.3, 0.2);
+        let corners = corners_of(&camera, &truth, 0.05);
+        let poses = tag_poses(&camera, &corners, 0.05).unwrap();
+        assert!(poses.best_rms < 1e-6, "{}", poses.best_rms);
+        assert!(poses.best.rotation.angle_to(&truth.rotation) < 1e-6);
+        assert!((poses.best.translation.vector - truth.translation.vector).norm() < 1e-6);
+        // The other solution is the mirror: another rotation, explaining the corners worse.
+        assert!(poses.other.rotation.angle_to(&truth.rotation) > 0.1);
+        assert!(poses.other_rms > poses.best_rms);
+    }
+
+    #[test]
+    fn a_link_pose_fits_all_its_tags_and_leaves_out_one_that_disagrees() {
+        let camera = camera();
+        let link = at(-0.03, 0.04, 0.8, 0.4, 0.6, -0.3);
+        // Two tags on faces a quarter turn apart, and a third on the front.
+        let slots = [
+            at(0.03, 0.0, 0.0, 0.0, std::f64::consts::FRAC_PI_2, 0.0),
+            at(0.0, 0.03, 0.0, -std::f64::consts::FRAC_PI_2, 0.0, 0.0),
+            at(0.0, 0.0, 0.03, 0.0, 0.0, 0.0),
+        ];
+        let mut tags: Vec<TagObservation> = slots
+            .iter()
+            .map(|slot| TagObservation {
+                corners: corners_of(&camera, &(link * slot), 0.04),
+                size: 0.04,
+                slot: *slot,
+            })
+            .collect();
+        let fitted = link_pose(&camera, &tags).unwrap();
+        assert!(fitted.rms < 1e-6, "{}", fitted.rms);
+        assert!(fitted.pose.rotation.angle_to(&link.rotation) < 1e-6);
+        assert!((fitted.pose.translation.vector - link.translation.vector).norm() < 1e-6);
+        assert!(fitted.outliers.is_empty());
+        assert!(!fitted.ambiguous, "tags on two faces leave one pose");
+
+        // The third tag's corners 15 px off: it is left out and the pose stays.
+        for c in &mut tags[2].corners {
+            c[0] += 15.0;
+        }
+        let fitted = link_pose(&camera, &tags).unwrap();
+        assert_eq!(fitted.outliers, vec![2]);
+        assert!(fitted.tag_rms[2] > OUTLIER_RMS);
+        assert!((fitted.pose.translation.vector - link.translation.vector).norm() < 1e-6);
+    }
+}

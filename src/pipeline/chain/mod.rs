@@ -823,4 +823,119 @@ mod tests {
         assert_eq!(with.status, ChainStatus::Complete, "{:?}", with.unattached);
         assert_eq!(with.tree.unwrap().robot.chain(), robot.chain());
     }
+
+    #[test]
+    fn matings_read_each_true_connection_cheapest_and_skip_a_module_out_of_reach() {
+        let catalog = catalog();
+        let (robot, _, _, mut observed) = seen(&catalog, "I-T90-T180-A0-g0", 0.4, 0.7);
+        let params = ChainParams::default();
+        let (candidates, _) = matings::candidates(&observed, &catalog.sizes, &params);
+        for (k, module) in robot.modules.iter().enumerate() {
+            let Some(mount) = &module.mount else { continue };
+            let pair = (mount.parent.min(k), mount.parent.max(k));
+            let cheapest = candidates
+                .iter()
+                .filter(|c| (c.a, c.b) == pair)
+                .min_by(|x, y| x.cost.total_cmp(&y.cost))
+                .unwrap_or_else(|| panic!("no candidate between modules {pair:?}"));
+            assert_eq!(cheapest.angle, mount.angle, "modules {pair:?}");
+            assert!(cheapest.cost < 1e-3, "exact poses, cost {}", cheapest.cost);
+        }
+        // Candidates come cheapest first.
+        assert!(candidates.windows(2).all(|w| w[0].cost <= w[1].cost));
+
+        // The tool moved 2 m away: nothing can reach it (Eq. 1).
+        let far = observed.len() - 1;
+        for link in observed[far].links.values_mut() {
+            link.pose.translation.vector.x += 2.0;
+        }
+        let (candidates, nearest) = matings::candidates(&observed, &catalog.sizes, &params);
+        assert!(candidates.iter().all(|c| c.a != far && c.b != far));
+        assert!(nearest[far].is_none());
+    }
+
+    #[test]
+    fn the_search_finds_the_cheapest_valid_forest_using_each_flange_once() {
+        let catalog = catalog();
+        let (_, _, _, observed) = seen(&catalog, "I-T0-T90-A0", 0.5, 1.1);
+        let (mut candidates, _) =
+            matings::candidates(&observed, &catalog.sizes, &ChainParams::default());
+        // A bogus reading cheaper than any: the flange the best connection uses on one module,
+        // mated to a third module. Taking both would use that flange twice.
+        let first = candidates[0].clone();
+        let third = (0..observed.len())
+            .find(|m| *m != first.a && *m != first.b)
+            .unwrap();
+        let (a, flange_a, b, flange_b) = if first.a < third {
+            (first.a, first.flange_a, third, 0)
+        } else {
+            (third, 0, first.a, first.flange_a)
+        };
+        candidates.insert(
+            0,
+            Mating {
+                a,
+                flange_a,
+                b,
+                flange_b,
+                cost: 0.0,
+                ..first
+            },
+        );
+        assert!(candidates.len() <= 20, "{} candidates", candidates.len());
+        let (forests, finished) = search::best_forests(&observed, &candidates, 6, 200_000);
+        assert!(finished);
+        let best = &forests[0];
+
+        let mut flanges = std::collections::HashSet::new();
+        for e in &best.edges {
+            let m = &candidates[*e];
+            assert!(flanges.insert((m.a, m.flange_a)), "flange used twice");
+            assert!(flanges.insert((m.b, m.flange_b)), "flange used twice");
+        }
+
+        // Every subset of candidates, by brute force: the most connections, then the least
+        // cost, among acyclic, flange-disjoint, orientable ones.
+        let n = observed.len();
+        let mut brute: Option<(usize, f64)> = None;
+        for mask in 0u32..(1 << candidates.len()) {
+            let edges: Vec<usize> = (0..candidates.len())
+                .filter(|k| mask & (1 << k) != 0)
+                .collect();
+            if edges.len() >= n {
+                continue;
+            }
+            let mut used = std::collections::HashSet::new();
+            let mut root: Vec<usize> = (0..n).collect();
+            let find = |root: &Vec<usize>, mut x: usize| {
+                while root[x] != x {
+                    x = root[x];
+                }
+                x
+            };
+            let mut valid = true;
+            for e in &edges {
+                let m = &candidates[*e];
+                let (ra, rb) = (find(&root, m.a), find(&root, m.b));
+                valid &=
+                    ra != rb && used.insert((m.a, m.flange_a)) && used.insert((m.b, m.flange_b));
+                root[ra] = rb;
+            }
+            if !valid || !search::orientable(&observed, &candidates, &edges) {
+                continue;
+            }
+            let cost: f64 = edges.iter().map(|e| candidates[*e].cost).sum();
+            if brute.is_none_or(|(len, c)| edges.len() > len || (edges.len() == len && cost < c)) {
+                brute = Some((edges.len(), cost));
+            }
+        }
+        let (len, cost) = brute.unwrap();
+        assert_eq!(best.edges.len(), len);
+        assert!((best.cost - cost).abs() < 1e-9, "{} vs {cost}", best.cost);
+        // Kept forests come best first.
+        assert!(forests.windows(2).all(|w| {
+            w[0].edges.len() > w[1].edges.len()
+                || (w[0].edges.len() == w[1].edges.len() && w[0].cost <= w[1].cost)
+        }));
+    }
 }

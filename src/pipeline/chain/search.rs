@@ -237,7 +237,7 @@ pub fn orient(
     })
 }
 
-fn orientable(modules: &[ObservedModule], matings: &[Mating], edges: &[usize]) -> bool {
+pub(super) fn orientable(modules: &[ObservedModule], matings: &[Mating], edges: &[usize]) -> bool {
     components(modules.len(), matings, edges).iter().all(|c| {
         c.iter()
             .any(|r| orient(modules, matings, edges, *r).is_some())
