@@ -60,9 +60,11 @@ pub fn jacobian<P: Problem>(problem: &P, at: &P::Point, r: &DVector<f64>) -> DMa
     for c in 0..dim {
         let h = problem.difference_step(at, c);
         step[c] = h;
-        let moved = DVector::from_vec(problem.residuals(&problem.moved(at, &step)));
+        let moved = problem.residuals(&problem.moved(at, &step));
         step[c] = 0.0;
-        jacobian.set_column(c, &((moved - r) / h));
+        for (i, (m, r)) in moved.iter().zip(r.iter()).enumerate() {
+            jacobian[(i, c)] = (m - r) / h;
+        }
     }
     jacobian
 }
@@ -91,8 +93,9 @@ pub fn minimise<P: Problem>(
     for _ in 0..settings.max_iterations {
         iterations += 1;
         let jacobian = jacobian(problem, &point, &r);
-        let jt_j = jacobian.transpose() * &jacobian;
-        let jt_r = jacobian.transpose() * &r;
+        let jt = jacobian.transpose();
+        let jt_j = &jt * &jacobian;
+        let jt_r = &jt * &r;
         let mut improved = false;
         for _ in 0..DAMPING_TRIES {
             let mut damped = jt_j.clone();

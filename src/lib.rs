@@ -9,6 +9,7 @@ pub mod catalog;
 pub mod db;
 pub mod describe;
 pub mod http;
+pub mod identify_command;
 pub mod labels;
 pub mod least_squares;
 pub mod model;

@@ -17,6 +17,9 @@ enum Command {
     Serve(Settings),
     /// Render a synthetic scene of a robot with its ground truth.
     Render(Box<chainsight::scenes::RenderArgs>),
+    /// Identify the robot in a photo against the inventory, without the service; prints the
+    /// answer as JSON (nothing is stored).
+    Identify(chainsight::identify_command::IdentifyArgs),
 }
 
 async fn shutdown_signal() {
@@ -57,6 +60,11 @@ async fn main() -> anyhow::Result<()> {
         Command::Render(args) => {
             let (image, truth) = chainsight::scenes::run(*args).await?;
             println!("wrote {} and {}", image.display(), truth.display());
+            Ok(())
+        }
+        Command::Identify(args) => {
+            let answer = chainsight::identify_command::run(args).await?;
+            println!("{}", serde_json::to_string_pretty(&answer)?);
             Ok(())
         }
     }

@@ -118,6 +118,14 @@ pub async fn get(pool: &SqlitePool, name: &str) -> Result<CameraRecord> {
     from_row(&row)
 }
 
+/// A stored profile as the pipeline takes it.
+pub async fn named(pool: &SqlitePool, name: &str) -> Result<crate::pipeline::camera::NamedCamera> {
+    Ok(crate::pipeline::camera::NamedCamera {
+        name: name.to_string(),
+        camera: get(pool, name).await?.profile.camera,
+    })
+}
+
 type Query<'q> = sqlx::query::Query<'q, sqlx::Sqlite, sqlx::sqlite::SqliteArguments>;
 
 /// Binds width, height, fx, fy, cx, cy and distortion, in that order.

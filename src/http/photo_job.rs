@@ -115,20 +115,13 @@ async fn requested_profile(
     options: &PhotoOptions,
 ) -> ApiResult<Option<NamedCamera>> {
     match &options.camera {
-        Some(name) if options.fx.is_none() => {
-            let record = db::cameras::get(&state.pool, name)
-                .await
-                .map_err(|e| match e {
-                    db::Error::NotFound(_) => {
-                        ApiError::BadQuery(format!("no camera profile `{name}`"))
-                    }
-                    other => other.into(),
-                })?;
-            Ok(Some(NamedCamera {
-                name: name.clone(),
-                camera: record.profile.camera,
-            }))
-        }
+        Some(name) if options.fx.is_none() => db::cameras::named(&state.pool, name)
+            .await
+            .map(Some)
+            .map_err(|e| match e {
+                db::Error::NotFound(_) => ApiError::BadQuery(format!("no camera profile `{name}`")),
+                other => other.into(),
+            }),
         _ => Ok(None),
     }
 }

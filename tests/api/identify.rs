@@ -396,3 +396,47 @@ async fn overload_gets_503_with_retry_after_and_every_accepted_photo_is_right() 
     let again = identify(&app, &query, png).await;
     assert_eq!(again.status, 200, "healthy afterwards: {}", again.body);
 }
+
+/// `chainsight identify` runs the pipeline's entry on a file, against a database of its own:
+/// its answer is the one the service gives for the same photo and options.
+#[tokio::test]
+async fn the_identify_command_answers_as_the_service_does() {
+    let examples = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples");
+    let photo = examples.join("fig8a-manipulator.jpg");
+    let truth: Value =
+        serde_json::from_slice(&std::fs::read(examples.join("fig8a-manipulator.json")).unwrap())
+            .unwrap();
+    let c = &truth["camera"];
+    let dir = tempfile::tempdir().unwrap();
+    let answer = chainsight::identify_command::run(chainsight::identify_command::IdentifyArgs {
+        database: dir.path().join("offline.db"),
+        options: json!({"fx": c["fx"], "fy": c["fy"], "cx": c["cx"], "cy": c["cy"]}).to_string(),
+        photo: photo.clone(),
+    })
+    .await
+    .unwrap();
+    let answer = serde_json::to_value(&answer).unwrap();
+    assert_eq!(answer["status"], "complete", "{}", summary(&answer));
+    assert_eq!(answer["chain"], truth["chain"]);
+
+    let app = spawn_app().await;
+    let reply = app
+        .send_raw(
+            Method::POST,
+            &format!("/v1/identify?{}", intrinsics(&truth)),
+            "image/jpeg",
+            std::fs::read(&photo).unwrap(),
+        )
+        .await;
+    assert_eq!(reply.status, 200, "{}", reply.body);
+    for key in [
+        "status",
+        "chain",
+        "serials",
+        "joint_states",
+        "unattached",
+        "urdf",
+    ] {
+        assert_eq!(reply.body[key], answer[key], "{key}");
+    }
+}

@@ -1,0 +1,78 @@
+//! `chainsight identify`: photos through the pipeline's entry on this machine, against an
+//! inventory database, without the service; prints the answer `/v1/identify` would give
+//! (nothing is stored). The thin layer between the database, the files and the pipeline.
+
+use std::path::PathBuf;
+
+use anyhow::Context as _;
+
+use crate::db;
+use crate::db::tags::BlockingInventory;
+use crate::pipeline::camera::NamedCamera;
+use crate::pipeline::detect::Detectors;
+use crate::pipeline::intake::Limits;
+use crate::pipeline::{self, Cancel, Context, IdentifyAnswer, PhotoOptions, View};
+
+#[derive(Debug, Clone, clap::Args)]
+pub struct IdentifyArgs {
+    /// The inventory to look tags up in (created and seeded if missing).
+    #[arg(long, env = "CHAINSIGHT_DATABASE", default_value = "./chainsight.db")]
+    pub database: PathBuf,
+    /// The request options as JSON, as in the `options` part of `/v1/identify`, e.g.
+    /// '{"fx":1171.5,"base":"I-001"}'.
+    #[arg(long, default_value = "{}")]
+    pub options: String,
+    /// The photo (JPEG or PNG).
+    pub photo: PathBuf,
+}
+
+/// Identifies the photo `args` names.
+pub async fn run(args: IdentifyArgs) -> anyhow::Result<IdentifyAnswer> {
+    let options: PhotoOptions =
+        serde_json::from_str(&args.options).context("--options is not valid options JSON")?;
+    options.validate().map_err(anyhow::Error::msg)?;
+    let image =
+        std::fs::read(&args.photo).with_context(|| format!("reading {}", args.photo.display()))?;
+    let pool = db::connect(&args.database).await?;
+    db::seed_once(&pool, true).await?;
+    let profile = match &options.camera {
+        Some(name) if options.fx.is_none() => Some(db::cameras::named(&pool, name).await?),
+        _ => None,
+    };
+    let catalog = db::load_catalog(&pool).await?;
+    let inventory = BlockingInventory::new(&pool);
+    // The inventory is read from this thread through the runtime, as a worker does.
+    let answer = tokio::task::spawn_blocking(move || {
+        identify(&image, &options, profile.as_ref(), &catalog, &inventory)
+    })
+    .await??;
+    pool.close().await;
+    Ok(answer)
+}
+
+fn identify(
+    image: &[u8],
+    options: &PhotoOptions,
+    profile: Option<&NamedCamera>,
+    catalog: &crate::model::Catalog,
+    inventory: &BlockingInventory,
+) -> anyhow::Result<IdentifyAnswer> {
+    let view = View {
+        image,
+        intrinsics: options.intrinsics(),
+        profile,
+    };
+    let mut detectors = Detectors::default();
+    let mut context = Context {
+        catalog,
+        inventory,
+        // A file of the operator's own, on the operator's machine: no request limits.
+        limits: Limits {
+            max_bytes: usize::MAX,
+            max_pixels: u64::MAX,
+        },
+        detectors: &mut detectors,
+        cancel: &Cancel::default(),
+    };
+    Ok(pipeline::identify(&[view], options, &mut context)?.answer)
+}
