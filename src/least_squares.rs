@@ -69,6 +69,32 @@ pub fn jacobian<P: Problem>(problem: &P, at: &P::Point, r: &DVector<f64>) -> DMa
     jacobian
 }
 
+/// Up to this many parameters (a rigid pose) JᵀJ and Jᵀr are summed directly: at that size
+/// the general matrix product's packing costs more than the product itself.
+const DIRECT_PRODUCT_MAX_DIM: usize = 6;
+
+/// JᵀJ and Jᵀr.
+fn normal_equations(jacobian: &DMatrix<f64>, r: &DVector<f64>) -> (DMatrix<f64>, DVector<f64>) {
+    let dim = jacobian.ncols();
+    if dim > DIRECT_PRODUCT_MAX_DIM {
+        let jt = jacobian.transpose();
+        return (&jt * jacobian, &jt * r);
+    }
+    let mut jt_j = DMatrix::<f64>::zeros(dim, dim);
+    let mut jt_r = DVector::<f64>::zeros(dim);
+    for a in 0..dim {
+        let column = jacobian.column(a);
+        jt_r[a] = (0..r.len()).map(|i| column[i] * r[i]).sum();
+        for b in a..dim {
+            let other = jacobian.column(b);
+            let v: f64 = (0..r.len()).map(|i| column[i] * other[i]).sum();
+            jt_j[(a, b)] = v;
+            jt_j[(b, a)] = v;
+        }
+    }
+    (jt_j, jt_r)
+}
+
 /// Levenberg–Marquardt from `start`, with damping scaled by the diagonal of JᵀJ (Marquardt's
 /// form, so parameters of different units are treated alike).
 pub fn minimise<P: Problem>(
@@ -93,9 +119,7 @@ pub fn minimise<P: Problem>(
     for _ in 0..settings.max_iterations {
         iterations += 1;
         let jacobian = jacobian(problem, &point, &r);
-        let jt = jacobian.transpose();
-        let jt_j = &jt * &jacobian;
-        let jt_r = &jt * &r;
+        let (jt_j, jt_r) = normal_equations(&jacobian, &r);
         let mut improved = false;
         for _ in 0..DAMPING_TRIES {
             let mut damped = jt_j.clone();
@@ -188,6 +212,15 @@ mod tests {
         let j = jacobian(&problem, &solution.point, &solution.residuals);
         // ∂r/∂a at x = 0 is exp(0) = 1.
         assert!((j[(0, 0)] - 1.0).abs() < 1e-5);
+    }
+
+    #[test]
+    fn small_normal_equations_match_the_matrix_product() {
+        let j = DMatrix::from_fn(9, 4, |i, k| ((i * 7 + k * 3) % 5) as f64 - 1.5);
+        let r = DVector::from_fn(9, |i, _| i as f64 * 0.25 - 1.0);
+        let (jt_j, jt_r) = normal_equations(&j, &r);
+        assert!((jt_j - j.transpose() * &j).abs().max() < 1e-12);
+        assert!((jt_r - j.transpose() * &r).abs().max() < 1e-12);
     }
 
     #[test]
