@@ -757,8 +757,10 @@ paths:
         link poses, the chain search and a chain-wide refinement on a worker thread.
 
         `status` is `complete` (every detected module placed in one tree, every connection
-        within tolerance, no other tree close), `partial` (a module is unattached: see
-        `unattached` and `gaps`), or `ambiguous` (a second tree costs at most
+        within tolerance, no other tree close, and the robot known to end there: no free port
+        at an end of the tree, or `expect`/`expect_modules` met), `partial` (a module is
+        unattached: see `unattached` and `gaps`; an end is open: see `open_ends`; or the
+        expectation is not met: see `expectation`), or `ambiguous` (a second tree costs at most
         `ambiguity_margin` more; it is under `alternative`).
 
         The base: `base` names it; otherwise, among the modules that can be the base of the
@@ -894,6 +896,22 @@ paths:
           schema:
             type: number
             default: 3
+        - name: expect
+          in: query
+          description: |
+            The serials the robot is made of, comma-separated. The answer is `complete` only
+            when exactly these are placed in one tree; `expectation` names the missing and the
+            extra ones. Without `expect` or `expect_modules`, a free port at an end of the tree
+            (`open_ends`) makes the answer `partial`: the photo cannot show that nothing sits there.
+          schema:
+            type: string
+          example: I-001,T-001,T-002,A-001,t-001,i-001,g-001
+        - name: expect_modules
+          in: query
+          description: The number of modules the robot is made of (instead of `expect`).
+          schema:
+            type: integer
+            minimum: 1
       requestBody:
         required: true
         content:
@@ -1848,6 +1866,11 @@ components:
           type: number
         ambiguity_margin:
           type: number
+        expect:
+          type: string
+        expect_modules:
+          type: integer
+          minimum: 1
     IdentificationSummary:
       type: object
       required: [id, state, status, chain, serials, photo_sha256, async, created_at, finished_at]
@@ -1950,7 +1973,7 @@ components:
     IdentifyAnswer:
       type: object
       additionalProperties: false
-      required: [id, status, chain, serials, base, cost, modules, base_pose, joint_states, alternative, unattached, gaps, rejected, residuals, image, camera, tags, warnings, timings_ms, urdf, xacro]
+      required: [id, status, chain, serials, base, cost, modules, base_pose, joint_states, alternative, unattached, gaps, open_ends, expectation, rejected, residuals, image, camera, tags, warnings, timings_ms, urdf, xacro]
       properties:
         id:
           description: The identification's ID (`/v1/identifications/{id}`).
@@ -2044,6 +2067,51 @@ components:
                 type: number
               reason:
                 type: string
+        open_ends:
+          description: |
+            Free ports of the tree (a chain end that is not a tool, a hub's empty port): a module
+            the photo does not show could sit there. Without a met `expect`, any makes the
+            answer `partial`.
+          type: array
+          items:
+            type: object
+            additionalProperties: false
+            required: [serial, type, port, reason]
+            properties:
+              serial:
+                type: string
+              type:
+                type: string
+              port:
+                type: string
+              reason:
+                type: string
+        expectation:
+          description: "`expect` or `expect_modules` held against the tree; null when neither was given."
+          oneOf:
+            - type: "null"
+            - type: object
+              additionalProperties: false
+              required: [modules, placed, missing, extra, met]
+              properties:
+                modules:
+                  description: Modules expected.
+                  type: integer
+                placed:
+                  description: Modules placed in the tree.
+                  type: integer
+                missing:
+                  description: Expected serials not placed.
+                  type: array
+                  items:
+                    type: string
+                extra:
+                  description: Placed serials not expected.
+                  type: array
+                  items:
+                    type: string
+                met:
+                  type: boolean
         rejected:
           type: array
           items:

@@ -63,7 +63,16 @@ fn stages(c: &mut Criterion) {
         let (observed, _) = observed_modules(&estimates, &located, &model_catalog);
         let params = ChainParams::default();
         group.bench_function("chain", |b| {
-            b.iter(|| chain::identify(&scene.camera, &observed, &model_catalog, &params, None))
+            b.iter(|| {
+                chain::identify(
+                    &scene.camera,
+                    &observed,
+                    &model_catalog,
+                    &params,
+                    None,
+                    None,
+                )
+            })
         });
         group.finish();
     }

@@ -10,7 +10,9 @@ use serde::Serialize;
 use super::camera::CameraUsed;
 use super::chain::refine::AngleSource;
 use super::chain::search::BaseRule;
-use super::chain::{ChainResult, ChainStatus, Gap, ObservedModule, Tree, Unattached};
+use super::chain::{
+    ChainResult, ChainStatus, ExpectationCheck, Gap, ObservedModule, OpenEnd, Tree, Unattached,
+};
 use super::intake::Format;
 use super::lookup::{LocatedTag, RejectedTag};
 use super::{Photo, ms};
@@ -179,6 +181,10 @@ pub struct IdentifyAnswer {
     pub alternative: Option<AlternativeAnswer>,
     pub unattached: Vec<Unattached>,
     pub gaps: Vec<Gap>,
+    /// Free ports at the ends of the tree; without a met `expect`, each makes it partial.
+    pub open_ends: Vec<OpenEnd>,
+    /// `expect` or `expect_modules` held against the tree; `null` when not given.
+    pub expectation: Option<ExpectationCheck>,
     pub rejected: Vec<RejectedTag>,
     pub residuals: Option<Residuals>,
     pub image: ImageInfo,
@@ -278,6 +284,8 @@ pub fn identification(
         },
         unattached: result.unattached.clone(),
         gaps: result.gaps.clone(),
+        open_ends: result.open_ends.clone(),
+        expectation: result.expectation.clone(),
         tags: kept_tags(photo),
         rejected: photo.rejected.clone(),
         residuals,

@@ -216,7 +216,14 @@ pub fn identify(
 
     let start = Instant::now();
     let params = options.chain_params();
-    let chain = chain_of(&photo, context.catalog, &params, options.base.as_deref());
+    let expect = options.expectation().map_err(PipelineError::Options)?;
+    let chain = chain_of(
+        &photo,
+        context.catalog,
+        &params,
+        options.base.as_deref(),
+        expect.as_ref(),
+    );
     photo.timings.insert("chain", ms(start));
     context.cancel.check()?;
 
@@ -339,9 +346,10 @@ fn chain_of(
     catalog: &Catalog,
     params: &ChainParams,
     base: Option<&str>,
+    expect: Option<&chain::Expectation>,
 ) -> Option<(Vec<ObservedModule>, ChainResult, Vec<String>)> {
     let camera = photo.camera.as_ref()?;
     let (observed, warnings) = observed_modules(&photo.estimates, &photo.located, catalog);
-    let result = chain::identify(&camera.camera, &observed, catalog, params, base);
+    let result = chain::identify(&camera.camera, &observed, catalog, params, base, expect);
     Some((observed, result, warnings))
 }

@@ -5,7 +5,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::camera::Intrinsics;
-use super::chain::ChainParams;
+use super::chain::{ChainParams, Expectation};
 use super::detect::DetectorConfig;
 
 #[derive(Debug, Clone, Default, Deserialize, Serialize)]
@@ -36,6 +36,11 @@ pub struct PhotoOptions {
     /// Identify only: chain search tolerances (see `ChainParams`).
     pub max_edge_cost: Option<f64>,
     pub ambiguity_margin: Option<f64>,
+    /// Identify only: the serials the robot is made of, comma-separated; the answer is
+    /// `complete` only with exactly these placed.
+    pub expect: Option<String>,
+    /// Identify only: the number of modules the robot is made of.
+    pub expect_modules: Option<u32>,
     /// Identify only: answer 202 at once and run in the background (as `Prefer:
     /// respond-async`).
     #[serde(rename = "async", skip_serializing_if = "Option::is_none")]
@@ -75,11 +80,39 @@ impl PhotoOptions {
         }
     }
 
-    /// Checks what can be checked before a photo is seen: detector settings and chain
-    /// tolerances.
+    /// What the client says the robot is made of, if it says.
+    pub fn expectation(&self) -> Result<Option<Expectation>, String> {
+        match (&self.expect, self.expect_modules) {
+            (Some(_), Some(_)) => {
+                Err("give `expect` (serials) or `expect_modules`, not both".into())
+            }
+            (Some(list), None) => {
+                let serials: Vec<String> = list.split(',').map(|s| s.trim().to_string()).collect();
+                if serials.iter().any(String::is_empty) {
+                    return Err(format!(
+                        "expect must be serials separated by commas, got `{list}`"
+                    ));
+                }
+                let mut unique = serials.clone();
+                unique.sort();
+                unique.dedup();
+                if unique.len() != serials.len() {
+                    return Err(format!("expect names a serial twice: `{list}`"));
+                }
+                Ok(Some(Expectation::Serials(serials)))
+            }
+            (None, Some(0)) => Err("expect_modules must be 1 or more".into()),
+            (None, Some(n)) => Ok(Some(Expectation::Modules(n as usize))),
+            (None, None) => Ok(None),
+        }
+    }
+
+    /// Checks what can be checked before a photo is seen: detector settings, chain
+    /// tolerances and the expectation.
     pub fn validate(&self) -> Result<(), String> {
         self.detector().validate().map_err(|e| e.to_string())?;
-        self.chain_params().validate()
+        self.chain_params().validate()?;
+        self.expectation().map(|_| ())
     }
 
     /// The identify-only options that are set, for endpoints that do not take them.
@@ -90,6 +123,8 @@ impl PhotoOptions {
             ("xacro", self.xacro.is_some()),
             ("max_edge_cost", self.max_edge_cost.is_some()),
             ("ambiguity_margin", self.ambiguity_margin.is_some()),
+            ("expect", self.expect.is_some()),
+            ("expect_modules", self.expect_modules.is_some()),
             ("async", self.respond_async.is_some()),
         ];
         set.iter().filter(|(_, s)| *s).map(|(n, _)| *n).collect()

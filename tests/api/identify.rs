@@ -138,7 +138,19 @@ async fn random_robots_with_trees_and_distractors_come_back_exactly() {
         }
         let chain = truth["chain"].as_str().unwrap().to_string();
         let base = truth["serials"][0].as_str().unwrap();
-        let reply = identify(&app, &format!("{}&base={base}", intrinsics(&truth)), png).await;
+        // The robot's serials, as the MES that built it knows them: where it ends is known.
+        let serials: Vec<&str> = truth["serials"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|s| s.as_str().unwrap())
+            .collect();
+        let query = format!(
+            "{}&base={base}&expect={}",
+            intrinsics(&truth),
+            serials.join(",")
+        );
+        let reply = identify(&app, &query, png).await;
         assert_eq!(reply.status, 200, "{}", reply.body);
         // A module none of whose tags was detected is hidden from the service: the answer
         // must say something is missing, never give a chain as complete.
@@ -155,6 +167,16 @@ async fn random_robots_with_trees_and_distractors_come_back_exactly() {
             .filter(|s| !detected.contains(s.as_str().unwrap()))
             .count();
         if hidden > 0 {
+            assert_ne!(reply.body["status"], "complete", "seed {seed}");
+            let missing = &reply.body["expectation"]["missing"];
+            for serial in &serials {
+                if !detected.contains(serial) {
+                    assert!(
+                        missing.as_array().unwrap().iter().any(|m| m == serial),
+                        "seed {seed}: {serial} is not named missing: {missing}"
+                    );
+                }
+            }
             if reply.body["base"]["serial"].as_str() == Some(base) {
                 every_connection_is_true(
                     &app,
@@ -439,4 +461,79 @@ async fn the_identify_command_answers_as_the_service_does() {
     ] {
         assert_eq!(reply.body[key], answer[key], "{key}");
     }
+}
+
+/// A robot that does not end in a tool: nothing in the photo says no module sits on its last
+/// port, so it is `partial` with an open end until `expect` says where it ends.
+#[tokio::test]
+async fn a_chain_end_that_is_not_a_tool_is_open_until_expect_settles_it() {
+    let app = spawn_app().await;
+    let dir = tempfile::tempdir().unwrap();
+    let chain = "I-T0-T90";
+    let (png, truth) = render_scene(&app, dir.path(), Some(chain), 3, CAMERA_4MP).await;
+    let serials: Vec<&str> = truth["serials"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|s| s.as_str().unwrap())
+        .collect();
+    let query = intrinsics(&truth);
+
+    let open = identify(&app, &query, png.clone()).await;
+    assert_eq!(open.status, 200, "{}", open.body);
+    assert_eq!(open.body["chain"], chain, "{}", summary(&open.body));
+    assert_eq!(open.body["status"], "partial", "{}", summary(&open.body));
+    let ends = open.body["open_ends"].as_array().unwrap();
+    assert_eq!(ends.len(), 1, "{ends:?}");
+    assert_eq!(ends[0]["serial"], serials[2]);
+    assert_eq!(ends[0]["port"], "output");
+    assert!(open.body["expectation"].is_null());
+
+    let all = serials.join(",");
+    for settled in [format!("expect={all}"), "expect_modules=3".to_string()] {
+        let reply = identify(&app, &format!("{query}&{settled}"), png.clone()).await;
+        assert_eq!(
+            reply.body["status"],
+            "complete",
+            "{settled}: {}",
+            summary(&reply.body)
+        );
+        assert_eq!(reply.body["expectation"]["met"], true);
+        assert_eq!(reply.body["chain"], chain);
+    }
+
+    // One module more than the photo shows: named missing, never complete.
+    let reply = identify(&app, &format!("{query}&expect={all},g-001"), png.clone()).await;
+    assert_eq!(reply.body["status"], "partial", "{}", summary(&reply.body));
+    assert_eq!(reply.body["expectation"]["missing"], json!(["g-001"]));
+    assert_eq!(reply.body["expectation"]["placed"], 3);
+    // One fewer: the placed one not expected is extra.
+    let fewer = serials[..2].join(",");
+    let reply = identify(&app, &format!("{query}&expect={fewer}"), png.clone()).await;
+    assert_eq!(reply.body["status"], "partial");
+    assert_eq!(reply.body["expectation"]["extra"], json!([serials[2]]));
+    let reply = identify(&app, &format!("{query}&expect_modules=4"), png.clone()).await;
+    assert_eq!(reply.body["status"], "partial");
+    assert_eq!(reply.body["expectation"]["met"], false);
+
+    // Malformed expectations are refused before any work, and store nothing.
+    for bad in [
+        "expect=I-001,,T-001",
+        "expect=I-001&expect_modules=2",
+        "expect_modules=0",
+        "expect=T-001,T-001",
+    ] {
+        let reply = identify(&app, &format!("{query}&{bad}"), png.clone()).await;
+        assert_eq!(reply.status, 400, "{bad}: {}", reply.body);
+        assert_eq!(reply.problem_type(), "/problems/bad-query");
+    }
+    let detections = app
+        .send_raw(
+            Method::POST,
+            &format!("/v1/detections?{query}&expect_modules=3"),
+            "image/png",
+            png,
+        )
+        .await;
+    assert_eq!(detections.status, 400, "{}", detections.body);
 }

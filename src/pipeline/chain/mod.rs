@@ -226,6 +226,39 @@ pub struct Gap {
     pub reason: String,
 }
 
+/// What the client says the robot is made of, so the answer knows where it ends.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Expectation {
+    /// Exactly these serials.
+    Serials(Vec<String>),
+    /// This many modules.
+    Modules(usize),
+}
+
+/// The expectation held against the tree found.
+#[derive(Debug, Clone, Serialize)]
+pub struct ExpectationCheck {
+    /// Modules expected.
+    pub modules: usize,
+    /// Modules placed in the tree.
+    pub placed: usize,
+    /// Expected serials not placed (with `expect` serials).
+    pub missing: Vec<String>,
+    /// Placed serials not expected (with `expect` serials).
+    pub extra: Vec<String>,
+    pub met: bool,
+}
+
+/// A free port at the end of the tree: a module the photo does not show could be bolted to it.
+#[derive(Debug, Clone, Serialize)]
+pub struct OpenEnd {
+    pub serial: String,
+    #[serde(rename = "type")]
+    pub type_code: String,
+    pub port: String,
+    pub reason: String,
+}
+
 #[derive(Debug, Clone)]
 pub struct ChainResult {
     pub status: ChainStatus,
@@ -235,6 +268,9 @@ pub struct ChainResult {
     pub alternative: Option<Tree>,
     pub unattached: Vec<Unattached>,
     pub gaps: Vec<Gap>,
+    /// Free ports of the tree: without an expectation that is met, each makes it partial.
+    pub open_ends: Vec<OpenEnd>,
+    pub expectation: Option<ExpectationCheck>,
     pub candidates: Vec<Mating>,
     pub warnings: Vec<String>,
 }
@@ -249,6 +285,8 @@ impl ChainResult {
             alternative: None,
             unattached: Vec::new(),
             gaps: Vec::new(),
+            open_ends: Vec::new(),
+            expectation: None,
             candidates,
             warnings,
         }
@@ -346,13 +384,15 @@ fn main_component(
 /// 4. the modules left out, and gaps where a hidden module would fit,
 /// 5. a different tree nearly as good (ambiguity),
 /// 6. joint angles and the chain-wide refinement (`refine`),
-/// 7. the status.
+/// 7. where the tree ends: its open ends, or the client's expectation,
+/// 8. the status.
 pub fn identify(
     camera: &Camera,
     observed: &[ObservedModule],
     catalog: &Catalog,
     params: &ChainParams,
     base: Option<&str>,
+    expect: Option<&Expectation>,
 ) -> ChainResult {
     let mut warnings = Vec::new();
     let (candidates, nearest) = matings::candidates(observed, &catalog.sizes, params);
@@ -407,9 +447,17 @@ pub fn identify(
         warnings.extend(refinement_warnings(r, params));
     }
 
+    let open_ends = tree.as_ref().map_or_else(Vec::new, open_ends);
+    let expectation = expect.map(|e| check_expectation(e, tree.as_ref()));
+    // Where the robot ends: the client's expectation when given, else no free port may be
+    // left (a module the photo does not show could sit on it).
+    let ends_known = match &expectation {
+        Some(check) => check.met,
+        None => open_ends.is_empty(),
+    };
     let status = if alternative.is_some() || !finished {
         ChainStatus::Ambiguous
-    } else if !unattached.is_empty() || tree.is_none() || base_missing {
+    } else if !unattached.is_empty() || tree.is_none() || base_missing || !ends_known {
         ChainStatus::Partial
     } else {
         ChainStatus::Complete
@@ -421,8 +469,73 @@ pub fn identify(
         alternative,
         unattached,
         gaps,
+        open_ends,
+        expectation,
         candidates,
         warnings,
+    }
+}
+
+/// Every port of the tree that no child uses. Tools have none; any other end of the chain has
+/// at least one, and the photo cannot tell whether a module it does not show sits there.
+fn open_ends(tree: &Tree) -> Vec<OpenEnd> {
+    let robot = &tree.robot;
+    let mut out = Vec::new();
+    for (i, module) in robot.modules.iter().enumerate() {
+        for (port, _) in module.ports() {
+            let used = module.children.iter().any(|c| {
+                robot.modules[*c]
+                    .mount
+                    .as_ref()
+                    .is_some_and(|m| m.port == port)
+            });
+            if used {
+                continue;
+            }
+            let serial = module.serial.clone().unwrap_or_default();
+            out.push(OpenEnd {
+                reason: format!(
+                    "nothing is seen on port `{port}` of {serial} (module {i}): a module the photo does not show may be there; give `expect` (the serials or the number of modules) or a photo of that side"
+                ),
+                serial,
+                type_code: module.code().to_string(),
+                port,
+            });
+        }
+    }
+    out
+}
+
+/// The client's expectation against the tree found.
+fn check_expectation(expect: &Expectation, tree: Option<&Tree>) -> ExpectationCheck {
+    let placed: Vec<String> = tree.map(Tree::serials).unwrap_or_default();
+    match expect {
+        Expectation::Serials(expected) => {
+            let missing: Vec<String> = expected
+                .iter()
+                .filter(|s| !placed.contains(s))
+                .cloned()
+                .collect();
+            let extra: Vec<String> = placed
+                .iter()
+                .filter(|s| !expected.contains(s))
+                .cloned()
+                .collect();
+            ExpectationCheck {
+                modules: expected.len(),
+                placed: placed.len(),
+                met: missing.is_empty() && extra.is_empty(),
+                missing,
+                extra,
+            }
+        }
+        Expectation::Modules(n) => ExpectationCheck {
+            modules: *n,
+            placed: placed.len(),
+            missing: Vec::new(),
+            extra: Vec::new(),
+            met: placed.len() == *n,
+        },
     }
 }
 
@@ -704,6 +817,7 @@ mod tests {
                 &catalog,
                 &ChainParams::default(),
                 Some(&base),
+                Some(&Expectation::Modules(robot.modules.len())),
             );
             let tree = result.tree.as_ref().expect("a tree");
             assert_eq!(
@@ -810,7 +924,7 @@ mod tests {
         link.pose = true_pose * mirror;
         let base = Some("I-000");
         let params = ChainParams::default();
-        let without = identify(&camera, &observed, &catalog, &params, base);
+        let without = identify(&camera, &observed, &catalog, &params, base, None);
         assert_ne!(
             without.status,
             ChainStatus::Complete,
@@ -819,7 +933,7 @@ mod tests {
 
         let a = observed.iter_mut().find(|m| m.spec.code == "A").unwrap();
         a.links.values_mut().next().unwrap().alternative = Some(true_pose);
-        let with = identify(&camera, &observed, &catalog, &params, base);
+        let with = identify(&camera, &observed, &catalog, &params, base, None);
         assert_eq!(with.status, ChainStatus::Complete, "{:?}", with.unattached);
         assert_eq!(with.tree.unwrap().robot.chain(), robot.chain());
     }
@@ -937,5 +1051,50 @@ mod tests {
             w[0].edges.len() > w[1].edges.len()
                 || (w[0].edges.len() == w[1].edges.len() && w[0].cost <= w[1].cost)
         }));
+    }
+
+    #[test]
+    fn a_tree_with_a_free_port_is_complete_only_when_the_expectation_says_it_ends_there() {
+        let catalog = catalog();
+        let (robot, _, camera, observed) = seen(&catalog, "I-T0-T90", 0.3, 0.9);
+        let params = ChainParams::default();
+        let base = Some("I-000");
+        let open = identify(&camera, &observed, &catalog, &params, base, None);
+        assert_eq!(open.status, ChainStatus::Partial);
+        assert_eq!(open.open_ends.len(), 1);
+        assert_eq!(open.open_ends[0].serial, "T-002");
+        assert_eq!(open.open_ends[0].port, "output");
+
+        let serials: Vec<String> = robot
+            .modules
+            .iter()
+            .map(|m| m.serial.clone().unwrap())
+            .collect();
+        for expect in [
+            Expectation::Modules(3),
+            Expectation::Serials(serials.clone()),
+        ] {
+            let settled = identify(&camera, &observed, &catalog, &params, base, Some(&expect));
+            assert_eq!(settled.status, ChainStatus::Complete, "{expect:?}");
+            assert!(settled.expectation.unwrap().met);
+        }
+        let mut more = serials.clone();
+        more.push("g-009".into());
+        let short = identify(
+            &camera,
+            &observed,
+            &catalog,
+            &params,
+            base,
+            Some(&Expectation::Serials(more)),
+        );
+        assert_eq!(short.status, ChainStatus::Partial);
+        assert_eq!(short.expectation.unwrap().missing, ["g-009"]);
+
+        // A robot that ends in a tool has no open end.
+        let (_, _, camera, observed) = seen(&catalog, "I-T0-T90-A0-g0", 0.3, 0.9);
+        let closed = identify(&camera, &observed, &catalog, &params, base, None);
+        assert!(closed.open_ends.is_empty());
+        assert_eq!(closed.status, ChainStatus::Complete);
     }
 }
