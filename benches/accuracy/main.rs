@@ -34,6 +34,13 @@ use chainsight::pipeline::detect::Detectors;
 use clap::Parser;
 
 use scenes::{AXES, LEVELS, SceneSpec};
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum, serde::Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum ExpectArg {
+    None,
+    Serials,
+}
 use scoring::{SceneResult, run_scene, summarise};
 
 #[derive(Parser, Debug)]
@@ -66,6 +73,10 @@ pub struct Args {
     /// came of it (for looking into one failure).
     #[arg(long)]
     pub only: Option<usize>,
+    /// What each request says the robot is made of: nothing (the photo alone decides where it
+    /// ends), or its serials (`expect`, as an MES that built it would).
+    #[arg(long, value_enum, default_value = "none")]
+    pub expect: ExpectArg,
     /// Passed by `cargo bench`; ignored.
     #[arg(long, hide = true)]
     pub bench: bool,

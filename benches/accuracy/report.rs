@@ -17,8 +17,13 @@ pub fn markdown(
 ) -> String {
     let mut md = format!(
         "{} scenes ({} per level), {}×{}, random robots of up to 9 modules from the default \
-         catalog, `--seed {}`, {jobs} threads.\n\n",
-        overall.scenes, args.per_level, args.width, args.height, args.seed
+         catalog, `--seed {}`, `--expect {}`, {jobs} threads.\n\n",
+        overall.scenes,
+        args.per_level,
+        args.width,
+        args.height,
+        args.seed,
+        format!("{:?}", args.expect).to_lowercase()
     );
     md += "| nuisance | level | scenes | exact chain | exact, all modules seen | wrong `complete` (all seen) | connection angles | \
            joint error median (°) | p95 (°) | tag recall | decode ms | detect ms | pose ms | \
@@ -79,6 +84,7 @@ pub fn json(
             "width": args.width,
             "height": args.height,
             "seed": args.seed,
+            "expect": args.expect,
             "jobs": jobs,
             "wall_s": wall_s,
         },

@@ -12,8 +12,8 @@ use chainsight::pipeline::intake::Limits;
 use chainsight::pipeline::{self, Cancel, Context, PhotoOptions, View};
 use serde::Serialize;
 
-use crate::Args;
 use crate::scenes::{Axis, SceneSpec, photograph};
+use crate::{Args, ExpectArg};
 
 #[derive(Debug, Clone, Serialize)]
 pub struct SceneResult {
@@ -94,6 +94,10 @@ pub fn run_scene(
         cx: Some(camera.cx),
         cy: Some(camera.cy),
         base: Some(base.clone()),
+        expect: (args.expect == ExpectArg::Serials).then(|| {
+            let serials: Vec<String> = truth.serials.iter().flatten().cloned().collect();
+            serials.join(",")
+        }),
         ..PhotoOptions::default()
     };
     let limits = Limits {

@@ -53,6 +53,10 @@ pub struct ChainParams {
     /// A tag whose corners are further than this from where the refined chain puts them gets a
     /// warning, pixels (a good fit is well under one; this flags a misplaced or moved tag).
     pub tag_warning_rms: f64,
+    /// A refined chain whose corners are further than this from the detected ones overall
+    /// (RMS, pixels) is never `complete`: detected corners sit within a pixel or so, so a fit
+    /// this bad means a connection, an install direction or a pose was misread.
+    pub max_fit_rms: f64,
 }
 
 impl Default for ChainParams {
@@ -68,6 +72,7 @@ impl Default for ChainParams {
             search_budget: 200_000,
             forests_kept: 6,
             tag_warning_rms: 4.0,
+            max_fit_rms: 3.0,
         }
     }
 }
@@ -81,6 +86,7 @@ impl ChainParams {
             ("max_edge_cost", self.max_edge_cost),
             ("max_joint_sigma", self.max_joint_sigma),
             ("tag_warning_rms", self.tag_warning_rms),
+            ("max_fit_rms", self.max_fit_rms),
         ];
         for (name, value) in positive {
             if !(value.is_finite() && value > 0.0) {
@@ -437,12 +443,20 @@ pub fn identify(
     let gaps = main.map_or_else(Vec::new, |main| {
         gaps(observed, &components, main, catalog, params)
     });
-    let alternative = tree
-        .as_ref()
-        .and_then(|t| alternative_tree(observed, &candidates, &forests, t, base, catalog, params));
-    let refined = tree
+    let alternative = tree.as_ref().and_then(|t| {
+        alternative_tree(observed, &candidates, &forests, t, base, catalog, params)
+            .or_else(|| lone_module_flipped(t, catalog))
+    });
+    let mut refined = tree
         .as_ref()
         .map(|t| refine_tree(camera, t, observed, &candidates, best, params));
+    if let (Some(t), Some(other), Some(r)) = (&tree, &alternative, &mut refined) {
+        for i in readings_differ(t, other) {
+            if let Some(joint) = r.joints[i].as_mut() {
+                joint.determined = false;
+            }
+        }
+    }
     if let Some(r) = &refined {
         warnings.extend(refinement_warnings(r, params));
     }
@@ -455,9 +469,16 @@ pub fn identify(
         Some(check) => check.met,
         None => open_ends.is_empty(),
     };
+    let bad_fit = refined.as_ref().is_some_and(|r| r.rms > params.max_fit_rms);
+    if let Some(r) = refined.as_ref().filter(|_| bad_fit) {
+        warnings.push(format!(
+            "the refined chain is {:.1} px RMS from the detected corners (limit {:.1}): some connection, install direction or pose is misread, so the answer is not complete",
+            r.rms, params.max_fit_rms
+        ));
+    }
     let status = if alternative.is_some() || !finished {
         ChainStatus::Ambiguous
-    } else if !unattached.is_empty() || tree.is_none() || base_missing || !ends_known {
+    } else if !unattached.is_empty() || tree.is_none() || base_missing || !ends_known || bad_fit {
         ChainStatus::Partial
     } else {
         ChainStatus::Complete
@@ -474,6 +495,62 @@ pub fn identify(
         candidates,
         warnings,
     }
+}
+
+/// The modules of `tree` whose joint another reading within the margin may put elsewhere: a
+/// module whose mount (parent, port, connection angle) or install direction differs in
+/// `other`, and its parent (an I joint trades its angle against the next connection angle).
+fn readings_differ(tree: &Tree, other: &Tree) -> Vec<usize> {
+    let mount_of = |t: &Tree, i: usize| {
+        let m = &t.robot.modules[i];
+        let parent = m.mount.as_ref().map(|mount| {
+            (
+                t.robot.modules[mount.parent].serial.clone(),
+                mount.port.clone(),
+                mount.angle,
+            )
+        });
+        (m.inverted, parent)
+    };
+    let mut out = Vec::new();
+    for (i, m) in tree.robot.modules.iter().enumerate() {
+        let there = other
+            .robot
+            .modules
+            .iter()
+            .position(|o| o.serial == m.serial);
+        if there.is_some_and(|k| mount_of(other, k) == mount_of(tree, i)) {
+            continue;
+        }
+        out.push(i);
+        if let Some(mount) = &m.mount {
+            out.push(mount.parent);
+        }
+    }
+    out.sort_unstable();
+    out.dedup();
+    out
+}
+
+/// A lone module has no neighbour to show which way up it stands: its other install reading,
+/// when the catalog allows one, is the alternative.
+fn lone_module_flipped(tree: &Tree, catalog: &Catalog) -> Option<Tree> {
+    let [module] = tree.robot.modules.as_slice() else {
+        return None;
+    };
+    let flipped = Assembly {
+        modules: vec![AssemblyModule {
+            code: module.code().to_string(),
+            inverted: !module.inverted,
+            serial: module.serial.clone(),
+            mount: None,
+        }],
+    };
+    let robot = Robot::from_assembly(&flipped, catalog).ok()?;
+    Some(Tree {
+        robot,
+        ..tree.clone()
+    })
 }
 
 /// Every port of the tree that no child uses. Tools have none; any other end of the chain has
@@ -1096,5 +1173,74 @@ mod tests {
         let closed = identify(&camera, &observed, &catalog, &params, base, None);
         assert!(closed.open_ends.is_empty());
         assert_eq!(closed.status, ChainStatus::Complete);
+    }
+
+    #[test]
+    fn a_lone_module_is_ambiguous_between_its_two_install_readings() {
+        let catalog = catalog();
+        let (_, _, camera, observed) = seen(&catalog, "g", 0.0, 0.9);
+        let result = identify(
+            &camera,
+            &observed,
+            &catalog,
+            &ChainParams::default(),
+            None,
+            Some(&Expectation::Modules(1)),
+        );
+        assert_eq!(result.status, ChainStatus::Ambiguous);
+        let (best, other) = (result.tree.unwrap(), result.alternative.unwrap());
+        assert_eq!(
+            best.robot.modules[0].inverted,
+            !other.robot.modules[0].inverted
+        );
+    }
+
+    #[test]
+    fn a_chain_that_fits_its_corners_badly_is_never_complete() {
+        let catalog = catalog();
+        let (_, _, camera, mut observed) = seen(&catalog, "I-T0-T90-A0-g0", 0.3, 0.9);
+        // Every corner of the adapter 12 px off, its link pose left as it was: the connections
+        // still fit, the corners do not.
+        let a = observed.iter_mut().find(|m| m.spec.code == "A").unwrap();
+        for link in a.links.values_mut() {
+            for (_, tag) in &mut link.tags {
+                for c in &mut tag.corners {
+                    c[0] += 12.0;
+                }
+            }
+        }
+        let result = identify(
+            &camera,
+            &observed,
+            &catalog,
+            &ChainParams {
+                max_fit_rms: 1.0,
+                ..ChainParams::default()
+            },
+            Some("I-000"),
+            None,
+        );
+        assert!(result.refined.as_ref().unwrap().rms > 1.0);
+        assert_eq!(result.status, ChainStatus::Partial, "{:?}", result.warnings);
+        assert!(result.warnings.iter().any(|w| w.contains("px RMS")));
+    }
+
+    #[test]
+    fn joints_where_two_readings_differ_are_those_of_the_differing_mount_and_its_parent() {
+        let catalog = catalog();
+        let tree = |chain: &str| {
+            let (robot, ..) = seen(&catalog, chain, 0.0, 0.5);
+            let n = robot.modules.len();
+            Tree {
+                robot,
+                observed: (0..n).collect(),
+                parent_edge: vec![None; n],
+                base_rule: BaseRule::Requested,
+                cost: 0.0,
+            }
+        };
+        let (a, b) = (tree("I-T0-T0-A0-g0"), tree("I-T0-T90-A0-g0"));
+        assert_eq!(readings_differ(&a, &b), vec![1, 2]);
+        assert!(readings_differ(&a, &a).is_empty());
     }
 }
