@@ -760,8 +760,10 @@ paths:
         within tolerance, no other tree close, and the robot known to end there: no free port
         at an end of the tree, or `expect`/`expect_modules` met), `partial` (a module is
         unattached: see `unattached` and `gaps`; an end is open: see `open_ends`; or the
-        expectation is not met: see `expectation`), or `ambiguous` (a second tree costs at most
-        `ambiguity_margin` more; it is under `alternative`).
+        expectation is not met: see `expectation`; or the refined chain is over 3 px RMS from
+        the corners), or `ambiguous` (a second tree costs at most `ambiguity_margin` more, or a
+        lone module could stand either way up; it is under `alternative`; joints the two
+        readings disagree on are not `determined`).
 
         The base: `base` names it; otherwise, among the modules that can be the base of the
         tree seen, one that is not a tool, then one standing upright on its input, then the

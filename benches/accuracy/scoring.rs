@@ -42,6 +42,9 @@ pub struct SceneResult {
     pub detected_tags: usize,
     /// Modules the answer left out, with the reason it gave.
     pub unattached: Vec<chainsight::pipeline::chain::Unattached>,
+    /// RMS of every corner under the refined chain, and the worst module's, pixels.
+    pub fit_rms_px: Option<f64>,
+    pub worst_module_rms_px: Option<f64>,
     pub timings_ms: BTreeMap<String, f64>,
     pub error: Option<String>,
 }
@@ -66,6 +69,8 @@ impl SceneResult {
             visible_tags: 0,
             detected_tags: 0,
             unattached: Vec::new(),
+            fit_rms_px: None,
+            worst_module_rms_px: None,
             timings_ms: BTreeMap::new(),
             error: None,
         }
@@ -185,6 +190,17 @@ pub fn run_scene(
     let (Some(tree), Some(refined)) = (&chain.tree, &chain.refined) else {
         return Ok(result);
     };
+    result.fit_rms_px = Some(refined.rms);
+    let mut per_module: HashMap<usize, (f64, usize)> = HashMap::new();
+    for (_, module, rms) in &refined.tag_rms {
+        let entry = per_module.entry(*module).or_default();
+        entry.0 += rms * rms;
+        entry.1 += 1;
+    }
+    result.worst_module_rms_px = per_module
+        .values()
+        .map(|(sum, n)| (sum / *n as f64).sqrt())
+        .max_by(f64::total_cmp);
     let found = tree.chain();
     let complete = chain.status == ChainStatus::Complete;
     result.exact = complete && found == truth.chain;

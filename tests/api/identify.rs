@@ -537,3 +537,34 @@ async fn a_chain_end_that_is_not_a_tool_is_open_until_expect_settles_it() {
         .await;
     assert_eq!(detections.status, 400, "{}", detections.body);
 }
+
+/// A requested base the photo does not show: the answer says which module it starts from and
+/// stays partial, whatever else fits.
+#[tokio::test]
+async fn a_requested_base_that_is_not_seen_keeps_the_answer_partial() {
+    let examples = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples");
+    let truth: Value =
+        serde_json::from_slice(&std::fs::read(examples.join("fig8a-manipulator.json")).unwrap())
+            .unwrap();
+    let jpeg = std::fs::read(examples.join("fig8a-manipulator.jpg")).unwrap();
+    let app = spawn_app().await;
+    let query = format!("{}&base=I-002", intrinsics(&truth));
+    let reply = app
+        .send_raw(
+            Method::POST,
+            &format!("/v1/identify?{query}"),
+            "image/jpeg",
+            jpeg,
+        )
+        .await;
+    assert_eq!(reply.status, 200, "{}", reply.body);
+    assert_eq!(reply.body["status"], "partial", "{}", summary(&reply.body));
+    assert_eq!(reply.body["base"]["rule"], "default");
+    assert_eq!(reply.body["base"]["serial"], reply.body["serials"][0]);
+    let first = reply.body["serials"][0].as_str().unwrap();
+    let warned = reply.body["warnings"].as_array().unwrap().iter().any(|w| {
+        let w = w.as_str().unwrap();
+        w.contains("I-002") && w.contains(&format!("starts from {first}"))
+    });
+    assert!(warned, "{}", reply.body["warnings"]);
+}

@@ -431,6 +431,14 @@ pub fn identify(
     let tree =
         main.and_then(|k| build_tree(observed, &candidates, best, &components[k], base, catalog));
     if let (Some(serial), Some(t)) = (base, &tree)
+        && base_missing
+    {
+        warnings.push(format!(
+            "the answer starts from {}, so it is partial: a module the photo does not show may stand between {serial} and it",
+            t.serials().first().cloned().unwrap_or_default()
+        ));
+    }
+    if let (Some(serial), Some(t)) = (base, &tree)
         && observed.iter().any(|m| m.serial == serial)
         && t.base_rule != BaseRule::Requested
     {
