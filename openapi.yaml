@@ -2025,7 +2025,7 @@ components:
             - type: "null"
             - type: object
               additionalProperties: false
-              required: [chain, serials, cost, best_cost]
+              required: [chain, serials, cost, best_cost, differs_in]
               properties:
                 chain:
                   type: string
@@ -2037,6 +2037,11 @@ components:
                   type: number
                 best_cost:
                   type: number
+                differs_in:
+                  description: Serials of the modules whose mount or install direction the two readings disagree on (their joints, and their parents', are not `determined`).
+                  type: array
+                  items:
+                    type: string
         unattached:
           description: Detected modules not in the chain, and why.
           type: array

@@ -148,6 +148,8 @@ pub struct AlternativeAnswer {
     pub cost: f64,
     /// The best tree's cost, for comparison.
     pub best_cost: f64,
+    /// Serials of the modules whose mount or install direction the two readings disagree on.
+    pub differs_in: Vec<String>,
 }
 
 #[derive(Debug, Serialize)]
@@ -202,6 +204,10 @@ fn alternative(best: &Tree, other: &Tree) -> AlternativeAnswer {
         serials: other.serials(),
         cost: other.cost,
         best_cost: best.cost,
+        differs_in: super::chain::differing_modules(best, other)
+            .into_iter()
+            .map(|i| best.robot.modules[i].serial.clone().unwrap_or_default())
+            .collect(),
     }
 }
 

@@ -201,6 +201,14 @@ async fn random_robots_with_trees_and_distractors_come_back_exactly() {
         // angle about the same axis: the image cannot tell, and the answer must say so.
         if reply.body["status"] == "ambiguous" {
             assert!(reply.body["alternative"].is_object());
+            // A joint the two readings disagree on is never reported as determined.
+            let differs = reply.body["alternative"]["differs_in"].as_array().unwrap();
+            assert!(!differs.is_empty(), "{}", reply.body["alternative"]);
+            for m in reply.body["modules"].as_array().unwrap() {
+                if differs.contains(&m["serial"]) && m["joint_angle"].is_object() {
+                    assert_eq!(m["joint_angle"]["determined"], false, "seed {seed}");
+                }
+            }
             ambiguous += 1;
             continue;
         }

@@ -505,10 +505,9 @@ pub fn identify(
     }
 }
 
-/// The modules of `tree` whose joint another reading within the margin may put elsewhere: a
-/// module whose mount (parent, port, connection angle) or install direction differs in
-/// `other`, and its parent (an I joint trades its angle against the next connection angle).
-fn readings_differ(tree: &Tree, other: &Tree) -> Vec<usize> {
+/// The modules of `tree` whose mount (parent, port, connection angle) or install direction is
+/// another in `other` (or that `other` does not place).
+pub fn differing_modules(tree: &Tree, other: &Tree) -> Vec<usize> {
     let mount_of = |t: &Tree, i: usize| {
         let m = &t.robot.modules[i];
         let parent = m.mount.as_ref().map(|mount| {
@@ -520,18 +519,23 @@ fn readings_differ(tree: &Tree, other: &Tree) -> Vec<usize> {
         });
         (m.inverted, parent)
     };
+    (0..tree.robot.modules.len())
+        .filter(|&i| {
+            let serial = &tree.robot.modules[i].serial;
+            let there = other.robot.modules.iter().position(|o| &o.serial == serial);
+            there.is_none_or(|k| mount_of(other, k) != mount_of(tree, i))
+        })
+        .collect()
+}
+
+/// The modules of `tree` whose joint another reading within the margin may put elsewhere:
+/// those that differ, and their parents (an I joint trades its angle against the next
+/// connection angle about the same axis).
+fn readings_differ(tree: &Tree, other: &Tree) -> Vec<usize> {
     let mut out = Vec::new();
-    for (i, m) in tree.robot.modules.iter().enumerate() {
-        let there = other
-            .robot
-            .modules
-            .iter()
-            .position(|o| o.serial == m.serial);
-        if there.is_some_and(|k| mount_of(other, k) == mount_of(tree, i)) {
-            continue;
-        }
+    for i in differing_modules(tree, other) {
         out.push(i);
-        if let Some(mount) = &m.mount {
+        if let Some(mount) = &tree.robot.modules[i].mount {
             out.push(mount.parent);
         }
     }
@@ -1249,6 +1253,7 @@ mod tests {
         };
         let (a, b) = (tree("I-T0-T0-A0-g0"), tree("I-T0-T90-A0-g0"));
         assert_eq!(readings_differ(&a, &b), vec![1, 2]);
+        assert_eq!(differing_modules(&a, &b), vec![2]);
         assert!(readings_differ(&a, &a).is_empty());
     }
 }
