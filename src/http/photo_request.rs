@@ -46,17 +46,33 @@ impl<S: Send + Sync> FromRequest<S> for PhotoRequest {
                 Ok(PhotoRequest { image, options })
             }
             "multipart/form-data" => {
+                // One place for the options, so none is silently dropped.
+                if let Some(query) = req.uri().query().filter(|q| !q.is_empty()) {
+                    return Err(ApiError::BadQuery(format!(
+                        "with multipart/form-data the options go in the JSON `options` part, not the query (`{query}`)"
+                    )));
+                }
                 let mut multipart = Multipart::from_request(req, state)
                     .await
                     .map_err(|r| ApiError::MalformedBody(r.body_text()))?;
                 let mut image = None;
-                let mut options = PhotoOptions::default();
+                let mut options = None;
                 while let Some(field) = multipart.next_field().await.map_err(|e| too_large(e.status(), e.body_text()))? {
                     match field.name().unwrap_or("") {
+                        "image" if image.is_some() => {
+                            return Err(ApiError::MalformedBody(
+                                "the multipart body has several `image` parts; send one photo per request".into(),
+                            ));
+                        }
+                        "options" if options.is_some() => {
+                            return Err(ApiError::MalformedBody(
+                                "the multipart body has several `options` parts; send one".into(),
+                            ));
+                        }
                         "image" => image = Some(field.bytes().await.map_err(|e| too_large(e.status(), e.body_text()))?),
                         "options" => {
                             let bytes = field.bytes().await.map_err(|e| too_large(e.status(), e.body_text()))?;
-                            options = parse_json(&bytes)?;
+                            options = Some(parse_json(&bytes)?);
                         }
                         other => {
                             return Err(ApiError::MalformedBody(format!(
@@ -66,7 +82,7 @@ impl<S: Send + Sync> FromRequest<S> for PhotoRequest {
                     }
                 }
                 let image = image.ok_or_else(|| ApiError::MalformedBody("the multipart body has no `image` part".into()))?;
-                Ok(PhotoRequest { image, options })
+                Ok(PhotoRequest { image, options: options.unwrap_or_default() })
             }
             _ => Err(ApiError::UnsupportedMediaType(
                 "send the image as the body (image/jpeg or image/png) or as the `image` part of multipart/form-data".into(),

@@ -417,6 +417,51 @@ async fn a_one_pixel_image_and_a_photo_without_camera_information_still_answer()
 }
 
 #[tokio::test]
+async fn a_multipart_photo_request_is_refused_when_it_is_not_one_photo_with_one_set_of_options() {
+    let app = spawn_app().await;
+    let png = std::fs::read(
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/fig8a-manipulator.jpg"),
+    )
+    .unwrap();
+    let image = || {
+        reqwest::multipart::Part::bytes(png.clone())
+            .mime_str("image/jpeg")
+            .unwrap()
+    };
+    let form = |case: usize| {
+        let form = reqwest::multipart::Form::new().part("image", image());
+        match case {
+            0 => form,
+            1 => form.part("image", image()),
+            _ => form
+                .text("options", "{}")
+                .text("options", r#"{"fx": 1000}"#),
+        }
+    };
+    let cases = [
+        ("?fx=1000", "not the query"),
+        ("", "several `image` parts"),
+        ("", "several `options` parts"),
+    ];
+    for (case, (query, says)) in cases.into_iter().enumerate() {
+        for path in ["/v1/detections", "/v1/identify"] {
+            let response = reqwest::Client::new()
+                .post(format!("{}{path}{query}", app.base))
+                .multipart(form(case))
+                .send()
+                .await
+                .unwrap();
+            assert_eq!(response.status(), 400, "{path}{query}: {says}");
+            let body: Value = response.json().await.unwrap();
+            assert!(body["detail"].as_str().unwrap().contains(says), "{body}");
+        }
+    }
+    // Nothing was stored for any of them.
+    let stored = app.get("/v1/identifications").await;
+    assert!(stored.body["items"].as_array().unwrap().is_empty());
+}
+
+#[tokio::test]
 async fn a_stored_camera_profile_gives_the_poses_and_is_versioned() {
     let app = spawn_app().await;
     let dir = tempfile::tempdir().unwrap();
