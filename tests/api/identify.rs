@@ -431,17 +431,13 @@ async fn overload_gets_503_with_retry_after_and_every_accepted_photo_is_right() 
 /// its answer is the one the service gives for the same photo and options.
 #[tokio::test]
 async fn the_identify_command_answers_as_the_service_does() {
-    let examples = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples");
-    let photo = examples.join("fig8a-manipulator.jpg");
-    let truth: Value =
-        serde_json::from_slice(&std::fs::read(examples.join("fig8a-manipulator.json")).unwrap())
-            .unwrap();
+    let (photo, jpeg, truth) = example("fig8a-manipulator");
     let c = &truth["camera"];
     let dir = tempfile::tempdir().unwrap();
     let answer = chainsight::identify_command::run(chainsight::identify_command::IdentifyArgs {
         database: dir.path().join("offline.db"),
         options: json!({"fx": c["fx"], "fy": c["fy"], "cx": c["cx"], "cy": c["cy"]}).to_string(),
-        photo: photo.clone(),
+        photo,
     })
     .await
     .unwrap();
@@ -455,7 +451,7 @@ async fn the_identify_command_answers_as_the_service_does() {
             Method::POST,
             &format!("/v1/identify?{}", intrinsics(&truth)),
             "image/jpeg",
-            std::fs::read(&photo).unwrap(),
+            jpeg,
         )
         .await;
     assert_eq!(reply.status, 200, "{}", reply.body);
@@ -550,11 +546,7 @@ async fn a_chain_end_that_is_not_a_tool_is_open_until_expect_settles_it() {
 /// stays partial, whatever else fits.
 #[tokio::test]
 async fn a_requested_base_that_is_not_seen_keeps_the_answer_partial() {
-    let examples = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples");
-    let truth: Value =
-        serde_json::from_slice(&std::fs::read(examples.join("fig8a-manipulator.json")).unwrap())
-            .unwrap();
-    let jpeg = std::fs::read(examples.join("fig8a-manipulator.jpg")).unwrap();
+    let (_, jpeg, truth) = example("fig8a-manipulator");
     let app = spawn_app().await;
     let query = format!("{}&base=I-002", intrinsics(&truth));
     let reply = app
@@ -575,4 +567,14 @@ async fn a_requested_base_that_is_not_seen_keeps_the_answer_partial() {
         w.contains("I-002") && w.contains(&format!("starts from {first}"))
     });
     assert!(warned, "{}", reply.body["warnings"]);
+}
+
+/// A rendered scene shipped in `examples/`: its path, its bytes and its ground truth.
+fn example(name: &str) -> (std::path::PathBuf, Vec<u8>, Value) {
+    let examples = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples");
+    let photo = examples.join(format!("{name}.jpg"));
+    let truth =
+        serde_json::from_slice(&std::fs::read(examples.join(format!("{name}.json"))).unwrap())
+            .unwrap();
+    (photo.clone(), std::fs::read(photo).unwrap(), truth)
 }
