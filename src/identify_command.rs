@@ -35,9 +35,9 @@ pub async fn run(args: IdentifyArgs) -> anyhow::Result<IdentifyAnswer> {
         std::fs::read(&args.photo).with_context(|| format!("reading {}", args.photo.display()))?;
     let pool = db::connect(&args.database).await?;
     db::seed_once(&pool, true).await?;
-    let profile = match &options.camera {
-        Some(name) if options.fx.is_none() => Some(db::cameras::named(&pool, name).await?),
-        _ => None,
+    let profile = match options.profile_name() {
+        Some(name) => Some(db::cameras::named(&pool, name).await?),
+        None => None,
     };
     let catalog = db::load_catalog(&pool).await?;
     let inventory = BlockingInventory::new(&pool);
@@ -57,11 +57,7 @@ fn identify(
     catalog: &crate::model::Catalog,
     inventory: &BlockingInventory,
 ) -> anyhow::Result<IdentifyAnswer> {
-    let view = View {
-        image,
-        intrinsics: options.intrinsics(),
-        profile,
-    };
+    let view = View::new(image, options, profile);
     let mut detectors = Detectors::default();
     let mut context = Context {
         catalog,

@@ -117,11 +117,7 @@ pub fn run_scene(
         detectors,
         cancel: &cancel,
     };
-    let view = View {
-        image: &photographed.jpeg,
-        intrinsics: options.intrinsics(),
-        profile: None,
-    };
+    let view = View::new(&photographed.jpeg, &options, None);
     let start = Instant::now();
     let identification =
         pipeline::identify(&[view], &options, &mut context).map_err(|e| e.to_string())?;

@@ -75,11 +75,7 @@ impl PhotoJob {
         cancel: &Cancel,
         run: impl FnOnce(&[View], &PhotoOptions, &mut Context) -> Result<T, PipelineError>,
     ) -> Result<T, PipelineError> {
-        let view = View {
-            image: &self.image,
-            intrinsics: self.options.intrinsics(),
-            profile: self.profile.as_ref(),
-        };
+        let view = View::new(&self.image, &self.options, self.profile.as_ref());
         let mut context = Context {
             catalog: &self.catalog,
             inventory: &self.inventory,
@@ -114,16 +110,16 @@ async fn requested_profile(
     state: &AppState,
     options: &PhotoOptions,
 ) -> ApiResult<Option<NamedCamera>> {
-    match &options.camera {
-        Some(name) if options.fx.is_none() => db::cameras::named(&state.pool, name)
-            .await
-            .map(Some)
-            .map_err(|e| match e {
-                db::Error::NotFound(_) => ApiError::BadQuery(format!("no camera profile `{name}`")),
-                other => other.into(),
-            }),
-        _ => Ok(None),
-    }
+    let Some(name) = options.profile_name() else {
+        return Ok(None);
+    };
+    db::cameras::named(&state.pool, name)
+        .await
+        .map(Some)
+        .map_err(|e| match e {
+            db::Error::NotFound(_) => ApiError::BadQuery(format!("no camera profile `{name}`")),
+            other => other.into(),
+        })
 }
 
 /// How long a photo may take, queue included.

@@ -2,7 +2,6 @@
 //! tags and link poses; for an identification the chain with joint angles, what could not be
 //! placed and why, the residuals and the URDF and Xacro (made whenever a tree was found).
 
-use std::collections::BTreeMap;
 use std::time::Instant;
 
 use serde::Serialize;
@@ -15,7 +14,7 @@ use super::chain::{
 };
 use super::intake::Format;
 use super::lookup::{LocatedTag, RejectedTag};
-use super::{Photo, ms};
+use super::{Photo, Timings, ms};
 use crate::catalog::Pose;
 use crate::describe::{self, ModuleDescription};
 
@@ -53,7 +52,7 @@ pub struct DetectionAnswer {
     pub rejected: Vec<RejectedTag>,
     pub links: Vec<LinkAnswer>,
     pub warnings: Vec<String>,
-    pub timings_ms: BTreeMap<&'static str, f64>,
+    pub timings_ms: Timings,
 }
 
 impl ImageInfo {
@@ -193,7 +192,7 @@ pub struct IdentifyAnswer {
     pub camera: Option<CameraUsed>,
     pub tags: Vec<LocatedTag>,
     pub warnings: Vec<String>,
-    pub timings_ms: BTreeMap<&'static str, f64>,
+    pub timings_ms: Timings,
     pub urdf: Option<String>,
     pub xacro: Option<String>,
 }

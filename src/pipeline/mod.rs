@@ -48,6 +48,17 @@ pub struct View<'a> {
     pub profile: Option<&'a NamedCamera>,
 }
 
+impl<'a> View<'a> {
+    /// A photo with the intrinsics its options give and the profile fetched for it.
+    pub fn new(image: &'a [u8], options: &PhotoOptions, profile: Option<&'a NamedCamera>) -> Self {
+        View {
+            image,
+            intrinsics: options.intrinsics(),
+            profile,
+        }
+    }
+}
+
 /// What the stages need besides the photos and the options.
 pub struct Context<'a> {
     pub catalog: &'a Catalog,

@@ -80,6 +80,12 @@ impl PhotoOptions {
         }
     }
 
+    /// The stored camera profile to fetch: the one named, unless the request gives its own
+    /// intrinsics (`fx`), which come first.
+    pub fn profile_name(&self) -> Option<&str> {
+        self.camera.as_deref().filter(|_| self.fx.is_none())
+    }
+
     /// What the client says the robot is made of, if it says.
     pub fn expectation(&self) -> Result<Option<Expectation>, String> {
         match (&self.expect, self.expect_modules) {

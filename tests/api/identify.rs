@@ -18,12 +18,18 @@ const PAPER_ROBOTS: [&str; 4] = [
     "G'-I0-T'0-L0-T'0-T0-I'0-G0",
 ];
 
-async fn identify(app: &TestApp, query: &str, png: Vec<u8>) -> Reply {
+/// `POST /v1/identify` with a PNG or JPEG photo as the body.
+async fn identify(app: &TestApp, query: &str, photo: Vec<u8>) -> Reply {
+    let content_type = if photo.starts_with(&[0xFF, 0xD8]) {
+        "image/jpeg"
+    } else {
+        "image/png"
+    };
     app.send_raw(
         Method::POST,
         &format!("/v1/identify?{query}"),
-        "image/png",
-        png,
+        content_type,
+        photo,
     )
     .await
 }
@@ -446,14 +452,7 @@ async fn the_identify_command_answers_as_the_service_does() {
     assert_eq!(answer["chain"], truth["chain"]);
 
     let app = spawn_app().await;
-    let reply = app
-        .send_raw(
-            Method::POST,
-            &format!("/v1/identify?{}", intrinsics(&truth)),
-            "image/jpeg",
-            jpeg,
-        )
-        .await;
+    let reply = identify(&app, &intrinsics(&truth), jpeg).await;
     assert_eq!(reply.status, 200, "{}", reply.body);
     for key in [
         "status",
@@ -549,14 +548,7 @@ async fn a_requested_base_that_is_not_seen_keeps_the_answer_partial() {
     let (_, jpeg, truth) = example("fig8a-manipulator");
     let app = spawn_app().await;
     let query = format!("{}&base=I-002", intrinsics(&truth));
-    let reply = app
-        .send_raw(
-            Method::POST,
-            &format!("/v1/identify?{query}"),
-            "image/jpeg",
-            jpeg,
-        )
-        .await;
+    let reply = identify(&app, &query, jpeg).await;
     assert_eq!(reply.status, 200, "{}", reply.body);
     assert_eq!(reply.body["status"], "partial", "{}", summary(&reply.body));
     assert_eq!(reply.body["base"]["rule"], "default");

@@ -416,13 +416,19 @@ pub fn identify(
     }
     // A base the request names but the image does not show is a hidden module.
     let base_missing = base.is_some_and(|serial| !observed.iter().any(|m| m.serial == serial));
-    if base_missing {
-        warnings.push(format!(
-            "the requested base {} is not among the detected modules; the default rule picked the base",
-            base.unwrap_or_default()
-        ));
-    }
+    let missing_base = |tree: Option<&Tree>| {
+        let serial = base.unwrap_or_default();
+        match tree.and_then(|t| t.serials().first().cloned()) {
+            Some(first) => format!(
+                "the requested base {serial} is not among the detected modules; the answer starts from {first} (the default rule), so it is partial: a module the photo does not show may stand between {serial} and it"
+            ),
+            None => format!("the requested base {serial} is not among the detected modules"),
+        }
+    };
     let Some(best) = forests.first() else {
+        if base_missing {
+            warnings.push(missing_base(None));
+        }
         return ChainResult::none(candidates, warnings);
     };
 
@@ -430,13 +436,8 @@ pub fn identify(
     let main = main_component(observed, &components, base);
     let tree =
         main.and_then(|k| build_tree(observed, &candidates, best, &components[k], base, catalog));
-    if let (Some(serial), Some(t)) = (base, &tree)
-        && base_missing
-    {
-        warnings.push(format!(
-            "the answer starts from {}, so it is partial: a module the photo does not show may stand between {serial} and it",
-            t.serials().first().cloned().unwrap_or_default()
-        ));
+    if base_missing {
+        warnings.push(missing_base(tree.as_ref()));
     }
     if let (Some(serial), Some(t)) = (base, &tree)
         && observed.iter().any(|m| m.serial == serial)
