@@ -145,12 +145,7 @@ async fn random_robots_with_trees_and_distractors_come_back_exactly() {
         let chain = truth["chain"].as_str().unwrap().to_string();
         let base = truth["serials"][0].as_str().unwrap();
         // The robot's serials, as the MES that built it knows them: where it ends is known.
-        let serials: Vec<&str> = truth["serials"]
-            .as_array()
-            .unwrap()
-            .iter()
-            .map(|s| s.as_str().unwrap())
-            .collect();
+        let serials = truth_serials(&truth);
         let query = format!(
             "{}&base={base}&expect={}",
             intrinsics(&truth),
@@ -277,12 +272,7 @@ async fn every_connection_is_true(app: &TestApp, reply: &Value, truth: &Value, w
         .post("/v1/robots/describe", json!({"chain": truth["chain"]}))
         .await;
     assert_eq!(described.status, 200, "{}", described.body);
-    let serials: Vec<&str> = truth["serials"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|s| s.as_str().unwrap())
-        .collect();
+    let serials = truth_serials(truth);
     let truth_modules = described.body["modules"].as_array().unwrap();
     let reported = reply["modules"].as_array().unwrap();
     for m in reported {
@@ -474,12 +464,7 @@ async fn a_chain_end_that_is_not_a_tool_is_open_until_expect_settles_it() {
     let dir = tempfile::tempdir().unwrap();
     let chain = "I-T0-T90";
     let (png, truth) = render_scene(&app, dir.path(), Some(chain), 3, CAMERA_4MP).await;
-    let serials: Vec<&str> = truth["serials"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|s| s.as_str().unwrap())
-        .collect();
+    let serials = truth_serials(&truth);
     let query = intrinsics(&truth);
 
     let open = identify(&app, &query, png.clone()).await;
@@ -569,4 +554,14 @@ fn example(name: &str) -> (std::path::PathBuf, Vec<u8>, Value) {
         serde_json::from_slice(&std::fs::read(examples.join(format!("{name}.json"))).unwrap())
             .unwrap();
     (photo.clone(), std::fs::read(photo).unwrap(), truth)
+}
+
+/// The serials of a scene's truth, base first.
+fn truth_serials(truth: &Value) -> Vec<&str> {
+    truth["serials"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|s| s.as_str().unwrap())
+        .collect()
 }
