@@ -756,6 +756,19 @@ paths:
         multipart `options` part). The photo runs through intake, detection, inventory lookup,
         link poses, the chain search and a chain-wide refinement on a worker thread.
 
+        Several photos of one robot (several multipart `image` parts, the same options and
+        camera for all) are identified together: the robot stands still, the camera moves.
+        Each photo's camera is placed through the module links it shares with the others
+        (`photos[].registration`): every shared link proposes a camera pose and the one most
+        shared links agree with wins, so one badly seen link cannot drag a photo. A photo where
+        two or more shared links do not fit (the robot moved, or the photo is misread) is
+        `moved` and left out, one that shares no link is `unconnected` and left out; neither is
+        averaged in. The chain search then runs on what all used photos show, and the
+        refinement solves the base pose, every joint angle and every photo's camera pose at
+        once against every tag corner of every photo, so a joint one photo leaves open is
+        settled when another shows the link beyond it. Poses are in the camera frame of
+        `reference_photo`.
+
         `status` is `complete` (every detected module placed in one tree, every connection
         within tolerance, no other tree close, and the robot known to end there: no free port
         at an end of the tree, or `expect`/`expect_modules` met), `partial` (a module is
@@ -931,13 +944,26 @@ paths:
               required: [image]
               properties:
                 image:
-                  type: string
-                  format: binary
+                  description: |
+                    One photo, or several `image` parts: photos of one robot standing still
+                    while the camera moves, identified together (see the description). At most
+                    `CHAINSIGHT_MAX_PHOTOS` (default 8, else 413); the body limit holds for all
+                    of them together.
+                  oneOf:
+                    - type: string
+                      format: binary
+                    - type: array
+                      items:
+                        type: string
+                        format: binary
                 options:
                   $ref: "#/components/schemas/IdentifyOptions"
+            encoding:
+              image:
+                contentType: image/jpeg, image/png
       responses:
         "200":
-          description: The robot as the photo shows it.
+          description: The robot as the photos show it.
           headers:
             Location:
               $ref: "#/components/headers/Location"
@@ -1093,6 +1119,15 @@ paths:
         the centre of its tags, the chain as amber lines from each module to its parent, and
         the chain string with its status in the top-left corner. Photos are kept
         `CHAINSIGHT_PHOTO_RETENTION_S` seconds (in the database); after that this is a 410.
+        With several photos, `photo` picks one (from 0); a photo the identification does not
+        have is a 404.
+      parameters:
+        - name: photo
+          in: query
+          schema:
+            type: integer
+            minimum: 0
+            default: 0
       responses:
         "200":
           description: PNG.
@@ -1926,16 +1961,22 @@ components:
             photo:
               type: object
               additionalProperties: false
-              required: [sha256, bytes, format, kept_until]
+              required: [sha256, bytes, count, format, kept_until]
               properties:
                 sha256:
+                  description: Of the one photo; of several, the SHA-256 of their SHA-256s in hex, one per line, in order.
                   type: string
                 bytes:
+                  description: All photos together.
+                  type: integer
+                count:
+                  description: How many photos the identification took.
                   type: integer
                 format:
+                  description: Of the first photo.
                   type: string
                 kept_until:
-                  description: When the stored photo is deleted; null once it is, or when photos are not kept.
+                  description: When the stored photos are deleted; null once they are, or when photos are not kept.
                   type: [string, "null"]
             options:
               description: The options the request set (without the answer mode).
@@ -1975,7 +2016,7 @@ components:
     IdentifyAnswer:
       type: object
       additionalProperties: false
-      required: [id, status, chain, serials, base, cost, modules, base_pose, joint_states, alternative, unattached, gaps, open_ends, expectation, rejected, residuals, image, camera, tags, warnings, timings_ms, urdf, xacro]
+      required: [id, status, chain, serials, base, cost, modules, base_pose, reference_photo, joint_states, alternative, unattached, gaps, open_ends, expectation, rejected, residuals, image, camera, tags, photos, warnings, timings_ms, urdf, xacro]
       properties:
         id:
           description: The identification's ID (`/v1/identifications/{id}`).
@@ -2011,10 +2052,16 @@ components:
           items:
             $ref: "#/components/schemas/ModuleDescription"
         base_pose:
-          description: The robot's base frame in the camera frame.
+          description: The robot's base frame in the camera frame of the reference photo.
           oneOf:
             - type: "null"
             - $ref: "#/components/schemas/Pose"
+        reference_photo:
+          description: |
+            Index into `photos` of the photo whose camera frame `base_pose` and the modules'
+            `camera_pose` are in: the one that shows the most module links (the first of
+            equals); null when no photo gave a link pose.
+          type: [integer, "null"]
         joint_states:
           type: object
           additionalProperties:
@@ -2138,22 +2185,33 @@ components:
                   items:
                     type: object
                     additionalProperties: false
-                    required: [id, serial, rms_px]
+                    required: [id, serial, photo, rms_px]
                     properties:
                       id:
                         type: integer
                       serial:
                         type: string
+                      photo:
+                        description: The photo the tag was seen in (index into `photos`).
+                        type: integer
                       rms_px:
                         type: number
         image:
+          description: The first photo's image (every photo's is in `photos`).
           $ref: "#/components/schemas/ImageInfo"
         camera:
+          description: The first photo's camera.
           $ref: "#/components/schemas/CameraUsed"
         tags:
+          description: The first photo's tags.
           type: array
           items:
             $ref: "#/components/schemas/LocatedTag"
+        photos:
+          description: Every photo of the identification, in the order given, and how it took part.
+          type: array
+          items:
+            $ref: "#/components/schemas/PhotoAnswer"
         warnings:
           type: array
           items:
@@ -2166,6 +2224,57 @@ components:
           type: [string, "null"]
         xacro:
           type: [string, "null"]
+    PhotoAnswer:
+      type: object
+      additionalProperties: false
+      required: [photo, registration, shared_links, agreeing_links, reason, camera_in_base, rms_px, image, camera, tags, rejected, timings_ms]
+      properties:
+        photo:
+          description: Its index, in the order the photos were given.
+          type: integer
+        registration:
+          description: |
+            How the photo took part. `reference`: every pose is in its camera frame.
+            `registered`: its camera was placed through two or more links it shares with the
+            photos placed before it, and they agree. `one_link`: placed through a single shared
+            link, which nothing checks. `moved`: two or more shared links do not fit where the
+            other photos put them (or fewer than two fit): the robot moved between photos, or
+            the photo is misread; it is left out. `unconnected`: it shares no link with the
+            others; left out. `unused`: no camera for it, or no link pose in it.
+          type: string
+          enum: [reference, registered, one_link, moved, unconnected, unused]
+        shared_links:
+          description: Links it shares with the photos placed before it.
+          type: integer
+        agreeing_links:
+          description: Of those, the ones that fit where the other photos put them.
+          type: integer
+        reason:
+          type: [string, "null"]
+        camera_in_base:
+          description: Where its camera stood in the robot's base frame, when it was used and a robot found.
+          oneOf:
+            - type: "null"
+            - $ref: "#/components/schemas/Pose"
+        rms_px:
+          description: RMS of the robot's tag corners in this photo after the refinement over all photos.
+          type: [number, "null"]
+        image:
+          $ref: "#/components/schemas/ImageInfo"
+        camera:
+          $ref: "#/components/schemas/CameraUsed"
+        tags:
+          type: array
+          items:
+            $ref: "#/components/schemas/LocatedTag"
+        rejected:
+          type: array
+          items:
+            $ref: "#/components/schemas/RejectedTag"
+        timings_ms:
+          type: object
+          additionalProperties:
+            type: number
     CameraFields:
       type: object
       required: [width, height, fx, fy, cx, cy]

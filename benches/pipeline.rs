@@ -62,17 +62,9 @@ fn stages(c: &mut Criterion) {
         let estimates = estimate_links(&scene.camera, &located);
         let (observed, _) = observed_modules(&estimates, &located, &model_catalog);
         let params = ChainParams::default();
+        let views = [chain::ViewCamera::reference(scene.camera)];
         group.bench_function("chain", |b| {
-            b.iter(|| {
-                chain::identify(
-                    &scene.camera,
-                    &observed,
-                    &model_catalog,
-                    &params,
-                    None,
-                    None,
-                )
-            })
+            b.iter(|| chain::identify(&views, &observed, &model_catalog, &params, None, None))
         });
         group.finish();
     }

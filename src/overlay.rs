@@ -45,6 +45,18 @@ struct StoredAnswer {
     rejected: Vec<StoredRejected>,
     #[serde(default)]
     modules: Vec<StoredModule>,
+    /// Every photo's tags (answers stored before several photos were taken have none: their
+    /// one photo's tags are the top-level ones).
+    #[serde(default)]
+    photos: Vec<StoredPhoto>,
+}
+
+#[derive(Debug, Deserialize)]
+struct StoredPhoto {
+    #[serde(default)]
+    tags: Vec<StoredTag>,
+    #[serde(default)]
+    rejected: Vec<StoredRejected>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -71,9 +83,17 @@ struct StoredModule {
 }
 
 impl Overlay {
-    /// What to draw for a stored `/v1/identify` answer.
-    pub fn from_answer(answer: &serde_json::Value) -> Result<Overlay, serde_json::Error> {
-        let stored = StoredAnswer::deserialize(answer)?;
+    /// What to draw on photo `photo` (from 0) for a stored `/v1/identify` answer.
+    pub fn from_answer(
+        answer: &serde_json::Value,
+        photo: usize,
+    ) -> Result<Overlay, serde_json::Error> {
+        let mut stored = StoredAnswer::deserialize(answer)?;
+        if stored.photos.len() > photo {
+            let seen = stored.photos.swap_remove(photo);
+            stored.tags = seen.tags;
+            stored.rejected = seen.rejected;
+        }
         let mut tags: Vec<OverlayTag> = stored
             .tags
             .iter()

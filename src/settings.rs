@@ -40,6 +40,11 @@ pub struct Settings {
     )]
     pub max_image_pixels: u64,
 
+    /// Most photos one identification may take (several `image` parts of one request); the
+    /// body limit (`--max-image-bytes`) holds for all of them together.
+    #[arg(long, env = "CHAINSIGHT_MAX_PHOTOS", default_value_t = 8)]
+    pub max_photos: usize,
+
     /// Page size of list endpoints when the request gives no `limit`.
     #[arg(long, env = "CHAINSIGHT_DEFAULT_PAGE_SIZE", default_value_t = 50)]
     pub default_page_size: u32,

@@ -188,9 +188,9 @@ pub fn run_scene(
     };
     result.fit_rms_px = Some(refined.rms);
     let mut per_module: HashMap<usize, (f64, usize)> = HashMap::new();
-    for (_, module, rms) in &refined.tag_rms {
-        let entry = per_module.entry(*module).or_default();
-        entry.0 += rms * rms;
+    for fit in &refined.tag_rms {
+        let entry = per_module.entry(fit.module).or_default();
+        entry.0 += fit.rms * fit.rms;
         entry.1 += 1;
     }
     result.worst_module_rms_px = per_module

@@ -54,7 +54,9 @@ impl State {
 /// What is known of an identification when it is accepted.
 pub struct NewIdentification<'a> {
     pub id: &'a str,
-    pub photo: &'a [u8],
+    /// The photos in the order given.
+    pub photos: &'a [&'a [u8]],
+    /// Of the one photo, or of all of them (see the HTTP layer's `photos_sha256`).
     pub photo_sha256: &'a str,
     pub photo_format: &'a str,
     pub options: &'a Value,
@@ -66,18 +68,19 @@ pub struct NewIdentification<'a> {
     pub photo_retention_s: u64,
 }
 
-/// Stores a new identification in the `queued` state (with its photo, if kept). A second
+/// Stores a new identification in the `queued` state (with its photos, if kept). A second
 /// identification with the same idempotency key is a conflict on `Idempotency-Key`.
 pub async fn insert(pool: &SqlitePool, new: &NewIdentification<'_>) -> Result<()> {
     let mut tx = pool.begin().await?;
     sqlx::query(
-        "INSERT INTO identifications (id, state, photo_sha256, photo_bytes, photo_format, options,
-             async, service_version, idempotency_key, request_hash)
-         VALUES (?, 'queued', ?, ?, ?, ?, ?, ?, ?, ?)",
+        "INSERT INTO identifications (id, state, photo_sha256, photo_bytes, photo_count,
+             photo_format, options, async, service_version, idempotency_key, request_hash)
+         VALUES (?, 'queued', ?, ?, ?, ?, ?, ?, ?, ?, ?)",
     )
     .bind(new.id)
     .bind(new.photo_sha256)
-    .bind(new.photo.len() as i64)
+    .bind(new.photos.iter().map(|p| p.len() as i64).sum::<i64>())
+    .bind(new.photos.len() as i64)
     .bind(new.photo_format)
     .bind(new.options.to_string())
     .bind(new.is_async)
@@ -96,13 +99,17 @@ pub async fn insert(pool: &SqlitePool, new: &NewIdentification<'_>) -> Result<()
             })
         })
     })?;
-    if new.photo_retention_s > 0 {
+    for (k, photo) in new.photos.iter().enumerate() {
+        if new.photo_retention_s == 0 {
+            break;
+        }
         sqlx::query(
-            "INSERT INTO identification_photos (identification_id, bytes, expires_at)
-             VALUES (?, ?, strftime('%Y-%m-%dT%H:%M:%fZ', 'now', ?))",
+            "INSERT INTO identification_photos (identification_id, photo, bytes, expires_at)
+             VALUES (?, ?, ?, strftime('%Y-%m-%dT%H:%M:%fZ', 'now', ?))",
         )
         .bind(new.id)
-        .bind(new.photo)
+        .bind(k as i64)
+        .bind(*photo)
         .bind(format!("+{} seconds", new.photo_retention_s))
         .execute(&mut *tx)
         .await?;
@@ -223,7 +230,10 @@ pub struct Summary {
 #[derive(Debug, Clone)]
 pub struct Record {
     pub summary: Summary,
+    /// All photos together.
     pub photo_bytes: i64,
+    pub photo_count: i64,
+    /// Of the first photo.
     pub photo_format: String,
     /// When the stored photo is deleted; `None` once it is (or when none was kept).
     pub photo_expires_at: Option<String>,
@@ -266,11 +276,12 @@ fn summary_from_row(row: &SqliteRow) -> Result<Summary> {
 
 pub async fn get(pool: &SqlitePool, id: &str) -> Result<Record> {
     let row = sqlx::query(sqlx::AssertSqlSafe(format!(
-        "SELECT {SUMMARY_COLUMNS}, i.photo_bytes, i.photo_format, p.expires_at, i.options,
-             i.result, i.problem, i.timings, i.service_version, i.idempotency_key, i.started_at
+        "SELECT {SUMMARY_COLUMNS}, i.photo_bytes, i.photo_count, i.photo_format, p.expires_at,
+             i.options, i.result, i.problem, i.timings, i.service_version, i.idempotency_key,
+             i.started_at
          FROM identifications i
          LEFT JOIN identification_photos p
-             ON p.identification_id = i.id
+             ON p.identification_id = i.id AND p.photo = 0
              AND p.expires_at > strftime('%Y-%m-%dT%H:%M:%fZ', 'now')
          WHERE i.id = ?"
     )))
@@ -281,6 +292,7 @@ pub async fn get(pool: &SqlitePool, id: &str) -> Result<Record> {
     Ok(Record {
         summary: summary_from_row(&row)?,
         photo_bytes: row.try_get("photo_bytes")?,
+        photo_count: row.try_get("photo_count")?,
         photo_format: row.try_get("photo_format")?,
         photo_expires_at: row.try_get("expires_at")?,
         options: json_column(&row, "options")?.unwrap_or(Value::Null),
@@ -318,13 +330,15 @@ pub async fn document(
     Ok((State::parse(&state)?, text))
 }
 
-/// The stored photo of an identification, while its retention lasts.
-pub async fn photo(pool: &SqlitePool, id: &str) -> Result<Option<Vec<u8>>> {
+/// Photo `index` (from 0) of an identification, while its retention lasts.
+pub async fn photo(pool: &SqlitePool, id: &str, index: u32) -> Result<Option<Vec<u8>>> {
     Ok(sqlx::query_scalar(
         "SELECT bytes FROM identification_photos
-         WHERE identification_id = ? AND expires_at > strftime('%Y-%m-%dT%H:%M:%fZ', 'now')",
+         WHERE identification_id = ? AND photo = ?
+             AND expires_at > strftime('%Y-%m-%dT%H:%M:%fZ', 'now')",
     )
     .bind(id)
+    .bind(index)
     .fetch_optional(pool)
     .await?)
 }

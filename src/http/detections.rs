@@ -14,8 +14,8 @@ pub async fn detect(
     State(state): State<AppState>,
     request: PhotoRequest,
 ) -> ApiResult<Json<DetectionAnswer>> {
-    let job =
-        PhotoJob::prepare(&state, request.image, request.options, Purpose::Detections).await?;
+    let (image, options) = request.single("/v1/detections")?;
+    let job = PhotoJob::prepare(&state, vec![image], options, Purpose::Detections).await?;
     let answer = state
         .workers
         .run(deadline(&state), move |worker, cancel| {

@@ -259,7 +259,9 @@ impl From<crate::pipeline::PipelineError> for ApiError {
             P::Detector(e) => {
                 ApiError::Validation(vec![FieldError::new("/options", e.to_string())])
             }
-            e @ P::ProfileShape { .. } => ApiError::Unprocessable(e.to_string()),
+            e @ (P::ProfileShape { .. } | P::PhotoSizes { .. }) => {
+                ApiError::Unprocessable(e.to_string())
+            }
             P::Lookup(text) => ApiError::Internal(anyhow::anyhow!(text)),
             e @ P::ViewCount(_) => ApiError::MalformedBody(e.to_string()),
             e @ P::Cancelled(_) => ApiError::DeadlineExceeded(e.to_string()),

@@ -52,6 +52,18 @@ fn stored_options(options: &PhotoOptions) -> Value {
     value
 }
 
+/// The SHA-256 of the one photo; of several, the SHA-256 of their hashes one per line in order
+/// (so a record of one photo keeps the plain hash a client can check).
+fn photos_sha256(images: &[axum::body::Bytes]) -> String {
+    match images {
+        [one] => hex(&Sha256::digest(one)),
+        several => {
+            let lines: Vec<String> = several.iter().map(|i| hex(&Sha256::digest(i))).collect();
+            hex(&Sha256::digest(lines.join("\n")))
+        }
+    }
+}
+
 /// Whether the client asked for an asynchronous answer (RFC 7240 `Prefer: respond-async`).
 fn prefers_async(headers: &HeaderMap) -> bool {
     headers
@@ -133,22 +145,23 @@ pub async fn submit(
     let respond_async = request.options.respond_async.unwrap_or(false) || prefers_async(headers);
     let key = idempotency_key(headers)?;
     let options = stored_options(&request.options);
-    let photo_sha256 = hex(&Sha256::digest(&request.image));
+    let photo_sha256 = photos_sha256(&request.images);
     let request_hash = hex(&Sha256::digest(format!("{photo_sha256}\n{options}")));
     if let Some(key) = &key
         && let Some(response) = repeated(&state, key, &request_hash, respond_async).await?
     {
         return Ok(response);
     }
-    let image = request.image.clone();
-    let job = PhotoJob::prepare(&state, request.image, request.options, Purpose::Identify).await?;
+    let images = request.images.clone();
+    let job = PhotoJob::prepare(&state, request.images, request.options, Purpose::Identify).await?;
     // Admission before the record: a refused request leaves nothing behind.
     let reservation = state.workers.reserve()?;
     let id = uuid::Uuid::now_v7().to_string();
-    let format = crate::pipeline::intake::sniff(&image).map_or("unknown", |f| f.content_type());
+    let format = crate::pipeline::intake::sniff(&images[0]).map_or("unknown", |f| f.content_type());
+    let photos: Vec<&[u8]> = images.iter().map(|b| b.as_ref()).collect();
     let new = NewIdentification {
         id: &id,
-        photo: &image,
+        photos: &photos,
         photo_sha256: &photo_sha256,
         photo_format: format,
         options: &options,
@@ -303,7 +316,10 @@ fn failed(err: ApiError) -> (Outcome, Result<Value, ApiError>) {
 #[derive(Debug, Serialize)]
 pub struct PhotoInfo {
     sha256: String,
+    /// All photos together.
     bytes: i64,
+    count: i64,
+    /// Of the first photo.
     format: String,
     /// When the stored photo (for the overlay) is deleted; `null` once it is gone or when
     /// photos are not kept.
@@ -355,6 +371,7 @@ impl RecordAnswer {
             photo: PhotoInfo {
                 sha256: record.summary.photo_sha256.clone(),
                 bytes: record.photo_bytes,
+                count: record.photo_count,
                 format: record.photo_format,
                 kept_until: record.photo_expires_at,
             },
@@ -490,37 +507,61 @@ pub async fn xacro(
     document(&state, &id, Document::Xacro).await
 }
 
-/// `GET /v1/identifications/{id}/overlay.png`: drawn on a worker from the stored answer and
-/// the stored photo; nothing is identified again.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct OverlayQuery {
+    /// Which photo, from 0 (default 0).
+    photo: Option<u32>,
+}
+
+/// `GET /v1/identifications/{id}/overlay.png[?photo=k]`: drawn on a worker from the stored
+/// answer and the stored photo; nothing is identified again.
 pub async fn overlay(
     State(state): State<AppState>,
     ApiPath(id): ApiPath<String>,
+    ApiQuery(query): ApiQuery<OverlayQuery>,
 ) -> ApiResult<Response> {
     let record = records::get(&state.pool, &id).await?;
     if record.summary.state != JobState::Done {
         return Err(not_done(&id, record.summary.state));
     }
+    let index = query.photo.unwrap_or(0);
+    if i64::from(index) >= record.photo_count {
+        return Err(ApiError::NotFound(format!(
+            "identification {id} has {} photos; there is no photo {index}",
+            record.photo_count
+        )));
+    }
     let result = record.result.unwrap_or(Value::Null);
-    let photo = records::photo(&state.pool, &id).await?.ok_or_else(|| {
-        ApiError::PhotoExpired(format!(
-            "the photo of identification {id} is no longer kept (photos are kept {} s)",
-            state.settings.photo_retention_s
-        ))
-    })?;
+    let photo = records::photo(&state.pool, &id, index)
+        .await?
+        .ok_or_else(|| {
+            ApiError::PhotoExpired(format!(
+                "the photo of identification {id} is no longer kept (photos are kept {} s)",
+                state.settings.photo_retention_s
+            ))
+        })?;
     let png = state
         .workers
-        .run(deadline(&state), move |_, _| draw_overlay(&photo, &result))
+        .run(deadline(&state), move |_, _| {
+            draw_overlay(&photo, &result, index as usize)
+        })
         .await??;
     Ok(([(header::CONTENT_TYPE, "image/png")], png).into_response())
 }
 
-fn draw_overlay(photo: &[u8], result: &Value) -> ApiResult<Vec<u8>> {
-    let overlay = crate::overlay::Overlay::from_answer(result)
+fn draw_overlay(photo: &[u8], result: &Value, index: usize) -> ApiResult<Vec<u8>> {
+    let overlay = crate::overlay::Overlay::from_answer(result, index)
         .map_err(|e| ApiError::Internal(anyhow::anyhow!("stored answer: {e}")))?;
     let decoded = image::load_from_memory(photo)
         .map_err(|e| ApiError::Internal(anyhow::anyhow!("stored photo: {e}")))?
         .to_rgb8();
-    let exif = result["image"]["orientation"].as_u64().unwrap_or(1) as u16;
+    // Answers stored before several photos were taken have only the top-level `image`.
+    let image = match &result["photos"][index]["image"] {
+        Value::Null => &result["image"],
+        image => image,
+    };
+    let exif = image["orientation"].as_u64().unwrap_or(1) as u16;
     let mut upright = crate::pipeline::intake::Orientation::from_exif(exif).apply(&decoded);
     crate::overlay::draw(&mut upright, &overlay);
     let mut png = Vec::new();

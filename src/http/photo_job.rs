@@ -19,7 +19,7 @@ use crate::pipeline::{
 use crate::workers::Worker;
 
 pub struct PhotoJob {
-    image: Bytes,
+    images: Vec<Bytes>,
     options: PhotoOptions,
     profile: Option<NamedCamera>,
     catalog: Catalog,
@@ -38,7 +38,7 @@ impl PhotoJob {
     /// Checks the options and fetches what the job needs; a refusal here stores nothing.
     pub async fn prepare(
         state: &AppState,
-        image: Bytes,
+        images: Vec<Bytes>,
         options: PhotoOptions,
         purpose: Purpose,
     ) -> ApiResult<Self> {
@@ -50,13 +50,20 @@ impl PhotoJob {
             )));
         }
         options.validate().map_err(ApiError::BadQuery)?;
+        let max = state.settings.max_photos;
+        if images.len() > max {
+            return Err(ApiError::PayloadTooLarge(format!(
+                "{} photos in one request, over the limit of {max}",
+                images.len()
+            )));
+        }
         let profile = requested_profile(state, &options).await?;
         let catalog = match purpose {
             Purpose::Identify => db::load_catalog(&state.pool).await?,
             Purpose::Detections => Catalog::new([], []),
         };
         Ok(PhotoJob {
-            image,
+            images,
             options,
             profile,
             catalog,
@@ -75,7 +82,11 @@ impl PhotoJob {
         cancel: &Cancel,
         run: impl FnOnce(&[View], &PhotoOptions, &mut Context) -> Result<T, PipelineError>,
     ) -> Result<T, PipelineError> {
-        let view = View::new(&self.image, &self.options, self.profile.as_ref());
+        let views: Vec<View> = self
+            .images
+            .iter()
+            .map(|image| View::new(image, &self.options, self.profile.as_ref()))
+            .collect();
         let mut context = Context {
             catalog: &self.catalog,
             inventory: &self.inventory,
@@ -83,7 +94,7 @@ impl PhotoJob {
             detectors: &mut worker.detectors,
             cancel,
         };
-        run(&[view], &self.options, &mut context)
+        run(&views, &self.options, &mut context)
     }
 
     pub fn identify(

@@ -1,6 +1,6 @@
 //! The photo request: a raw image body (JPEG or PNG) with options in the query, or
-//! `multipart/form-data` with an `image` part and an optional JSON `options` part. Shared by
-//! `/v1/detections` and `/v1/identify`.
+//! `multipart/form-data` with one or more `image` parts (photos of one robot, in order) and an
+//! optional JSON `options` part. Shared by `/v1/detections` (one photo) and `/v1/identify`.
 
 use axum::body::Bytes;
 use axum::extract::{FromRequest, Multipart, Request};
@@ -10,10 +10,23 @@ use super::error::ApiError;
 use super::extract::parse_json;
 use crate::pipeline::PhotoOptions;
 
-/// The image and options of a request in either form.
+/// The images and options of a request in either form; at least one image.
 pub struct PhotoRequest {
-    pub image: Bytes,
+    pub images: Vec<Bytes>,
     pub options: PhotoOptions,
+}
+
+impl PhotoRequest {
+    /// The one image of a request that takes one.
+    pub fn single(mut self, endpoint: &str) -> Result<(Bytes, PhotoOptions), ApiError> {
+        if self.images.len() > 1 {
+            return Err(ApiError::MalformedBody(format!(
+                "{endpoint} takes one photo; the multipart body has {} `image` parts",
+                self.images.len()
+            )));
+        }
+        Ok((self.images.remove(0), self.options))
+    }
 }
 
 impl<S: Send + Sync> FromRequest<S> for PhotoRequest {
@@ -43,7 +56,7 @@ impl<S: Send + Sync> FromRequest<S> for PhotoRequest {
                 let options: PhotoOptions = serde_urlencoded::from_str(&query)
                     .map_err(|e| ApiError::BadQuery(format!("invalid options: {e}")))?;
                 let image = Bytes::from_request(req, state).await.map_err(|r| too_large(r.status(), r.body_text()))?;
-                Ok(PhotoRequest { image, options })
+                Ok(PhotoRequest { images: vec![image], options })
             }
             "multipart/form-data" => {
                 // One place for the options, so none is silently dropped.
@@ -55,21 +68,16 @@ impl<S: Send + Sync> FromRequest<S> for PhotoRequest {
                 let mut multipart = Multipart::from_request(req, state)
                     .await
                     .map_err(|r| ApiError::MalformedBody(r.body_text()))?;
-                let mut image = None;
+                let mut images = Vec::new();
                 let mut options = None;
                 while let Some(field) = multipart.next_field().await.map_err(|e| too_large(e.status(), e.body_text()))? {
                     match field.name().unwrap_or("") {
-                        "image" if image.is_some() => {
-                            return Err(ApiError::MalformedBody(
-                                "the multipart body has several `image` parts; send one photo per request".into(),
-                            ));
-                        }
                         "options" if options.is_some() => {
                             return Err(ApiError::MalformedBody(
                                 "the multipart body has several `options` parts; send one".into(),
                             ));
                         }
-                        "image" => image = Some(field.bytes().await.map_err(|e| too_large(e.status(), e.body_text()))?),
+                        "image" => images.push(field.bytes().await.map_err(|e| too_large(e.status(), e.body_text()))?),
                         "options" => {
                             let bytes = field.bytes().await.map_err(|e| too_large(e.status(), e.body_text()))?;
                             options = Some(parse_json(&bytes)?);
@@ -81,8 +89,10 @@ impl<S: Send + Sync> FromRequest<S> for PhotoRequest {
                         }
                     }
                 }
-                let image = image.ok_or_else(|| ApiError::MalformedBody("the multipart body has no `image` part".into()))?;
-                Ok(PhotoRequest { image, options: options.unwrap_or_default() })
+                if images.is_empty() {
+                    return Err(ApiError::MalformedBody("the multipart body has no `image` part".into()));
+                }
+                Ok(PhotoRequest { images, options: options.unwrap_or_default() })
             }
             _ => Err(ApiError::UnsupportedMediaType(
                 "send the image as the body (image/jpeg or image/png) or as the `image` part of multipart/form-data".into(),

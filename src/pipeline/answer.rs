@@ -12,6 +12,7 @@ use super::chain::search::BaseRule;
 use super::chain::{
     ChainResult, ChainStatus, ExpectationCheck, Gap, ObservedModule, OpenEnd, Tree, Unattached,
 };
+use super::fuse::{Fused, PhotoRegistration};
 use super::intake::Format;
 use super::lookup::{LocatedTag, RejectedTag};
 use super::{Photo, Timings, ms};
@@ -155,7 +156,26 @@ pub struct AlternativeAnswer {
 pub struct TagResidual {
     pub id: u32,
     pub serial: String,
+    /// The photo it was seen in (index into `photos`).
+    pub photo: usize,
     pub rms_px: f64,
+}
+
+/// One photo of the identification: what was found in it and how it took part.
+#[derive(Debug, Serialize)]
+pub struct PhotoAnswer {
+    #[serde(flatten)]
+    pub registration: PhotoRegistration,
+    /// Where the camera stood, in the robot's base frame (x forward, z up from the base
+    /// flange), when the photo was used and a robot found.
+    pub camera_in_base: Option<Pose>,
+    /// RMS of the robot's tag corners in this photo after refinement, pixels.
+    pub rms_px: Option<f64>,
+    pub image: ImageInfo,
+    pub camera: Option<CameraUsed>,
+    pub tags: Vec<LocatedTag>,
+    pub rejected: Vec<RejectedTag>,
+    pub timings_ms: Timings,
 }
 
 #[derive(Debug, Serialize)]
@@ -176,8 +196,11 @@ pub struct IdentifyAnswer {
     /// Sum of the connections' Eq. 3 costs.
     pub cost: Option<f64>,
     pub modules: Vec<IdentifiedModule>,
-    /// The robot's base frame in the camera frame.
+    /// The robot's base frame in the camera frame of the reference photo.
     pub base_pose: Option<Pose>,
+    /// The photo whose camera frame `base_pose` and the modules' `camera_pose` are in: the one
+    /// that shows the most links.
+    pub reference_photo: Option<usize>,
     pub joint_states: serde_json::Map<String, serde_json::Value>,
     pub alternative: Option<AlternativeAnswer>,
     pub unattached: Vec<Unattached>,
@@ -186,11 +209,15 @@ pub struct IdentifyAnswer {
     pub open_ends: Vec<OpenEnd>,
     /// `expect` or `expect_modules` held against the tree; `null` when not given.
     pub expectation: Option<ExpectationCheck>,
+    /// The first photo's rejected tags (every photo's: `photos`).
     pub rejected: Vec<RejectedTag>,
     pub residuals: Option<Residuals>,
+    /// The first photo's image, camera and tags (every photo's: `photos`).
     pub image: ImageInfo,
     pub camera: Option<CameraUsed>,
     pub tags: Vec<LocatedTag>,
+    /// Every photo, in the order given.
+    pub photos: Vec<PhotoAnswer>,
     pub warnings: Vec<String>,
     pub timings_ms: Timings,
     pub urdf: Option<String>,
@@ -210,14 +237,16 @@ fn alternative(best: &Tree, other: &Tree) -> AlternativeAnswer {
     }
 }
 
-/// Builds the answer from the examined photo and the chain stage, with the URDF and Xacro
-/// whenever a tree was found (the caller drops what the request did not ask for).
+/// Builds the answer from the examined photos, their fusion and the chain stage, with the URDF
+/// and Xacro whenever a tree was found (the caller drops what the request did not ask for).
 pub fn identification(
-    photo: &Photo,
-    observed: &[ObservedModule],
+    photos: &[Photo],
+    fused: &Fused,
     result: &ChainResult,
     mut warnings: Vec<String>,
+    mut timings: Timings,
 ) -> IdentifyAnswer {
+    let observed: &[ObservedModule] = &fused.modules;
     let start = Instant::now();
     let mut modules = Vec::new();
     let mut joint_states = serde_json::Map::new();
@@ -255,10 +284,11 @@ pub fn identification(
             tags: refined
                 .tag_rms
                 .iter()
-                .map(|(id, m, rms)| TagResidual {
-                    id: *id,
-                    serial: serial_of(*m),
-                    rms_px: *rms,
+                .map(|t| TagResidual {
+                    id: t.id,
+                    serial: serial_of(t.module),
+                    photo: fused.photo_of_view[t.view],
+                    rms_px: t.rms,
                 })
                 .collect(),
         });
@@ -267,9 +297,29 @@ pub fn identification(
         xacro = Some(describe::to_xacro(robot, "robot", &bus_ids));
     }
     warnings.extend(result.warnings.iter().cloned());
-    let mut timings = photo.timings.clone();
     timings.insert("describe", ms(start));
     let tree = result.tree.as_ref();
+    let photo = &photos[0];
+    let photo_answers = photos
+        .iter()
+        .zip(&fused.photos)
+        .map(|(p, registration)| {
+            let view = registration.view;
+            let refined = result.refined.as_ref();
+            PhotoAnswer {
+                camera_in_base: view
+                    .zip(refined)
+                    .map(|(v, r)| Pose::from_isometry(&(r.view_poses[v] * r.base_pose).inverse())),
+                rms_px: view.zip(refined).and_then(|(v, r)| r.view_rms[v]),
+                registration: registration.clone(),
+                image: ImageInfo::of(p),
+                camera: p.camera.clone(),
+                tags: kept_tags(p),
+                rejected: p.rejected.clone(),
+                timings_ms: p.timings.clone(),
+            }
+        })
+        .collect();
     IdentifyAnswer {
         id: String::new(),
         status: result.status,
@@ -282,6 +332,7 @@ pub fn identification(
         cost: tree.map(|t| t.cost),
         modules,
         base_pose,
+        reference_photo: fused.photo_of_view.first().copied(),
         joint_states,
         alternative: match (tree, &result.alternative) {
             (Some(best), Some(other)) => Some(alternative(best, other)),
@@ -296,7 +347,17 @@ pub fn identification(
         residuals,
         image: ImageInfo::of(photo),
         camera: photo.camera.clone(),
-        warnings: photo.warnings.iter().cloned().chain(warnings).collect(),
+        photos: photo_answers,
+        warnings: photos
+            .iter()
+            .enumerate()
+            .flat_map(|(k, p)| {
+                p.warnings
+                    .iter()
+                    .map(move |w| super::in_photo(photos.len(), k, w.clone()))
+            })
+            .chain(warnings)
+            .collect(),
         timings_ms: timings,
         urdf,
         xacro,

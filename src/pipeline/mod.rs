@@ -5,10 +5,13 @@
 //! 3. lookup — every tag ID through the inventory to its module, link and slot (`lookup`)
 //! 4. camera — which intrinsics the photo is measured with (`camera`)
 //! 5. pose — every link's pose from all its tags (`pose`)
-//! 6. chain — which module bolts to which, joint angles, chain-wide refinement (`chain`)
-//! 7. answer — the JSON, the URDF and the Xacro (`answer`)
+//! 6. fuse — several photos' cameras registered through the links they share, and their links
+//!    in one frame (`fuse`; the identity for one photo)
+//! 7. chain — which module bolts to which, joint angles, refinement over every photo (`chain`)
+//! 8. answer — the JSON, the URDF and the Xacro (`answer`)
 //!
-//! [`identify`] runs them all, [`examine`] the first five (what `/v1/detections` answers).
+//! [`identify`] runs them all, [`examine`] the first five on one photo (what `/v1/detections`
+//! answers).
 //! Each stage's time is stamped as it ends. Nothing here knows HTTP or SQL: the inventory comes
 //! in as a [`lookup::TagInventory`], the catalog and limits in the [`Context`].
 
@@ -16,6 +19,7 @@ pub mod answer;
 pub mod camera;
 pub mod chain;
 pub mod detect;
+pub mod fuse;
 pub mod intake;
 pub mod lookup;
 pub mod options;
@@ -30,7 +34,7 @@ pub use answer::{DetectionAnswer, IdentifyAnswer};
 pub use options::PhotoOptions;
 
 use camera::{CameraUsed, Intrinsics, NamedCamera};
-use chain::{ChainParams, ChainResult, ObservedLink, ObservedModule};
+use chain::{ChainResult, LinkTag, ObservedLink, ObservedModule};
 use detect::{DetectorError, Detectors, TagDetector};
 use intake::{Intake, IntakeError, Limits};
 use lookup::{LocatedTag, ModuleStatus, RejectedTag, TagInventory};
@@ -112,8 +116,18 @@ pub enum PipelineError {
     },
     #[error("inventory lookup failed: {0}")]
     Lookup(String),
-    #[error("an identification takes exactly one photo for now; {0} were given")]
+    #[error("an identification takes one photo or more; {0} were given")]
     ViewCount(usize),
+    #[error(
+        "photo {photo} is {w} × {h} and photo 0 is {w0} × {h0}: the photos of one identification share one camera, so they must be of one size"
+    )]
+    PhotoSizes {
+        photo: usize,
+        w: u32,
+        h: u32,
+        w0: u32,
+        h0: u32,
+    },
     #[error(transparent)]
     Cancelled(#[from] Cancelled),
 }
@@ -142,6 +156,8 @@ pub struct Photo {
 
 /// The whole job's result.
 pub struct Identification {
+    /// How each photo took part (registered, left out and why).
+    pub registrations: Vec<fuse::PhotoRegistration>,
     /// With the URDF and Xacro as the options ask.
     pub answer: IdentifyAnswer,
     /// Always made when a module was placed, whatever the options ask, so a record can serve
@@ -214,38 +230,80 @@ pub fn detections(
     examine(view, options, context).map(answer::detections)
 }
 
-/// The whole pipeline: stages 1–5 on the photo, then the chain and the answer.
+/// The whole pipeline: stages 1–5 on every photo, then fusion, the chain and the answer.
 pub fn identify(
     views: &[View],
     options: &PhotoOptions,
     context: &mut Context,
 ) -> Result<Identification, PipelineError> {
-    let [view] = views else {
-        return Err(PipelineError::ViewCount(views.len()));
-    };
-    let mut photo = examine(view, options, context)?;
+    if views.is_empty() {
+        return Err(PipelineError::ViewCount(0));
+    }
+    let mut photos: Vec<Photo> = Vec::with_capacity(views.len());
+    for (k, view) in views.iter().enumerate() {
+        let photo = examine(view, options, context)?;
+        let size = |p: &Photo| (p.intake.gray.width(), p.intake.gray.height());
+        if let Some(first) = photos.first()
+            && size(first) != size(&photo)
+        {
+            let ((w0, h0), (w, h)) = (size(first), size(&photo));
+            return Err(PipelineError::PhotoSizes {
+                photo: k,
+                w,
+                h,
+                w0,
+                h0,
+            });
+        }
+        photos.push(photo);
+    }
 
     let start = Instant::now();
     let params = options.chain_params();
     let expect = options.expectation().map_err(PipelineError::Options)?;
-    let chain = chain_of(
-        &photo,
-        context.catalog,
-        &params,
-        options.base.as_deref(),
-        expect.as_ref(),
-    );
-    photo.timings.insert("chain", ms(start));
+    let mut warnings = Vec::new();
+    let seen: Vec<Option<(crate::camera::Camera, Vec<ObservedModule>)>> = photos
+        .iter()
+        .enumerate()
+        .map(|(k, photo)| {
+            let used = photo.camera.as_ref()?;
+            let (modules, missing) =
+                observed_modules(&photo.estimates, &photo.located, context.catalog);
+            warnings.extend(missing.into_iter().map(|w| in_photo(views.len(), k, w)));
+            Some((used.camera, modules))
+        })
+        .collect();
+    let fused = fuse::fuse(&seen, &params);
+    warnings.extend(fused.warnings.iter().cloned());
+    // Stage times over all photos, then the whole job's.
+    let mut timings = Timings::new();
+    for photo in &photos {
+        for (stage, t) in &photo.timings {
+            *timings.entry(stage).or_default() += t;
+        }
+    }
+    timings.insert("fuse", ms(start));
+
+    let start = Instant::now();
+    let chain = (!fused.views.is_empty()).then(|| {
+        chain::identify(
+            &fused.views,
+            &fused.modules,
+            context.catalog,
+            &params,
+            options.base.as_deref(),
+            expect.as_ref(),
+        )
+    });
+    timings.insert("chain", ms(start));
     context.cancel.check()?;
 
     let mut answer = match &chain {
-        Some((observed, result, warnings)) => {
-            answer::identification(&photo, observed, result, warnings.clone())
-        }
+        Some(result) => answer::identification(&photos, &fused, result, warnings, timings),
         None => {
-            let reason = photo.poses_unavailable.clone().unwrap_or_default();
+            let reason = photos[0].poses_unavailable.clone().unwrap_or_default();
             let empty = ChainResult::none(Vec::new(), vec![format!("no chain: {reason}")]);
-            answer::identification(&photo, &[], &empty, Vec::new())
+            answer::identification(&photos, &fused, &empty, warnings, timings)
         }
     };
     let (urdf, xacro) = (answer.urdf.clone(), answer.xacro.take());
@@ -256,12 +314,22 @@ pub fn identify(
         answer.xacro = xacro.clone();
     }
     Ok(Identification {
+        registrations: fused.photos,
         answer,
         urdf,
         xacro,
-        photos: vec![photo],
-        chain: chain.map(|(_, result, _)| result),
+        photos,
+        chain,
     })
+}
+
+/// A warning about photo `k`, naming it only when there are several.
+fn in_photo(count: usize, k: usize, warning: String) -> String {
+    if count > 1 {
+        format!("photo {k}: {warning}")
+    } else {
+        warning
+    }
 }
 
 /// A warning for every tag on a module that is not in service.
@@ -298,7 +366,8 @@ fn disagreeing_tags(estimates: &[LinkEstimate], located: &[LocatedTag]) -> Vec<R
         .collect()
 }
 
-/// The detected modules with their observed links, for the chain search.
+/// The detected modules of one photo with their observed links in its camera frame (every tag
+/// in view 0), for fusion and the chain search.
 pub fn observed_modules(
     estimates: &[LinkEstimate],
     located: &[LocatedTag],
@@ -328,14 +397,15 @@ pub fn observed_modules(
             .iter()
             .map(|i| {
                 let t = &located[*i];
-                (
-                    t.detection.id,
-                    TagObservation {
+                LinkTag {
+                    id: t.detection.id,
+                    view: 0,
+                    observation: TagObservation {
                         corners: t.detection.corners,
                         size: t.slot_geometry.size,
                         slot: t.slot_geometry.origin.isometry(),
                     },
-                )
+                }
             })
             .collect();
         module.links.insert(
@@ -343,24 +413,10 @@ pub fn observed_modules(
             ObservedLink {
                 pose: e.pose.pose,
                 alternative: e.pose.alternative,
+                depth: e.pose.pose.translation.z,
                 tags,
             },
         );
     }
     (by_serial.into_values().collect(), warnings)
-}
-
-/// Stage 6 on an examined photo: the observed modules, the chain, and warnings about modules
-/// the catalog no longer has; `None` without a camera (no poses, no chain).
-fn chain_of(
-    photo: &Photo,
-    catalog: &Catalog,
-    params: &ChainParams,
-    base: Option<&str>,
-    expect: Option<&chain::Expectation>,
-) -> Option<(Vec<ObservedModule>, ChainResult, Vec<String>)> {
-    let camera = photo.camera.as_ref()?;
-    let (observed, warnings) = observed_modules(&photo.estimates, &photo.located, catalog);
-    let result = chain::identify(&camera.camera, &observed, catalog, params, base, expect);
-    Some((observed, result, warnings))
 }

@@ -417,7 +417,8 @@ async fn a_one_pixel_image_and_a_photo_without_camera_information_still_answer()
 }
 
 #[tokio::test]
-async fn a_multipart_photo_request_is_refused_when_it_is_not_one_photo_with_one_set_of_options() {
+async fn a_multipart_photo_request_is_refused_with_options_in_two_places_or_photos_detections_cannot_take()
+ {
     let app = spawn_app().await;
     let png = std::fs::read(
         std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/fig8a-manipulator.jpg"),
@@ -440,11 +441,15 @@ async fn a_multipart_photo_request_is_refused_when_it_is_not_one_photo_with_one_
     };
     let cases = [
         ("?fx=1000", "not the query"),
-        ("", "several `image` parts"),
+        ("", "takes one photo"),
         ("", "several `options` parts"),
     ];
     for (case, (query, says)) in cases.into_iter().enumerate() {
         for path in ["/v1/detections", "/v1/identify"] {
+            // Several photos are several views of one robot for identify (tested there).
+            if case == 1 && path == "/v1/identify" {
+                continue;
+            }
             let response = reqwest::Client::new()
                 .post(format!("{}{path}{query}", app.base))
                 .multipart(form(case))

@@ -174,6 +174,36 @@ impl TestApp {
         self.finish(method, path, request).await
     }
 
+    /// Sends photos as `image` parts of one multipart body, in order, with `options` as the
+    /// JSON `options` part when given.
+    pub async fn send_photos(
+        &self,
+        path: &str,
+        photos: &[Vec<u8>],
+        options: Option<Value>,
+    ) -> Reply {
+        let mut form = reqwest::multipart::Form::new();
+        for photo in photos {
+            let mime = if photo.starts_with(&[0xFF, 0xD8]) {
+                "image/jpeg"
+            } else {
+                "image/png"
+            };
+            let part = reqwest::multipart::Part::bytes(photo.clone())
+                .mime_str(mime)
+                .expect("a MIME type");
+            form = form.part("image", part);
+        }
+        if let Some(options) = options {
+            form = form.text("options", options.to_string());
+        }
+        let request = self
+            .client
+            .post(format!("{}{path}", self.base))
+            .multipart(form);
+        self.finish(reqwest::Method::POST, path, request).await
+    }
+
     /// A GET whose body is binary (an image): status, content type and bytes, the status and
     /// content type checked against `openapi.yaml`.
     pub async fn get_bytes(&self, path: &str) -> (StatusCode, String, Vec<u8>) {
@@ -476,4 +506,39 @@ pub async fn add_hub(app: &TestApp) {
     hub["outputs"] = json!([out, side]);
     let reply = app.post("/v1/module-types", hub).await;
     assert_eq!(reply.status, 201, "{}", reply.body);
+}
+
+/// Paints over every tag of the modules `modules` (indices in the truth, by its corners), as if
+/// something stood in front of them.
+pub fn hide_modules(png: &[u8], truth: &Value, modules: &[usize]) -> Vec<u8> {
+    let mut image = image::load_from_memory(png).unwrap().to_rgb8();
+    for tag in truth["tags"].as_array().unwrap() {
+        if !modules
+            .iter()
+            .any(|m| tag["module"] == serde_json::json!(m))
+        {
+            continue;
+        }
+        let corners = tag["corners"].as_array().unwrap();
+        let xs: Vec<f64> = corners.iter().map(|c| c[0].as_f64().unwrap()).collect();
+        let ys: Vec<f64> = corners.iter().map(|c| c[1].as_f64().unwrap()).collect();
+        let clamp = |v: f64, hi: u32| (v.max(0.0) as u32).min(hi - 1);
+        let (x0, x1) = (
+            xs.iter().copied().fold(f64::MAX, f64::min),
+            xs.iter().copied().fold(f64::MIN, f64::max),
+        );
+        let (y0, y1) = (
+            ys.iter().copied().fold(f64::MAX, f64::min),
+            ys.iter().copied().fold(f64::MIN, f64::max),
+        );
+        let pad = 0.2 * (x1 - x0).max(y1 - y0);
+        for y in clamp(y0 - pad, image.height())..=clamp(y1 + pad, image.height()) {
+            for x in clamp(x0 - pad, image.width())..=clamp(x1 + pad, image.width()) {
+                image.put_pixel(x, y, image::Rgb([120, 120, 120]));
+            }
+        }
+    }
+    let mut out = std::io::Cursor::new(Vec::new());
+    image.write_to(&mut out, image::ImageFormat::Png).unwrap();
+    out.into_inner()
 }

@@ -54,6 +54,9 @@ fn comparable(answer: &Value) -> Value {
     let map = answer.as_object_mut().unwrap();
     map.remove("id");
     map.remove("timings_ms");
+    for photo in map["photos"].as_array_mut().unwrap() {
+        photo.as_object_mut().unwrap().remove("timings_ms");
+    }
     answer
 }
 

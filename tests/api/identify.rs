@@ -8,7 +8,9 @@ use serde_json::Value;
 
 use serde_json::json;
 
-use crate::helpers::{Reply, TestApp, add_hub, intrinsics, render, render_args, spawn_app};
+use crate::helpers::{
+    Reply, TestApp, add_hub, hide_modules, intrinsics, render, render_args, spawn_app,
+};
 
 /// The four robots of the paper's Fig. 8 experiments.
 const PAPER_ROBOTS: [&str; 4] = [
@@ -301,38 +303,6 @@ async fn every_connection_is_true(app: &TestApp, reply: &Value, truth: &Value, w
     }
 }
 
-/// Paints over every tag of module `module` (by the truth's corners), as if something stood
-/// in front of it.
-fn hide_module(png: &[u8], truth: &Value, module: usize) -> Vec<u8> {
-    let mut image = image::load_from_memory(png).unwrap().to_rgb8();
-    for tag in truth["tags"].as_array().unwrap() {
-        if tag["module"] != json!(module) {
-            continue;
-        }
-        let corners = tag["corners"].as_array().unwrap();
-        let xs: Vec<f64> = corners.iter().map(|c| c[0].as_f64().unwrap()).collect();
-        let ys: Vec<f64> = corners.iter().map(|c| c[1].as_f64().unwrap()).collect();
-        let clamp = |v: f64, hi: u32| (v.max(0.0) as u32).min(hi - 1);
-        let (x0, x1) = (
-            xs.iter().copied().fold(f64::MAX, f64::min),
-            xs.iter().copied().fold(f64::MIN, f64::max),
-        );
-        let (y0, y1) = (
-            ys.iter().copied().fold(f64::MAX, f64::min),
-            ys.iter().copied().fold(f64::MIN, f64::max),
-        );
-        let pad = 0.2 * (x1 - x0).max(y1 - y0);
-        for y in clamp(y0 - pad, image.height())..=clamp(y1 + pad, image.height()) {
-            for x in clamp(x0 - pad, image.width())..=clamp(x1 + pad, image.width()) {
-                image.put_pixel(x, y, image::Rgb([120, 120, 120]));
-            }
-        }
-    }
-    let mut out = std::io::Cursor::new(Vec::new());
-    image.write_to(&mut out, image::ImageFormat::Png).unwrap();
-    out.into_inner()
-}
-
 #[tokio::test]
 async fn a_hidden_module_in_the_middle_is_reported_missing_not_bridged() {
     let app = spawn_app().await;
@@ -341,7 +311,7 @@ async fn a_hidden_module_in_the_middle_is_reported_missing_not_bridged() {
     let (png, truth) = render_scene(&app, dir.path(), Some(chain), 1, CAMERA_4MP).await;
     // The adapter A-001 (module 3) between the large and the small modules; the base is
     // named, as the far end of what is left could stand for it as well.
-    let hidden = hide_module(&png, &truth, 3);
+    let hidden = hide_modules(&png, &truth, &[3]);
     let query = format!("{}&base=I-001", intrinsics(&truth));
     let reply = identify(&app, &query, hidden).await;
     assert_eq!(reply.status, 200, "{}", reply.body);

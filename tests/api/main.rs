@@ -15,3 +15,4 @@ mod modules;
 mod openapi;
 mod robots;
 mod scenes;
+mod views;

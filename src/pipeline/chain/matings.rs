@@ -291,7 +291,7 @@ pub fn candidates(
             if distance > reach(&ma.spec) + reach(&mb.spec) + params.neighbour_slack {
                 continue;
             }
-            let depth = (ma.origin().z + mb.origin().z) / 2.0;
+            let depth = (ma.depth() + mb.depth()) / 2.0;
             let sigma_t =
                 (params.translation_tolerance * depth.abs()).max(params.min_translation_tolerance);
             for (fa, flange_a) in all_flanges[a].iter().enumerate() {

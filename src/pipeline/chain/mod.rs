@@ -57,6 +57,13 @@ pub struct ChainParams {
     /// (RMS, pixels) is never `complete`: detected corners sit within a pixel or so, so a fit
     /// this bad means a connection, an install direction or a pose was misread.
     pub max_fit_rms: f64,
+    /// Two photos' views of one link agree (the robot has not moved between them) when their
+    /// rotations differ by at most this, radians.
+    pub registration_rotation_tolerance: f64,
+    /// ... and their positions by at most this many metres per metre of depth.
+    pub registration_translation_tolerance: f64,
+    /// The position tolerance of registration never drops below this, metres.
+    pub registration_min_translation: f64,
 }
 
 impl Default for ChainParams {
@@ -73,6 +80,9 @@ impl Default for ChainParams {
             forests_kept: 6,
             tag_warning_rms: 4.0,
             max_fit_rms: 3.0,
+            registration_rotation_tolerance: 10f64.to_radians(),
+            registration_translation_tolerance: 0.05,
+            registration_min_translation: 0.02,
         }
     }
 }
@@ -87,6 +97,18 @@ impl ChainParams {
             ("max_joint_sigma", self.max_joint_sigma),
             ("tag_warning_rms", self.tag_warning_rms),
             ("max_fit_rms", self.max_fit_rms),
+            (
+                "registration_rotation_tolerance",
+                self.registration_rotation_tolerance,
+            ),
+            (
+                "registration_translation_tolerance",
+                self.registration_translation_tolerance,
+            ),
+            (
+                "registration_min_translation",
+                self.registration_min_translation,
+            ),
         ];
         for (name, value) in positive {
             if !(value.is_finite() && value > 0.0) {
@@ -117,16 +139,46 @@ impl ChainParams {
     }
 }
 
-/// One link of a module as the image shows it.
+/// One link of a module as the photos show it.
 #[derive(Debug, Clone)]
 pub struct ObservedLink {
-    /// T_camera_link.
+    /// T_reference_link: in the reference photo's camera frame.
     pub pose: Isometry3<f64>,
     /// The tag's mirror pose, when one small tag cannot tell the two apart; connections
     /// are tried with both.
     pub alternative: Option<Isometry3<f64>>,
-    /// The tags that gave the pose, with their IDs.
-    pub tags: Vec<(u32, TagObservation)>,
+    /// Distance along the line of sight from the nearest camera that saw it, metres: single-view
+    /// poses are least sure in depth, so the position tolerance grows with it.
+    pub depth: f64,
+    /// The tags that gave the pose.
+    pub tags: Vec<LinkTag>,
+}
+
+/// One tag seen on a link in one photo.
+#[derive(Debug, Clone)]
+pub struct LinkTag {
+    pub id: u32,
+    /// Index into the chain's [`ViewCamera`]s: the photo whose pixels `observation` is in.
+    pub view: usize,
+    pub observation: TagObservation,
+}
+
+/// A photo's camera as the chain sees it: its intrinsics, and where it stands relative to the
+/// reference photo's camera (T_view_reference; the identity for the reference itself).
+#[derive(Debug, Clone)]
+pub struct ViewCamera {
+    pub camera: Camera,
+    pub from_reference: Isometry3<f64>,
+}
+
+impl ViewCamera {
+    /// The reference photo's own camera.
+    pub fn reference(camera: Camera) -> Self {
+        ViewCamera {
+            camera,
+            from_reference: Isometry3::identity(),
+        }
+    }
 }
 
 /// A detected module: its type and the links whose poses the image gives.
@@ -140,7 +192,7 @@ pub struct ObservedModule {
 }
 
 impl ObservedModule {
-    /// Any observed link's origin, in the camera frame. A joint module's link frames share
+    /// Any observed link's origin, in the reference frame. A joint module's link frames share
     /// their origin (on the axis), so which link does not matter.
     pub fn origin(&self) -> nalgebra::Vector3<f64> {
         self.links
@@ -148,6 +200,14 @@ impl ObservedModule {
             .next()
             .map(|l| l.pose.translation.vector)
             .unwrap_or_default()
+    }
+
+    /// The nearest camera's distance to any of its links, metres.
+    pub fn depth(&self) -> f64 {
+        self.links
+            .values()
+            .map(|l| l.depth)
+            .fold(f64::INFINITY, f64::min)
     }
 }
 
@@ -393,7 +453,7 @@ fn main_component(
 /// 7. where the tree ends: its open ends, or the client's expectation,
 /// 8. the status.
 pub fn identify(
-    camera: &Camera,
+    views: &[ViewCamera],
     observed: &[ObservedModule],
     catalog: &Catalog,
     params: &ChainParams,
@@ -458,7 +518,7 @@ pub fn identify(
     });
     let mut refined = tree
         .as_ref()
-        .map(|t| refine_tree(camera, t, observed, &candidates, best, params));
+        .map(|t| refine_tree(views, t, observed, &candidates, best, params));
     if let (Some(t), Some(other), Some(r)) = (&tree, &alternative, &mut refined) {
         for i in readings_differ(t, other) {
             if let Some(joint) = r.joints[i].as_mut() {
@@ -740,7 +800,7 @@ fn alternative_tree(
 /// First joint angles (from two tag bundles, else from the connection that fixed them) and
 /// the chain-wide refinement of the tree.
 fn refine_tree(
-    camera: &Camera,
+    views: &[ViewCamera],
     tree: &Tree,
     observed: &[ObservedModule],
     candidates: &[Mating],
@@ -763,7 +823,7 @@ fn refine_tree(
         .collect();
     let start = refine::first_angles(&tree.robot, observed, &tree.observed, &from_connections);
     refine::refine(
-        camera,
+        views,
         &tree.robot,
         observed,
         &tree.observed,
@@ -777,10 +837,11 @@ fn refinement_warnings(refined: &Refined, params: &ChainParams) -> Vec<String> {
     let mut warnings: Vec<String> = refined
         .tag_rms
         .iter()
-        .filter(|(_, _, rms)| *rms > params.tag_warning_rms)
-        .map(|(id, module, rms)| {
+        .filter(|t| t.rms > params.tag_warning_rms)
+        .map(|t| {
             format!(
-                "tag {id} on module {module} is {rms:.1} px from where the refined chain puts it"
+                "tag {} on module {} is {:.1} px from where the refined chain puts it (photo {})",
+                t.id, t.module, t.rms, t.view
             )
         })
         .collect();
@@ -804,6 +865,7 @@ fn refined_angles_unknown(r: &Refined) -> bool {
 mod tests {
     use super::*;
     use crate::catalog::DefaultCatalog;
+    use crate::pipeline::fuse;
     use crate::render::{View, place_camera, square_corners};
     use nalgebra::{Translation3, UnitQuaternion, Vector3};
     use rand::{Rng, SeedableRng};
@@ -812,6 +874,11 @@ mod tests {
     fn catalog() -> Catalog {
         let c = DefaultCatalog::load().unwrap();
         Catalog::new(c.module_types, c.interface_sizes)
+    }
+
+    /// The views of a single photo taken with `camera`.
+    fn one(camera: &Camera) -> Vec<ViewCamera> {
+        vec![ViewCamera::reference(*camera)]
     }
 
     /// Every tagged link of `robot` as a camera at `camera_pose` would see it, corners exact.
@@ -843,17 +910,19 @@ mod tests {
                         .or_insert_with(|| ObservedLink {
                             pose,
                             alternative: None,
+                            depth: pose.translation.z,
                             tags: Vec::new(),
                         })
                         .tags
-                        .push((
+                        .push(LinkTag {
                             id,
-                            TagObservation {
+                            view: 0,
+                            observation: TagObservation {
                                 corners,
                                 size: slot.size,
                                 slot: slot.origin.isometry(),
                             },
-                        ));
+                        });
                 }
                 ObservedModule {
                     serial: m.serial.clone().unwrap(),
@@ -902,7 +971,7 @@ mod tests {
             let observed = observe(&robot, &angles, &camera, &camera_pose);
             let base = robot.modules[0].serial.clone().unwrap();
             let result = identify(
-                &camera,
+                &one(&camera),
                 &observed,
                 &catalog,
                 &ChainParams::default(),
@@ -970,6 +1039,138 @@ mod tests {
         (robot, angles, camera, observed)
     }
 
+    /// One exact photo of `robot` at `angles` from `azimuth` that shows only the modules
+    /// `shown`: its camera, the camera's pose in the base frame, and what it sees.
+    fn photo(
+        robot: &Robot,
+        angles: &[f64],
+        azimuth: f64,
+        shown: &[usize],
+    ) -> (Camera, Isometry3<f64>, Vec<ObservedModule>) {
+        let camera = Camera::with_fov(2000, 1500, 1.0);
+        let view = View {
+            azimuth,
+            elevation: 0.5,
+            distance: None,
+        };
+        let camera_pose = place_camera(robot, angles, &camera, view);
+        let observed = observe(robot, angles, &camera, &camera_pose)
+            .into_iter()
+            .enumerate()
+            .filter(|(i, _)| shown.contains(i))
+            .map(|(_, m)| m)
+            .collect();
+        (camera, camera_pose, observed)
+    }
+
+    fn fused(photos: &[&(Camera, Isometry3<f64>, Vec<ObservedModule>)]) -> fuse::Fused {
+        let seen: Vec<_> = photos
+            .iter()
+            .map(|(camera, _, observed)| Some((*camera, observed.clone())))
+            .collect();
+        fuse::fuse(&seen, &ChainParams::default())
+    }
+
+    #[test]
+    fn two_photos_that_each_show_part_of_the_robot_fuse_into_the_whole_chain() {
+        let catalog = catalog();
+        let (robot, angles, ..) = seen(&catalog, "I-T0-T90-A0-g0", 0.3, 0.9);
+        let params = ChainParams::default();
+        let base = Some("I-000");
+        let near = photo(&robot, &angles, 0.9, &[0, 1, 2]);
+        let far = photo(&robot, &angles, 2.4, &[1, 2, 3, 4]);
+        // Alone, neither is complete: one ends in an open port, the other lacks the base.
+        for single in [&near, &far] {
+            let alone = identify(&one(&single.0), &single.2, &catalog, &params, base, None);
+            assert_eq!(alone.status, ChainStatus::Partial);
+        }
+
+        let fused = fused(&[&near, &far]);
+        use fuse::Registration::{Reference, Registered};
+        let how: Vec<_> = fused.photos.iter().map(|p| p.registration).collect();
+        assert_eq!(
+            how,
+            [Reference, Registered],
+            "as many links: the first is the reference"
+        );
+        let result = identify(&fused.views, &fused.modules, &catalog, &params, base, None);
+        assert_eq!(
+            result.status,
+            ChainStatus::Complete,
+            "{:?}",
+            result.warnings
+        );
+        assert_eq!(result.tree.as_ref().unwrap().robot.chain(), robot.chain());
+        let refined = result.refined.as_ref().unwrap();
+        for (i, joint) in refined.joints.iter().enumerate() {
+            let Some(joint) = joint else { continue };
+            assert!(joint.determined, "joint {i}");
+            assert!((joint.angle - angles[i]).abs() < 1e-4, "joint {i}");
+        }
+        // The far photo's camera where it stood: T_far_near = T_far_base · T_base_near.
+        let v = fused.photos[1].view.unwrap();
+        let truth = far.1.inverse() * near.1;
+        let found = refined.view_poses[v];
+        assert!(found.rotation.angle_to(&truth.rotation) < 1e-6);
+        assert!((found.translation.vector - truth.translation.vector).norm() < 1e-6);
+        assert!(refined.rms < 1e-3, "{}", refined.rms);
+    }
+
+    #[test]
+    fn a_photo_of_the_robot_moved_is_left_out_and_one_misread_link_only_drops_that_sighting() {
+        let catalog = catalog();
+        let (robot, angles, ..) = seen(&catalog, "I-T0-T90-A0-g0", 0.3, 0.9);
+        let all: Vec<usize> = (0..robot.modules.len()).collect();
+        let first = photo(&robot, &angles, 0.9, &all);
+        let mut turned = angles.clone();
+        turned[1] += 0.6;
+        let moved = photo(&robot, &turned, 2.0, &all);
+        let mut misread = photo(&robot, &angles, 3.0, &all);
+        let adapter = misread.2.iter_mut().find(|m| m.spec.code == "A").unwrap();
+        let link = adapter.links.values_mut().next().unwrap();
+        link.pose.rotation =
+            UnitQuaternion::from_axis_angle(&Vector3::x_axis(), 0.5) * link.pose.rotation;
+        for tag in &mut link.tags {
+            for c in &mut tag.observation.corners {
+                c[0] += 15.0;
+            }
+        }
+
+        let fused = fused(&[&first, &moved, &misread]);
+        use fuse::Registration::{Moved, Reference, Registered};
+        let how: Vec<_> = fused.photos.iter().map(|p| p.registration).collect();
+        assert_eq!(how, [Reference, Moved, Registered]);
+        assert_eq!(fused.views.len(), 2, "the moved photo is not used");
+        assert!(
+            fused
+                .warnings
+                .iter()
+                .any(|w| w.contains("of A-003 in photo 2")),
+            "{:?}",
+            fused.warnings
+        );
+        let result = identify(
+            &fused.views,
+            &fused.modules,
+            &catalog,
+            &ChainParams::default(),
+            Some("I-000"),
+            None,
+        );
+        assert_eq!(
+            result.status,
+            ChainStatus::Complete,
+            "{:?}",
+            result.warnings
+        );
+        let refined = result.refined.as_ref().unwrap();
+        for (i, joint) in refined.joints.iter().enumerate() {
+            if let Some(joint) = joint {
+                assert!((joint.angle - angles[i]).abs() < 1e-4, "joint {i}");
+            }
+        }
+    }
+
     #[test]
     fn refinement_leaves_a_wrong_valley_for_the_angle_the_tags_show() {
         let catalog = catalog();
@@ -986,7 +1187,7 @@ mod tests {
                 (a, refine::AngleSource::TwoBundles)
             })
             .collect();
-        let refined = refine::refine(&camera, &robot, &observed, &of, &start, 0.15);
+        let refined = refine::refine(&one(&camera), &robot, &observed, &of, &start, 0.15);
         let joint = refined.joints[last].as_ref().unwrap();
         assert!(
             (joint.angle - angles[last]).abs() < 1e-4,
@@ -1014,7 +1215,7 @@ mod tests {
         link.pose = true_pose * mirror;
         let base = Some("I-000");
         let params = ChainParams::default();
-        let without = identify(&camera, &observed, &catalog, &params, base, None);
+        let without = identify(&one(&camera), &observed, &catalog, &params, base, None);
         assert_ne!(
             without.status,
             ChainStatus::Complete,
@@ -1023,7 +1224,7 @@ mod tests {
 
         let a = observed.iter_mut().find(|m| m.spec.code == "A").unwrap();
         a.links.values_mut().next().unwrap().alternative = Some(true_pose);
-        let with = identify(&camera, &observed, &catalog, &params, base, None);
+        let with = identify(&one(&camera), &observed, &catalog, &params, base, None);
         assert_eq!(with.status, ChainStatus::Complete, "{:?}", with.unattached);
         assert_eq!(with.tree.unwrap().robot.chain(), robot.chain());
     }
@@ -1149,7 +1350,7 @@ mod tests {
         let (robot, _, camera, observed) = seen(&catalog, "I-T0-T90", 0.3, 0.9);
         let params = ChainParams::default();
         let base = Some("I-000");
-        let open = identify(&camera, &observed, &catalog, &params, base, None);
+        let open = identify(&one(&camera), &observed, &catalog, &params, base, None);
         assert_eq!(open.status, ChainStatus::Partial);
         assert_eq!(open.open_ends.len(), 1);
         assert_eq!(open.open_ends[0].serial, "T-002");
@@ -1164,14 +1365,21 @@ mod tests {
             Expectation::Modules(3),
             Expectation::Serials(serials.clone()),
         ] {
-            let settled = identify(&camera, &observed, &catalog, &params, base, Some(&expect));
+            let settled = identify(
+                &one(&camera),
+                &observed,
+                &catalog,
+                &params,
+                base,
+                Some(&expect),
+            );
             assert_eq!(settled.status, ChainStatus::Complete, "{expect:?}");
             assert!(settled.expectation.unwrap().met);
         }
         let mut more = serials.clone();
         more.push("g-009".into());
         let short = identify(
-            &camera,
+            &one(&camera),
             &observed,
             &catalog,
             &params,
@@ -1183,7 +1391,7 @@ mod tests {
 
         // A robot that ends in a tool has no open end.
         let (_, _, camera, observed) = seen(&catalog, "I-T0-T90-A0-g0", 0.3, 0.9);
-        let closed = identify(&camera, &observed, &catalog, &params, base, None);
+        let closed = identify(&one(&camera), &observed, &catalog, &params, base, None);
         assert!(closed.open_ends.is_empty());
         assert_eq!(closed.status, ChainStatus::Complete);
     }
@@ -1193,7 +1401,7 @@ mod tests {
         let catalog = catalog();
         let (_, _, camera, observed) = seen(&catalog, "g", 0.0, 0.9);
         let result = identify(
-            &camera,
+            &one(&camera),
             &observed,
             &catalog,
             &ChainParams::default(),
@@ -1216,14 +1424,14 @@ mod tests {
         // still fit, the corners do not.
         let a = observed.iter_mut().find(|m| m.spec.code == "A").unwrap();
         for link in a.links.values_mut() {
-            for (_, tag) in &mut link.tags {
-                for c in &mut tag.corners {
+            for tag in &mut link.tags {
+                for c in &mut tag.observation.corners {
                     c[0] += 12.0;
                 }
             }
         }
         let result = identify(
-            &camera,
+            &one(&camera),
             &observed,
             &catalog,
             &ChainParams {

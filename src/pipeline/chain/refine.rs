@@ -1,11 +1,11 @@
-//! Joint angles, then the whole chain at once: the base pose and every joint angle by
-//! Levenberg–Marquardt over the reprojection error of every observed tag corner through the
-//! kinematic model, with a standard deviation per joint from the solution's covariance.
+//! Joint angles, then the whole chain at once: the base pose, every joint angle and every
+//! photo's camera pose but one by Levenberg–Marquardt over the reprojection error of every
+//! observed tag corner of every photo through the kinematic model, with a standard deviation
+//! per joint from the solution's covariance.
 
 use nalgebra::{Isometry3, UnitQuaternion, Vector3};
 
-use super::ObservedModule;
-use crate::camera::Camera;
+use super::{LinkTag, ObservedModule, ViewCamera};
 use crate::least_squares::{self, Solution};
 use crate::model::Robot;
 use crate::pipeline::pose::{
@@ -35,14 +35,30 @@ pub struct JointEstimate {
     pub source: AngleSource,
 }
 
+/// One observed tag's fit after refinement.
+#[derive(Debug, Clone)]
+pub struct TagFit {
+    pub id: u32,
+    /// The view (photo) it was seen in.
+    pub view: usize,
+    /// Module index in the robot.
+    pub module: usize,
+    /// RMS of its corners, pixels.
+    pub rms: f64,
+}
+
 #[derive(Debug, Clone)]
 pub struct Refined {
-    /// T_camera_base.
+    /// T_reference_base.
     pub base_pose: Isometry3<f64>,
+    /// Per view: T_view_reference after refinement (the views that see no tag of the robot,
+    /// and the one held still, as they came).
+    pub view_poses: Vec<Isometry3<f64>>,
+    /// Per view: RMS of the robot's tag corners in it, pixels (`None` when it shows none).
+    pub view_rms: Vec<Option<f64>>,
     /// Per module of the robot; `None` for modules without a joint.
     pub joints: Vec<Option<JointEstimate>>,
-    /// Per observed tag: (tag ID, module index in the robot, RMS of its corners, px).
-    pub tag_rms: Vec<(u32, usize, f64)>,
+    pub tag_rms: Vec<TagFit>,
     pub rms: f64,
     pub iterations: usize,
 }
@@ -80,6 +96,7 @@ struct Placed<'a> {
     module: usize,
     link: &'a str,
     id: u32,
+    view: usize,
     tag: &'a TagObservation,
 }
 
@@ -92,19 +109,25 @@ struct Anchor<'a> {
     pose: Isometry3<f64>,
 }
 
-/// A point of the chain's parameter space: T_camera_base and every module's joint angle.
+/// A point of the chain's parameter space: T_reference_base, every view's T_view_reference
+/// and every module's joint angle.
 #[derive(Debug, Clone)]
 struct ChainState {
     base: Isometry3<f64>,
+    views: Vec<Isometry3<f64>>,
     angles: Vec<f64>,
 }
 
-/// The whole chain as one least-squares problem: the base pose (6 parameters) and the free
-/// joint angles against every placed tag corner, through the kinematic model.
+/// The whole chain as one least-squares problem: the base pose (6 parameters), the pose of
+/// every view but the one held still (6 each) and the free joint angles against every placed
+/// tag corner, through the kinematic model.
 struct ChainProblem<'a> {
-    camera: &'a Camera,
+    views: &'a [ViewCamera],
     robot: &'a Robot,
     placed: Vec<Placed<'a>>,
+    /// Views whose pose is solved for: all that see a placed tag but the first such one, which
+    /// holds the frame still (the base and the views could otherwise all move together).
+    free_views: Vec<usize>,
     /// Modules whose joint angle moves some observed tag; the others stay out of the solve.
     free: Vec<usize>,
 }
@@ -116,14 +139,22 @@ impl ChainProblem<'_> {
         let k = self.robot.forward(&state.angles);
         let mut out = Vec::with_capacity(self.placed.len() * 8);
         for p in &self.placed {
-            let link = state.base * k.link(p.module, p.link).unwrap_or_else(Isometry3::identity);
+            let camera = &self.views[p.view].camera;
+            let link = state.views[p.view]
+                * state.base
+                * k.link(p.module, p.link).unwrap_or_else(Isometry3::identity);
             if weighted {
-                out.extend(weighted_residuals(self.camera, &link, &[p.tag]));
+                out.extend(weighted_residuals(camera, &link, &[p.tag]));
             } else {
-                out.extend(residuals(self.camera, &link, &[p.tag]));
+                out.extend(residuals(camera, &link, &[p.tag]));
             }
         }
         out
+    }
+
+    /// Index of the first joint parameter.
+    fn joints_from(&self) -> usize {
+        6 + 6 * self.free_views.len()
     }
 
     fn cost(&self, state: &ChainState) -> f64 {
@@ -145,7 +176,7 @@ impl least_squares::Problem for ChainProblem<'_> {
     type Point = ChainState;
 
     fn dim(&self) -> usize {
-        6 + self.free.len()
+        self.joints_from() + self.free.len()
     }
 
     fn residuals(&self, at: &ChainState) -> Vec<f64> {
@@ -153,12 +184,18 @@ impl least_squares::Problem for ChainProblem<'_> {
     }
 
     fn moved(&self, at: &ChainState, step: &[f64]) -> ChainState {
+        let first_joint = self.joints_from();
         let mut angles = at.angles.clone();
         for (k, j) in self.free.iter().enumerate() {
-            angles[*j] += step[6 + k];
+            angles[*j] += step[first_joint + k];
+        }
+        let mut views = at.views.clone();
+        for (k, v) in self.free_views.iter().enumerate() {
+            views[*v] = perturb(&views[*v], &step[6 + 6 * k..12 + 6 * k]);
         }
         ChainState {
             base: perturb(&at.base, &step[..6]),
+            views,
             angles,
         }
     }
@@ -166,15 +203,19 @@ impl least_squares::Problem for ChainProblem<'_> {
     fn difference_step(&self, at: &ChainState, k: usize) -> f64 {
         if k < 6 {
             pose_difference_step(&at.base, k)
+        } else if k < self.joints_from() {
+            let v = self.free_views[(k - 6) / 6];
+            pose_difference_step(&at.views[v], (k - 6) % 6)
         } else {
             1e-7
         }
     }
 }
 
-/// Refines `robot` (whose module `i` is `observed[of[i]]`) from first joint angles `start`.
+/// Refines `robot` (whose module `i` is `observed[of[i]]`) from first joint angles `start`,
+/// with the views' poses as registration left them.
 pub fn refine(
-    camera: &Camera,
+    views: &[ViewCamera],
     robot: &Robot,
     observed: &[ObservedModule],
     of: &[usize],
@@ -186,23 +227,49 @@ pub fn refine(
     let anchor = anchor_link(observed, of);
     let base = base_from_anchor(robot, &angles, anchor);
     let free = free_joints(robot, &placed, &angles);
+    let mut seen: Vec<usize> = placed.iter().map(|p| p.view).collect();
+    seen.sort_unstable();
+    seen.dedup();
     let problem = ChainProblem {
-        camera,
+        views,
         robot,
         placed,
+        free_views: seen.iter().skip(1).copied().collect(),
         free,
     };
+    let first = ChainState {
+        base,
+        views: views.iter().map(|v| v.from_reference).collect(),
+        angles,
+    };
     let mut iterations = 0;
-    let mut best = problem.solve(ChainState { base, angles }, &mut iterations);
+    let mut best = problem.solve(first, &mut iterations);
     let rivals = scan_for_other_valleys(&problem, anchor, &mut best, &mut iterations);
     let (sigma, ambiguous) = joint_uncertainty(&problem, &best, &rivals);
 
     let plain = problem.corner_residuals(&best.point, false);
-    let tag_rms = problem
+    let tag_rms: Vec<TagFit> = problem
         .placed
         .iter()
         .enumerate()
-        .map(|(k, p)| (p.id, p.module, rms(&plain[k * 8..k * 8 + 8])))
+        .map(|(k, p)| TagFit {
+            id: p.id,
+            view: p.view,
+            module: p.module,
+            rms: rms(&plain[k * 8..k * 8 + 8]),
+        })
+        .collect();
+    let view_rms = (0..views.len())
+        .map(|v| {
+            let corners: Vec<f64> = problem
+                .placed
+                .iter()
+                .enumerate()
+                .filter(|(_, p)| p.view == v)
+                .flat_map(|(k, _)| plain[k * 8..k * 8 + 8].iter().copied())
+                .collect();
+            (!corners.is_empty()).then(|| rms(&corners))
+        })
         .collect();
     let free = &problem.free;
     let joints = (0..robot.modules.len())
@@ -225,6 +292,8 @@ pub fn refine(
         .collect();
     Refined {
         base_pose: best.point.base,
+        view_poses: best.point.views.clone(),
+        view_rms,
         joints,
         tag_rms,
         rms: rms(&plain),
@@ -238,11 +307,12 @@ fn place_tags<'a>(observed: &'a [ObservedModule], of: &[usize]) -> Vec<Placed<'a
         .enumerate()
         .flat_map(|(i, o)| {
             observed[*o].links.iter().flat_map(move |(link, obs)| {
-                obs.tags.iter().map(move |(id, tag)| Placed {
+                obs.tags.iter().map(move |t: &LinkTag| Placed {
                     module: i,
                     link,
-                    id: *id,
-                    tag,
+                    id: t.id,
+                    view: t.view,
+                    tag: &t.observation,
                 })
             })
         })
@@ -337,6 +407,7 @@ fn scan_for_other_valleys(
                 angles[j] = valley.angles[j];
                 let start = ChainState {
                     base: valley.base,
+                    views: valley.views,
                     angles,
                 };
                 let other = problem.solve(start, iterations);
@@ -391,6 +462,7 @@ fn scan_joint(
                 .map(|base| {
                     let state = ChainState {
                         base,
+                        views: here.views.clone(),
                         angles: angles.clone(),
                     };
                     let c = problem.cost(&state);
@@ -447,7 +519,7 @@ fn joint_uncertainty(
     }
     if let Some(inverse) = jt_j.clone().try_inverse() {
         for (k, j) in problem.free.iter().enumerate() {
-            let c = 6 + k;
+            let c = problem.joints_from() + k;
             // Variance inflation: how much the other parameters can stand in for this one. A
             // joint that turns with the base (nothing seen before it) is not determined however
             // small the residuals.

@@ -1,0 +1,525 @@
+//! Fuse: several photos of one robot that stands still while the camera moves, as one set of
+//! observations in the reference photo's camera frame.
+//!
+//! 1. reference — the photo that shows the most links (the first of equals)
+//! 2. register — every other photo's camera through the links it shares with the photos
+//!    registered so far: each shared link proposes a camera pose, the proposal that most shared
+//!    links agree with wins (one badly seen link cannot drag a view), and the camera is then
+//!    resected on the agreeing links' tag corners
+//! 3. moved — a photo where two or more shared links disagree with the best proposal (or fewer
+//!    than two agree) shows the robot moved or is misread: it is reported and left out, never
+//!    averaged in. A single disagreeing link among two or more that agree is a badly seen link:
+//!    that sighting alone is left out
+//! 4. fuse — every link seen in several photos gets one pose from all its tags in all of them
+//!
+//! With one photo this is the identity: the photo is the reference and its links stay as the
+//! pose stage found them.
+
+use std::collections::BTreeMap;
+
+use nalgebra::Isometry3;
+use serde::Serialize;
+
+use super::chain::{ChainParams, LinkTag, ObservedLink, ObservedModule, ViewCamera};
+use super::pose::{self, TagObservation, perturb, pose_difference_step, weighted_residuals};
+use crate::camera::Camera;
+use crate::least_squares;
+
+/// How a photo took part in the fused answer.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Registration {
+    /// The frame every pose is given in.
+    Reference,
+    /// Placed through two or more shared links that agree.
+    Registered,
+    /// Placed through a single shared link: nothing could check it.
+    OneLink,
+    /// Two or more of its shared links disagree with the rest (or fewer than two agree): the
+    /// robot moved, or the photo is misread. Left out.
+    Moved,
+    /// It shares no link with the photos placed before it. Left out.
+    Unconnected,
+    /// No camera for it, or no link pose in it. Left out.
+    Unused,
+}
+
+/// One photo's part in the fused answer.
+#[derive(Debug, Clone, Serialize)]
+pub struct PhotoRegistration {
+    pub photo: usize,
+    pub registration: Registration,
+    /// Links it shares with the photos placed before it.
+    pub shared_links: usize,
+    /// Of those, the ones that agree with where the other photos put them.
+    pub agreeing_links: usize,
+    pub reason: Option<String>,
+    /// Index into [`Fused::views`], when it is used.
+    #[serde(skip)]
+    pub view: Option<usize>,
+}
+
+/// What all the photos show, in the reference photo's camera frame.
+pub struct Fused {
+    /// The photos used, in the order the chain's [`LinkTag::view`] indexes.
+    pub views: Vec<ViewCamera>,
+    /// Per view: the photo it is.
+    pub photo_of_view: Vec<usize>,
+    /// Per photo, in the order given.
+    pub photos: Vec<PhotoRegistration>,
+    pub modules: Vec<ObservedModule>,
+    pub warnings: Vec<String>,
+}
+
+type LinkKey = (String, String);
+
+/// One photo's links by (serial, link), with the module each belongs to.
+fn links_of(modules: &[ObservedModule]) -> BTreeMap<LinkKey, (&ObservedModule, &ObservedLink)> {
+    modules
+        .iter()
+        .flat_map(|m| {
+            m.links
+                .iter()
+                .map(move |(name, link)| ((m.serial.clone(), name.clone()), (m, link)))
+        })
+        .collect()
+}
+
+/// Where the photos placed so far put each link, in the reference frame: every pose its first
+/// sighting allows (its own and, for a single tag that cannot tell, its mirror).
+type World = BTreeMap<LinkKey, Vec<Isometry3<f64>>>;
+
+/// Whether a link placed at `predicted` by a proposed camera pose is where the other photos
+/// put it (`known`), within the registration tolerances at `depth`.
+fn agrees(predicted: &Isometry3<f64>, known: &Isometry3<f64>, depth: f64, p: &ChainParams) -> bool {
+    let rotation = predicted.rotation.angle_to(&known.rotation);
+    let offset = (predicted.translation.vector - known.translation.vector).norm();
+    rotation <= p.registration_rotation_tolerance
+        && offset
+            <= (p.registration_translation_tolerance * depth.abs())
+                .max(p.registration_min_translation)
+}
+
+/// A link's poses in its own photo: its pose and, when one small tag cannot tell, its mirror.
+fn poses(link: &ObservedLink) -> Vec<Isometry3<f64>> {
+    std::iter::once(link.pose).chain(link.alternative).collect()
+}
+
+/// The best proposal for one photo's camera: T_reference_view, and for each agreeing link the
+/// pose it has in the photo and the one the others give it; the shared links that disagree.
+struct Proposal {
+    reference_from_view: Isometry3<f64>,
+    agreeing: BTreeMap<LinkKey, (Isometry3<f64>, Isometry3<f64>)>,
+    disagreeing: Vec<LinkKey>,
+    error: f64,
+}
+
+/// Tries every shared link's poses as the one that places the camera; keeps the proposal the
+/// most shared links agree with (the smallest summed rotation error among equals).
+fn propose(
+    links: &BTreeMap<LinkKey, (&ObservedModule, &ObservedLink)>,
+    world: &World,
+    params: &ChainParams,
+) -> Option<Proposal> {
+    let shared: Vec<&LinkKey> = links.keys().filter(|k| world.contains_key(*k)).collect();
+    let mut best: Option<Proposal> = None;
+    for key in &shared {
+        for local in poses(links[*key].1) {
+            for known in &world[*key] {
+                let reference_from_view = known * local.inverse();
+                let mut agreeing = BTreeMap::new();
+                let mut disagreeing = Vec::new();
+                let mut error = 0.0;
+                for other in &shared {
+                    let link = links[*other].1;
+                    let fit = poses(link)
+                        .into_iter()
+                        .flat_map(|pose| world[*other].iter().map(move |w| (pose, *w)))
+                        .filter(|(pose, w)| {
+                            agrees(&(reference_from_view * pose), w, link.depth, params)
+                        })
+                        .map(|(pose, w)| {
+                            let e = (reference_from_view * pose).rotation.angle_to(&w.rotation);
+                            (pose, w, e)
+                        })
+                        .min_by(|a, b| a.2.total_cmp(&b.2));
+                    match fit {
+                        Some((pose, w, e)) => {
+                            error += e;
+                            agreeing.insert((*other).clone(), (pose, w));
+                        }
+                        None => disagreeing.push((*other).clone()),
+                    }
+                }
+                let better = best.as_ref().is_none_or(|b| {
+                    agreeing.len() > b.agreeing.len()
+                        || (agreeing.len() == b.agreeing.len() && error < b.error)
+                });
+                if better {
+                    best = Some(Proposal {
+                        reference_from_view,
+                        agreeing,
+                        disagreeing,
+                        error,
+                    });
+                }
+            }
+        }
+    }
+    best
+}
+
+/// The camera pose (T_view_reference) that best explains the agreeing links' tag corners with
+/// those links where the other photos put them.
+fn resect(
+    camera: &Camera,
+    proposal: &Proposal,
+    links: &BTreeMap<LinkKey, (&ObservedModule, &ObservedLink)>,
+) -> Isometry3<f64> {
+    let placed: Vec<TagObservation> = proposal
+        .agreeing
+        .iter()
+        .flat_map(|(key, (_, known))| {
+            links[key].1.tags.iter().map(move |t| TagObservation {
+                slot: known * t.observation.slot,
+                ..t.observation.clone()
+            })
+        })
+        .collect();
+    let refs: Vec<&TagObservation> = placed.iter().collect();
+    pose::refine(camera, proposal.reference_from_view.inverse(), &refs).0
+}
+
+/// One link's pose (T_reference_link) from its tags in several views at once, the views held.
+struct LinkInViews<'a> {
+    views: &'a [ViewCamera],
+    tags: &'a [LinkTag],
+}
+
+impl least_squares::Problem for LinkInViews<'_> {
+    type Point = Isometry3<f64>;
+
+    fn dim(&self) -> usize {
+        6
+    }
+
+    fn residuals(&self, at: &Isometry3<f64>) -> Vec<f64> {
+        self.tags
+            .iter()
+            .flat_map(|t| {
+                let view = &self.views[t.view];
+                weighted_residuals(&view.camera, &(view.from_reference * at), &[&t.observation])
+            })
+            .collect()
+    }
+
+    fn moved(&self, at: &Isometry3<f64>, step: &[f64]) -> Isometry3<f64> {
+        perturb(at, step)
+    }
+
+    fn difference_step(&self, at: &Isometry3<f64>, k: usize) -> f64 {
+        pose_difference_step(at, k)
+    }
+}
+
+const LINK_SOLVER: least_squares::Settings = least_squares::Settings {
+    max_iterations: 60,
+    relative_tolerance: 1e-12,
+};
+
+/// One link as one registered photo shows it.
+struct Sighting<'a> {
+    view: usize,
+    photo: usize,
+    module: &'a ObservedModule,
+    link: &'a ObservedLink,
+    /// The pose it was registered with, in the photo's frame (its own or its mirror).
+    local: Isometry3<f64>,
+}
+
+/// The photos placed so far: the views, the world they make, and every sighting.
+struct Registrar<'p> {
+    photos: &'p [Option<(Camera, Vec<ObservedModule>)>],
+    links: Vec<Option<BTreeMap<LinkKey, (&'p ObservedModule, &'p ObservedLink)>>>,
+    fused: Fused,
+    world: World,
+    sightings: BTreeMap<LinkKey, Vec<Sighting<'p>>>,
+}
+
+impl<'p> Registrar<'p> {
+    /// Adds `photo` as a view at `from_reference` (T_view_reference): its links join the world
+    /// (those the proposal matched with the pose they matched with) and the sightings.
+    fn add_view(
+        &mut self,
+        photo: usize,
+        from_reference: Isometry3<f64>,
+        proposal: Option<&Proposal>,
+    ) {
+        let (camera, _) = self.photos[photo].as_ref().expect("a usable photo");
+        let view = self.fused.views.len();
+        self.fused.views.push(ViewCamera {
+            camera: *camera,
+            from_reference,
+        });
+        self.fused.photo_of_view.push(photo);
+        self.fused.photos[photo].view = Some(view);
+        let reference_from_view = from_reference.inverse();
+        for (key, (module, link)) in self.links[photo].as_ref().expect("usable") {
+            let matched = proposal.and_then(|p| p.agreeing.get(key));
+            let local = matched.map_or(link.pose, |(local, _)| *local);
+            self.world.entry(key.clone()).or_insert_with(|| {
+                poses(link)
+                    .iter()
+                    .map(|pose| reference_from_view * pose)
+                    .collect()
+            });
+            self.sightings
+                .entry(key.clone())
+                .or_default()
+                .push(Sighting {
+                    view,
+                    photo,
+                    module,
+                    link,
+                    local,
+                });
+        }
+    }
+}
+
+/// Registers the photos (each with its camera and the modules the pose stage found in it, in
+/// its own camera frame) and fuses what they show.
+pub fn fuse(photos: &[Option<(Camera, Vec<ObservedModule>)>], params: &ChainParams) -> Fused {
+    let links: Vec<_> = photos
+        .iter()
+        .map(|p| p.as_ref().map(|(_, modules)| links_of(modules)))
+        .collect();
+    let fused = Fused {
+        views: Vec::new(),
+        photo_of_view: Vec::new(),
+        photos: (0..photos.len())
+            .map(|photo| PhotoRegistration {
+                photo,
+                registration: Registration::Unused,
+                shared_links: 0,
+                agreeing_links: 0,
+                reason: Some("no camera for it, or no module link in it".into()),
+                view: None,
+            })
+            .collect(),
+        modules: Vec::new(),
+        warnings: Vec::new(),
+    };
+    let usable: Vec<usize> = (0..photos.len())
+        .filter(|p| links[*p].as_ref().is_some_and(|l| !l.is_empty()))
+        .collect();
+    let mut registrar = Registrar {
+        photos,
+        links,
+        fused,
+        world: World::new(),
+        sightings: BTreeMap::new(),
+    };
+    let link_count = |r: &Registrar, p: usize| r.links[p].as_ref().map_or(0, |l| l.len());
+    let Some(reference) = usable
+        .iter()
+        .copied()
+        .max_by_key(|p| (link_count(&registrar, *p), std::cmp::Reverse(*p)))
+    else {
+        return registrar.fused;
+    };
+    registrar.add_view(reference, Isometry3::identity(), None);
+    registrar.fused.photos[reference].registration = Registration::Reference;
+    registrar.fused.photos[reference].reason = None;
+
+    let mut pending: Vec<usize> = usable.into_iter().filter(|p| *p != reference).collect();
+    loop {
+        // The photo the most shared links agree on goes next.
+        let next = pending
+            .iter()
+            .enumerate()
+            .filter_map(|(k, p)| {
+                let proposal = propose(registrar.links[*p].as_ref()?, &registrar.world, params)?;
+                Some((k, *p, proposal))
+            })
+            .max_by_key(|(_, p, proposal)| {
+                (
+                    proposal.agreeing.len(),
+                    std::cmp::Reverse(proposal.disagreeing.len()),
+                    std::cmp::Reverse(*p),
+                )
+            });
+        let Some((k, photo, proposal)) = next else {
+            break;
+        };
+        pending.remove(k);
+        let (agree, shared) = (
+            proposal.agreeing.len(),
+            proposal.agreeing.len() + proposal.disagreeing.len(),
+        );
+        let entry = &mut registrar.fused.photos[photo];
+        entry.shared_links = shared;
+        entry.agreeing_links = agree;
+        // Links beyond a joint that turned between photos all move together: two that disagree
+        // are a moved robot, not a misread tag, and a photo of another configuration would put
+        // the links only it shows in the wrong place.
+        if shared > 1 && (agree < 2 || shared - agree > 1) {
+            entry.registration = Registration::Moved;
+            entry.reason = Some(format!(
+                "of the {shared} links it shares with the other photos {} do not fit where those put them: the robot moved between photos, or this photo is misread; it is left out",
+                shared - agree
+            ));
+            registrar.fused.warnings.push(format!(
+                "photo {photo} does not fit the others and is left out (the robot may have moved)"
+            ));
+            continue;
+        }
+        (entry.registration, entry.reason) = if shared == 1 {
+            (
+                Registration::OneLink,
+                Some("placed through a single shared link: nothing checks it".to_string()),
+            )
+        } else {
+            (Registration::Registered, None)
+        };
+        let (camera, _) = photos[photo].as_ref().expect("usable");
+        let here = registrar.links[photo].as_ref().expect("usable");
+        let from_reference = resect(camera, &proposal, here);
+        registrar.add_view(photo, from_reference, Some(&proposal));
+    }
+    for photo in pending {
+        let entry = &mut registrar.fused.photos[photo];
+        entry.registration = Registration::Unconnected;
+        entry.reason = Some(
+            "it shares no module link with the other photos, so where its camera stood is unknown; it is left out".into(),
+        );
+        registrar.fused.warnings.push(format!(
+            "photo {photo} shares no link with the others and is left out"
+        ));
+    }
+    let (modules, warnings) = fuse_links(&registrar.fused.views, &registrar.sightings, params);
+    registrar.fused.modules = modules;
+    registrar.fused.warnings.extend(warnings);
+    registrar.fused
+}
+
+/// A link seen in several photos: its pose from all their tags at once, started from every
+/// pose a sighting allows (its own and its mirror; the other photos settle which), the best
+/// kept. A sighting whose corners still do not fit is left out (a misread or moved link must
+/// not drag the others), and the rest solved again.
+fn fuse_sightings(
+    views: &[ViewCamera],
+    (serial, link): &LinkKey,
+    seen: &[Sighting],
+    params: &ChainParams,
+    warnings: &mut Vec<String>,
+) -> (Isometry3<f64>, Vec<LinkTag>) {
+    let tags_of = |s: &Sighting| -> Vec<LinkTag> {
+        s.link
+            .tags
+            .iter()
+            .map(|t| LinkTag {
+                view: s.view,
+                ..t.clone()
+            })
+            .collect()
+    };
+    let solve = |kept: &[&Sighting], starts: &[Isometry3<f64>]| {
+        let tags: Vec<LinkTag> = kept.iter().flat_map(|s| tags_of(s)).collect();
+        let problem = LinkInViews { views, tags: &tags };
+        let best = starts
+            .iter()
+            .map(|start| least_squares::minimise(&problem, *start, LINK_SOLVER))
+            .min_by(|a, b| a.cost.total_cmp(&b.cost))
+            .expect("a start");
+        (best.point, tags)
+    };
+    let starts: Vec<Isometry3<f64>> = seen
+        .iter()
+        .flat_map(|s| {
+            let reference_from_view = views[s.view].from_reference.inverse();
+            poses(s.link)
+                .into_iter()
+                .map(move |pose| reference_from_view * pose)
+        })
+        .collect();
+    let all: Vec<&Sighting> = seen.iter().collect();
+    let (pose, tags) = solve(&all, &starts);
+    let misfit = |s: &Sighting| {
+        let view = &views[s.view];
+        let observations: Vec<&TagObservation> =
+            s.link.tags.iter().map(|t| &t.observation).collect();
+        let r = pose::residuals(&view.camera, &(view.from_reference * pose), &observations);
+        pose::rms(&r) > params.tag_warning_rms
+    };
+    let (bad, good): (Vec<&Sighting>, Vec<&Sighting>) = all.iter().partition(|s| misfit(s));
+    if bad.is_empty() || good.is_empty() {
+        return (pose, tags);
+    }
+    for s in &bad {
+        warnings.push(format!(
+            "link {link} of {serial} in photo {} does not fit where the other photos put it; that sighting is left out",
+            s.photo
+        ));
+    }
+    solve(&good, &[pose])
+}
+
+/// Every module with its links in the reference frame: a link seen once as its photo has it,
+/// one seen in several photos from all its tags in all of them.
+fn fuse_links(
+    views: &[ViewCamera],
+    sightings: &BTreeMap<LinkKey, Vec<Sighting>>,
+    params: &ChainParams,
+) -> (Vec<ObservedModule>, Vec<String>) {
+    let mut modules: BTreeMap<String, ObservedModule> = BTreeMap::new();
+    let mut warnings = Vec::new();
+    for (key, seen) in sightings {
+        let (serial, name) = key;
+        let first = &seen[0];
+        let depth = seen
+            .iter()
+            .map(|s| s.link.depth)
+            .fold(f64::INFINITY, f64::min);
+        let link = if let [only] = seen.as_slice() {
+            let reference_from_view = views[only.view].from_reference.inverse();
+            ObservedLink {
+                pose: reference_from_view * only.local,
+                alternative: poses(only.link)
+                    .into_iter()
+                    .find(|pose| *pose != only.local)
+                    .map(|a| reference_from_view * a),
+                depth,
+                tags: only
+                    .link
+                    .tags
+                    .iter()
+                    .map(|t| LinkTag {
+                        view: only.view,
+                        ..t.clone()
+                    })
+                    .collect(),
+            }
+        } else {
+            let (pose, tags) = fuse_sightings(views, key, seen, params, &mut warnings);
+            // Other photos settle a single tag's mirror pose: no alternative is left.
+            ObservedLink {
+                pose,
+                alternative: None,
+                depth,
+                tags,
+            }
+        };
+        let module = modules
+            .entry(serial.clone())
+            .or_insert_with(|| ObservedModule {
+                serial: serial.clone(),
+                spec: first.module.spec.clone(),
+                bus_id: first.module.bus_id,
+                links: BTreeMap::new(),
+            });
+        module.bus_id = module.bus_id.or(first.module.bus_id);
+        module.links.insert(name.clone(), link);
+    }
+    (modules.into_values().collect(), warnings)
+}

@@ -1,0 +1,260 @@
+//! `POST /v1/identify` with several photos of one robot: cameras registered through shared
+//! links, one chain from all of them, a moved robot left out, and bad requests refused.
+
+use serde_json::{Value, json};
+
+use crate::helpers::{TestApp, hide_modules, render, render_args, spawn_app};
+
+const BIPED: &str = "G'-I0-T'0-L0-T'0-T0-I'0-G0";
+
+/// The camera of a view around the robot, azimuth and elevation in radians, far enough to
+/// see it whole.
+fn camera(azimuth: f64, elevation: f64) -> String {
+    json!({
+        "width": 1600, "height": 1200, "hfov": 0.9,
+        "azimuth": azimuth, "elevation": elevation,
+    })
+    .to_string()
+}
+
+/// Photos of `chain` in one configuration (the first view's, drawn from `seed`, unless
+/// `joints` gives it) from each of `cameras`: the image bytes and each view's truth.
+async fn views(
+    app: &TestApp,
+    dir: &std::path::Path,
+    chain: &str,
+    seed: u64,
+    cameras: &[String],
+    joints: Option<&Value>,
+) -> (Vec<Vec<u8>>, Vec<Value>) {
+    let mut photos = Vec::new();
+    let mut truths: Vec<Value> = Vec::new();
+    for (k, camera) in cameras.iter().enumerate() {
+        let mut args = render_args(dir, Some(chain), seed, camera);
+        args.out = dir.join(format!("view{seed}-{k}.png"));
+        if let Some(first) = truths.first() {
+            let serials: Vec<&str> = first["serials"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|s| s.as_str().unwrap())
+                .collect();
+            args.serials = Some(serials.join(","));
+            args.joints = Some(first["joints"].to_string());
+        } else if let Some(joints) = joints {
+            args.joints = Some(joints.to_string());
+        }
+        let (png, truth) = render(app, &args).await;
+        photos.push(png);
+        truths.push(truth);
+    }
+    (photos, truths)
+}
+
+fn summary(reply: &Value) -> String {
+    let how: Vec<&Value> = reply["photos"]
+        .as_array()
+        .map(|p| p.iter().map(|p| &p["registration"]).collect())
+        .unwrap_or_default();
+    format!(
+        "status {} chain {} photos {how:?} unattached {} open {} warnings {}",
+        reply["status"], reply["chain"], reply["unattached"], reply["open_ends"], reply["warnings"]
+    )
+}
+
+fn options(truth: &Value) -> Value {
+    let c = &truth["camera"];
+    json!({
+        "fx": c["fx"], "fy": c["fy"], "cx": c["cx"], "cy": c["cy"],
+        "base": truth["serials"][0],
+    })
+}
+
+/// The biped in three photos from around it, each with some modules hidden (painted over),
+/// so none shows it all: each alone is not the complete robot; together they are, exactly,
+/// with every joint within half a degree.
+#[tokio::test]
+async fn three_photos_of_the_biped_give_it_complete_where_each_alone_does_not() {
+    let app = spawn_app().await;
+    let dir = tempfile::tempdir().unwrap();
+    let cameras: Vec<String> = [0.3, 2.4, 4.5].iter().map(|a| camera(*a, 0.5)).collect();
+    let (photos, truths) = views(&app, dir.path(), BIPED, 4, &cameras, None).await;
+    // Photo 0 shows modules 0–4, photo 1 modules 3–7, photo 2 all but 3 and 4.
+    let hidden: [&[usize]; 3] = [&[5, 6, 7], &[0, 1, 2], &[3, 4]];
+    let photos: Vec<Vec<u8>> = photos
+        .iter()
+        .zip(&truths)
+        .zip(hidden)
+        .map(|((png, truth), hide)| hide_modules(png, truth, hide))
+        .collect();
+    let truth = &truths[0];
+    let options = options(truth);
+    for (k, photo) in photos.iter().enumerate() {
+        let alone = app
+            .send_photos(
+                "/v1/identify",
+                std::slice::from_ref(photo),
+                Some(options.clone()),
+            )
+            .await;
+        assert_eq!(alone.status, 200, "{}", alone.body);
+        eprintln!("photo {k} alone: {}", summary(&alone.body));
+        assert!(
+            alone.body["status"] != "complete" || alone.body["chain"] != BIPED,
+            "photo {k} alone already gives the whole robot: {}",
+            summary(&alone.body)
+        );
+    }
+    let together = app
+        .send_photos("/v1/identify", &photos, Some(options))
+        .await;
+    assert_eq!(together.status, 200, "{}", together.body);
+    let body = &together.body;
+    eprintln!("together: {}", summary(body));
+    assert_eq!(body["chain"], BIPED, "{}", summary(body));
+    assert_eq!(body["serials"], truth["serials"]);
+    assert_eq!(body["status"], "complete", "{}", summary(body));
+    let photos_answer = body["photos"].as_array().unwrap();
+    assert_eq!(photos_answer.len(), 3);
+    for p in photos_answer {
+        assert!(
+            ["reference", "registered"].contains(&p["registration"].as_str().unwrap()),
+            "{p}"
+        );
+        assert!(p["rms_px"].as_f64().unwrap() < 1.5, "{}", p["rms_px"]);
+    }
+    for m in body["modules"].as_array().unwrap() {
+        let Some(joint) = m["joint_angle"].as_object() else {
+            continue;
+        };
+        assert_eq!(joint["determined"], true, "{m}");
+        let serial = m["serial"].as_str().unwrap();
+        let expected = truth["joints"][serial].as_f64().unwrap();
+        let error = (joint["value"].as_f64().unwrap() - expected)
+            .abs()
+            .to_degrees();
+        assert!(error < 0.5, "{serial}: {error}°");
+    }
+    // The record keeps every photo: an overlay for each, none past the last.
+    let id = body["id"].as_str().unwrap();
+    let record = app.get(&format!("/v1/identifications/{id}")).await;
+    assert_eq!(record.body["photo"]["count"], 3);
+    for k in 0..3 {
+        let (status, kind, png) = app
+            .get_bytes(&format!("/v1/identifications/{id}/overlay.png?photo={k}"))
+            .await;
+        assert_eq!(status, 200);
+        assert_eq!(kind, "image/png");
+        assert!(png.starts_with(b"\x89PNG"));
+    }
+    let (status, ..) = app
+        .get_bytes(&format!("/v1/identifications/{id}/overlay.png?photo=3"))
+        .await;
+    assert_eq!(status, 404);
+}
+
+const ARM: &str = "I-T'0-T'0-A0-t0-i0-g0";
+
+/// Three photos of the arm, the last taken after a joint near the base turned: it is reported
+/// `moved` and left out, and the answer is the robot as the other two show it.
+#[tokio::test]
+async fn a_photo_taken_after_the_robot_moved_is_reported_and_left_out() {
+    let app = spawn_app().await;
+    let dir = tempfile::tempdir().unwrap();
+    let cameras: Vec<String> = [0.4, 1.6].iter().map(|a| camera(*a, 0.5)).collect();
+    let (mut photos, truths) = views(&app, dir.path(), ARM, 2, &cameras, None).await;
+    let truth = &truths[0];
+    let mut turned = truth["joints"].clone();
+    let second = truth["serials"][1].as_str().unwrap();
+    turned[second] = json!(turned[second].as_f64().unwrap() + 0.6);
+    let (moved, _) = views(&app, dir.path(), ARM, 3, &[camera(2.8, 0.5)], Some(&turned)).await;
+    photos.extend(moved);
+
+    let mut options = options(truth);
+    options.as_object_mut().unwrap().remove("base");
+    let reply = app
+        .send_photos("/v1/identify", &photos, Some(options))
+        .await;
+    assert_eq!(reply.status, 200, "{}", reply.body);
+    let body = &reply.body;
+    let how: Vec<&str> = body["photos"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|p| p["registration"].as_str().unwrap())
+        .collect();
+    assert_eq!(how[2], "moved", "{}", summary(body));
+    assert!(
+        how[..2]
+            .iter()
+            .all(|h| ["reference", "registered"].contains(h)),
+        "{how:?}"
+    );
+    assert!(
+        body["photos"][2]["reason"]
+            .as_str()
+            .unwrap()
+            .contains("moved")
+    );
+    assert!(body["photos"][2]["camera_in_base"].is_null());
+    assert_eq!(body["chain"], ARM, "{}", summary(body));
+    assert_eq!(body["status"], "complete", "{}", summary(body));
+    for m in body["modules"].as_array().unwrap() {
+        let Some(joint) = m["joint_angle"]
+            .as_object()
+            .filter(|j| j["determined"] == true)
+        else {
+            continue;
+        };
+        let serial = m["serial"].as_str().unwrap();
+        let expected = truth["joints"][serial].as_f64().unwrap();
+        let error = (joint["value"].as_f64().unwrap() - expected)
+            .abs()
+            .to_degrees();
+        assert!(
+            error < 0.5,
+            "{serial}: {error}° (the moved photo was averaged in?)"
+        );
+    }
+}
+
+/// No photo, more photos than configured, photos of different sizes: each a clear problem,
+/// and the refused ones store nothing.
+#[tokio::test]
+async fn photo_sets_that_cannot_be_identified_together_are_refused() {
+    let app = crate::helpers::spawn_app_with(|s| s.max_photos = 2).await;
+    let dir = tempfile::tempdir().unwrap();
+    let (photos, truths) = views(&app, dir.path(), ARM, 2, &[camera(0.4, 0.5)], None).await;
+    let options = options(&truths[0]);
+
+    let none = app
+        .send_photos("/v1/identify", &[], Some(options.clone()))
+        .await;
+    assert_eq!(none.status, 400, "{}", none.body);
+    assert!(
+        none.body["detail"]
+            .as_str()
+            .unwrap()
+            .contains("no `image` part")
+    );
+
+    let three = vec![photos[0].clone(); 3];
+    let many = app
+        .send_photos("/v1/identify", &three, Some(options.clone()))
+        .await;
+    assert_eq!(many.status, 413, "{}", many.body);
+    assert!(many.body["detail"].as_str().unwrap().contains("limit of 2"));
+    let stored = app.get("/v1/identifications").await;
+    assert!(stored.body["items"].as_array().unwrap().is_empty());
+
+    let smaller = json!({"width": 1280, "height": 960, "hfov": 0.9, "azimuth": 1.0}).to_string();
+    let (other, _) = views(&app, dir.path(), ARM, 5, &[smaller], None).await;
+    let mixed = vec![photos[0].clone(), other[0].clone()];
+    let reply = app.send_photos("/v1/identify", &mixed, Some(options)).await;
+    assert_eq!(reply.status, 422, "{}", reply.body);
+    assert!(
+        reply.body["detail"].as_str().unwrap().contains("one size"),
+        "{}",
+        reply.body
+    );
+}
