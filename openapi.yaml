@@ -2016,7 +2016,7 @@ components:
     IdentifyAnswer:
       type: object
       additionalProperties: false
-      required: [id, status, chain, serials, base, cost, modules, base_pose, reference_photo, joint_states, alternative, unattached, gaps, open_ends, expectation, rejected, residuals, image, camera, tags, photos, warnings, timings_ms, urdf, xacro]
+      required: [id, status, chain, serials, base, cost, modules, base_pose, reference_photo, joint_states, alternative, unattached, gaps, open_ends, expectation, rejected, residuals, image, camera, tags, photos, next_photo, warnings, timings_ms, urdf, xacro]
       properties:
         id:
           description: The identification's ID (`/v1/identifications/{id}`).
@@ -2212,6 +2212,50 @@ components:
           type: array
           items:
             $ref: "#/components/schemas/PhotoAnswer"
+        next_photo:
+          description: |
+            Where to take the next photo from: one suggestion per item the photos leave open
+            (an open end, an undetermined joint, a module of an ambiguous reading, an
+            unattached module, a gap), with the module and side it needs, a direction computed
+            from the model (the port's outward axis, or the least-seen tag slot's normal on
+            the needed side), and that direction as a walk from the last photo. Empty when
+            the answer is `complete`. Occlusion by the robot's own bodies is not checked yet.
+          type: array
+          items:
+            type: object
+            additionalProperties: false
+            required: [item, serial, side, direction, azimuth_deg, elevation_deg, walk_deg, raise_deg, say]
+            properties:
+              item:
+                type: string
+                enum: [open_end, undetermined_joint, ambiguous, unattached, gap]
+              serial:
+                type: string
+              side:
+                description: The side of the module the photo must show.
+                type: string
+              direction:
+                description: From the robot toward where the camera should stand, a unit vector in the base frame (z up from the base flange).
+                type: array
+                items:
+                  type: number
+                minItems: 3
+                maxItems: 3
+              azimuth_deg:
+                description: The direction's azimuth about the base's z axis, degrees (the `azimuth` of `chainsight render --camera`, in degrees).
+                type: number
+              elevation_deg:
+                description: Its elevation above the base's x-y plane, held between −15° and 70°.
+                type: number
+              walk_deg:
+                description: From the last photo's camera, how far to walk around the robot, degrees, positive to your right as you face it.
+                type: [number, "null"]
+              raise_deg:
+                description: How much higher to look from than the last photo, degrees.
+                type: [number, "null"]
+              say:
+                description: The same in words, for a person with a phone.
+                type: string
         warnings:
           type: array
           items:

@@ -11,8 +11,9 @@
 //!
 //!     cargo bench --bench accuracy -- --jobs 2
 //!
-//! `--per-level 20` (the default) makes 600 scenes; `--only INDEX` runs one scene and writes
-//! its photo, for looking into a failure.
+//! `--per-level 20` (the default) makes 600 scenes; `--views N` photographs each robot from N
+//! positions around it and identifies them together; `--only INDEX` runs one scene and
+//! writes its photos, for looking into a failure.
 //!
 //! Not a test: it asserts nothing, it measures.
 
@@ -77,6 +78,10 @@ pub struct Args {
     /// ends), or its serials (`expect`, as an MES that built it would).
     #[arg(long, value_enum, default_value = "none")]
     pub expect: ExpectArg,
+    /// Photos per scene, the robot standing still: the first from the seeded position, the
+    /// others spread evenly around the robot; all go to one identification.
+    #[arg(long, default_value_t = 1)]
+    pub views: usize,
     /// Passed by `cargo bench`; ignored.
     #[arg(long, hide = true)]
     pub bench: bool,

@@ -17,13 +17,14 @@ pub fn markdown(
 ) -> String {
     let mut md = format!(
         "{} scenes ({} per level), {}×{}, random robots of up to 9 modules from the default \
-         catalog, `--seed {}`, `--expect {}`, {jobs} threads.\n\n",
+         catalog, `--seed {}`, `--expect {}`, `--views {}`, {jobs} threads.\n\n",
         overall.scenes,
         args.per_level,
         args.width,
         args.height,
         args.seed,
-        format!("{:?}", args.expect).to_lowercase()
+        format!("{:?}", args.expect).to_lowercase(),
+        args.views
     );
     md += "| nuisance | level | scenes | exact chain | exact, all modules seen | wrong `complete` (all seen) | connection angles | \
            joint error median (°) | p95 (°) | tag recall | decode ms | detect ms | pose ms | \
@@ -85,6 +86,7 @@ pub fn json(
             "height": args.height,
             "seed": args.seed,
             "expect": args.expect,
+            "views": args.views,
             "jobs": jobs,
             "wall_s": wall_s,
         },

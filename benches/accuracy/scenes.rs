@@ -164,26 +164,64 @@ fn occlude(
     }
 }
 
-/// A scene's photo with what it shows.
-pub struct Photographed {
-    pub built: Built,
+/// One photo of a scene with what it shows.
+pub struct Shot {
     pub jpeg: Vec<u8>,
     pub truth: render::GroundTruth,
+}
+
+/// A scene's photos (one per `--views`, the robot standing still) with what they show.
+pub struct Photographed {
+    pub built: Built,
+    pub shots: Vec<Shot>,
     pub camera: Camera,
     pub render_ms: f64,
 }
 
-/// Renders the scene `spec` names; with `--only`, writes its photo beside the report.
+/// Renders the scene `spec` names from `--views` camera positions: the first drawn from the
+/// seed, the others spread evenly around the robot from it (each a little off, at its own
+/// height); with `--only`, writes the photos beside the report.
 pub fn photograph(spec: SceneSpec, args: &Args, catalog: &Catalog) -> Result<Photographed, String> {
     let mut rng = ChaCha8Rng::seed_from_u64(spec.seed);
     let built = build_robot(catalog, &mut rng);
-    let value = spec.axis.values()[spec.level];
     let camera = Camera::with_fov(args.width, args.height, 1.0);
+    let first_azimuth = rng.random_range(0.0..std::f64::consts::TAU);
+    let start = Instant::now();
+    let mut shots = Vec::new();
+    for k in 0..args.views.max(1) {
+        let azimuth = if k == 0 {
+            first_azimuth
+        } else {
+            let spread = std::f64::consts::TAU / args.views as f64;
+            first_azimuth + spread * k as f64 + rng.random_range(-0.2..0.2) * spread
+        };
+        shots.push(shoot(spec, args, &built, camera, azimuth, k, &mut rng)?);
+    }
+    let render_ms = start.elapsed().as_secs_f64() * 1000.0;
+    Ok(Photographed {
+        built,
+        shots,
+        camera,
+        render_ms,
+    })
+}
+
+/// One photo of the scene from `azimuth`, at the scene's level of its nuisance.
+fn shoot(
+    spec: SceneSpec,
+    args: &Args,
+    built: &Built,
+    camera: Camera,
+    azimuth: f64,
+    k: usize,
+    rng: &mut ChaCha8Rng,
+) -> Result<Shot, String> {
+    let value = spec.axis.values()[spec.level];
     let (_, radius) = render::bounding_sphere(&built.robot, &built.angles);
     let fov = 2.0 * (f64::from(args.height) / 2.0 / camera.fy).atan();
     let fill = radius / (fov / 2.0).sin() * 1.1;
     let view = View {
-        azimuth: rng.random_range(0.0..std::f64::consts::TAU),
+        azimuth,
         elevation: rng.random_range(0.25..0.8),
         distance: Some(
             fill * if spec.axis == Axis::Distance {
@@ -223,20 +261,18 @@ pub fn photograph(spec: SceneSpec, args: &Args, catalog: &Catalog) -> Result<Pho
         supersample: 2,
         seed: rng.random(),
     };
-    let start = Instant::now();
     let mut rendered = render::render(&scene, "accuracy.jpg")?;
     occlude(
         &mut rendered.image,
         &rendered.truth,
         level(Axis::Occlusion) as usize,
-        &mut rng,
+        rng,
     );
     let jpeg =
         render::encode_jpeg(&rendered.image, nuisances.jpeg_quality).map_err(|e| e.to_string())?;
-    let render_ms = start.elapsed().as_secs_f64() * 1000.0;
     if args.only.is_some() {
         std::fs::create_dir_all(&args.out).map_err(|e| e.to_string())?;
-        let path = args.out.join(format!("scene-{}.jpg", spec.index));
+        let path = args.out.join(format!("scene-{}-{k}.jpg", spec.index));
         std::fs::write(&path, &jpeg).map_err(|e| e.to_string())?;
         rendered
             .image
@@ -244,11 +280,8 @@ pub fn photograph(spec: SceneSpec, args: &Args, catalog: &Catalog) -> Result<Pho
             .map_err(|e| e.to_string())?;
         eprintln!("photo: {} (fx {})", path.display(), camera.fx);
     }
-    Ok(Photographed {
-        built,
+    Ok(Shot {
         jpeg,
         truth: rendered.truth,
-        camera,
-        render_ms,
     })
 }

@@ -90,7 +90,7 @@ pub fn run_scene(
         photographed.camera,
         photographed.render_ms,
     );
-    let truth = &photographed.truth;
+    let truth = &photographed.shots[0].truth;
     let base = truth.serials[0].clone().unwrap_or_default();
 
     let options = PhotoOptions {
@@ -117,13 +117,20 @@ pub fn run_scene(
         detectors,
         cancel: &cancel,
     };
-    let view = View::new(&photographed.jpeg, &options, None);
+    let views: Vec<View> = photographed
+        .shots
+        .iter()
+        .map(|shot| View::new(&shot.jpeg, &options, None))
+        .collect();
     let start = Instant::now();
     let identification =
-        pipeline::identify(&[view], &options, &mut context).map_err(|e| e.to_string())?;
+        pipeline::identify(&views, &options, &mut context).map_err(|e| e.to_string())?;
     let photo = &identification.photos[0];
     if args.only.is_some() {
-        for e in &photo.estimates {
+        for r in &identification.registrations {
+            eprintln!("photo {}: {:?} {:?}", r.photo, r.registration, r.reason);
+        }
+        for e in identification.photos.iter().flat_map(|p| &p.estimates) {
             eprintln!(
                 "{} {}: {} tags, rms {:.2} px, ambiguous {} (other {:?})",
                 e.serial,
@@ -160,20 +167,25 @@ pub fn run_scene(
     let mut result = SceneResult {
         truth: truth.chain.clone(),
         all_modules_seen: {
-            let seen: std::collections::HashSet<&str> =
-                photo.located.iter().map(|t| t.serial.as_str()).collect();
+            let seen: std::collections::HashSet<&str> = identification
+                .photos
+                .iter()
+                .flat_map(|p| &p.located)
+                .map(|t| t.serial.as_str())
+                .collect();
             built
                 .robot
                 .modules
                 .iter()
                 .all(|m| m.serial.as_deref().is_some_and(|s| seen.contains(s)))
         },
-        visible_tags: truth
-            .tags
+        visible_tags: photographed
+            .shots
             .iter()
+            .flat_map(|shot| &shot.truth.tags)
             .filter(|t| t.visible && !t.distractor)
             .count(),
-        detected_tags: photo.located.len(),
+        detected_tags: identification.photos.iter().map(|p| p.located.len()).sum(),
         timings_ms: timings,
         ..SceneResult::empty(&spec)
     };

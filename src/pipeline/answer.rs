@@ -218,6 +218,8 @@ pub struct IdentifyAnswer {
     pub tags: Vec<LocatedTag>,
     /// Every photo, in the order given.
     pub photos: Vec<PhotoAnswer>,
+    /// Where to take the next photo from, one per item left open; empty when complete.
+    pub next_photo: Vec<super::guide::Suggestion>,
     pub warnings: Vec<String>,
     pub timings_ms: Timings,
     pub urdf: Option<String>,
@@ -348,6 +350,7 @@ pub fn identification(
         image: ImageInfo::of(photo),
         camera: photo.camera.clone(),
         photos: photo_answers,
+        next_photo: Vec::new(),
         warnings: photos
             .iter()
             .enumerate()

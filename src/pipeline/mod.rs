@@ -8,7 +8,8 @@
 //! 6. fuse — several photos' cameras registered through the links they share, and their links
 //!    in one frame (`fuse`; the identity for one photo)
 //! 7. chain — which module bolts to which, joint angles, refinement over every photo (`chain`)
-//! 8. answer — the JSON, the URDF and the Xacro (`answer`)
+//! 8. guide — where to take the next photo from, for whatever is left open (`guide`)
+//! 9. answer — the JSON, the URDF and the Xacro (`answer`)
 //!
 //! [`identify`] runs them all, [`examine`] the first five on one photo (what `/v1/detections`
 //! answers).
@@ -20,6 +21,7 @@ pub mod camera;
 pub mod chain;
 pub mod detect;
 pub mod fuse;
+pub mod guide;
 pub mod intake;
 pub mod lookup;
 pub mod options;
@@ -298,6 +300,27 @@ pub fn identify(
     timings.insert("chain", ms(start));
     context.cancel.check()?;
 
+    let start = Instant::now();
+    let next_photo = chain.as_ref().map_or_else(Vec::new, |result| {
+        // T_base_view of the photos used, in the order they were given.
+        let cameras = result.refined.as_ref().map_or_else(Vec::new, |r| {
+            let mut by_photo: Vec<(usize, nalgebra::Isometry3<f64>)> = r
+                .view_poses
+                .iter()
+                .enumerate()
+                .map(|(v, view)| (fused.photo_of_view[v], (view * r.base_pose).inverse()))
+                .collect();
+            by_photo.sort_by_key(|(photo, _)| *photo);
+            by_photo.into_iter().map(|(_, camera)| camera).collect()
+        });
+        guide::suggest(&guide::Scene {
+            result,
+            observed: &fused.modules,
+            cameras,
+        })
+    });
+    timings.insert("guide", ms(start));
+
     let mut answer = match &chain {
         Some(result) => answer::identification(&photos, &fused, result, warnings, timings),
         None => {
@@ -313,6 +336,7 @@ pub fn identify(
     if options.xacro.unwrap_or(false) {
         answer.xacro = xacro.clone();
     }
+    answer.next_photo = next_photo;
     Ok(Identification {
         registrations: fused.photos,
         answer,

@@ -258,3 +258,66 @@ async fn photo_sets_that_cannot_be_identified_together_are_refused() {
         reply.body
     );
 }
+
+/// The arm with its gripper's tags hidden: the answer is `partial` with an open end, and the
+/// next photo it suggests names the module before the gripper and the port it lacks. A photo
+/// from the suggested direction, sent with the first, gives the whole arm; then nothing more
+/// is suggested.
+#[tokio::test]
+async fn the_suggested_next_photo_names_the_hidden_side_and_settles_it() {
+    let app = spawn_app().await;
+    let dir = tempfile::tempdir().unwrap();
+    let (photos, truths) = views(&app, dir.path(), ARM, 2, &[camera(0.4, 0.5)], None).await;
+    let truth = &truths[0];
+    let gripper = truth["serials"].as_array().unwrap().len() - 1;
+    let first = hide_modules(&photos[0], truth, &[gripper]);
+    let mut options = options(truth);
+    options.as_object_mut().unwrap().remove("base");
+
+    let alone = app
+        .send_photos(
+            "/v1/identify",
+            std::slice::from_ref(&first),
+            Some(options.clone()),
+        )
+        .await;
+    assert_eq!(alone.status, 200, "{}", alone.body);
+    assert_eq!(alone.body["status"], "partial", "{}", summary(&alone.body));
+    let before_gripper = truth["serials"][gripper - 1].as_str().unwrap();
+    let suggestions = alone.body["next_photo"].as_array().unwrap();
+    let open = suggestions
+        .iter()
+        .find(|s| s["item"] == "open_end" && s["serial"] == before_gripper)
+        .unwrap_or_else(|| panic!("no open end of {before_gripper}: {suggestions:?}"));
+    assert!(open["side"].as_str().unwrap().contains("port"), "{open}");
+    assert!(
+        open["say"].as_str().unwrap().contains(before_gripper),
+        "{open}"
+    );
+    assert!(open["walk_deg"].is_number());
+
+    let there = json!({
+        "width": 1600, "height": 1200, "hfov": 0.9,
+        "azimuth": open["azimuth_deg"].as_f64().unwrap().to_radians(),
+        "elevation": open["elevation_deg"].as_f64().unwrap().to_radians(),
+    })
+    .to_string();
+    let mut args = render_args(dir.path(), Some(ARM), 2, &there);
+    args.out = dir.path().join("suggested.png");
+    let serials: Vec<&str> = truth["serials"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|s| s.as_str().unwrap())
+        .collect();
+    args.serials = Some(serials.join(","));
+    args.joints = Some(truth["joints"].to_string());
+    let (second, _) = render(&app, &args).await;
+    let both = app
+        .send_photos("/v1/identify", &[first, second], Some(options))
+        .await;
+    assert_eq!(both.status, 200, "{}", both.body);
+    assert_eq!(both.body["chain"], ARM, "{}", summary(&both.body));
+    assert_eq!(both.body["status"], "complete", "{}", summary(&both.body));
+    assert_eq!(both.body["next_photo"], json!([]));
+}

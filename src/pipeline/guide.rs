@@ -1,0 +1,292 @@
+//! Guide: where to take the next photo from. For every item the photos leave open (a free port
+//! at an end, a joint nothing seen depends on, two readings within the margin, a module not
+//! attached, a probable gap) it names the module and the side that would settle it, and a
+//! camera direction computed from the model: the outward axis of the port, or the normal of
+//! the tag slot on the needed side that the photos so far have seen least. The direction is
+//! given in the robot's base frame (z up from the base flange) and as a walk from the last
+//! photo's camera, in words a person can follow. Nothing open, nothing suggested.
+//!
+//! Not yet checked: whether the robot's own bodies hide the slot from that direction.
+
+use nalgebra::{Isometry3, Point3, Vector3};
+use serde::Serialize;
+
+use super::chain::{ChainResult, ChainStatus, ObservedModule};
+use crate::model::{Kinematics, Robot};
+
+/// The steepest view a person holding a phone is asked for, above and below the base's
+/// horizon, radians.
+const HIGHEST: f64 = 70.0 * std::f64::consts::PI / 180.0;
+const LOWEST: f64 = -15.0 * std::f64::consts::PI / 180.0;
+/// Turns and height changes smaller than this are "stay", degrees.
+const SMALL_DEG: f64 = 15.0;
+
+/// One suggested photo.
+#[derive(Debug, Clone, Serialize)]
+pub struct Suggestion {
+    /// What it settles: `open_end`, `undetermined_joint`, `ambiguous`, `unattached` or `gap`.
+    pub item: &'static str,
+    pub serial: String,
+    /// The side of it the photo must show.
+    pub side: String,
+    /// From the robot toward where the camera should stand, unit vector in the base frame.
+    pub direction: [f64; 3],
+    /// That direction as an azimuth about the base's z axis and an elevation above its x-y
+    /// plane, degrees.
+    pub azimuth_deg: f64,
+    pub elevation_deg: f64,
+    /// From the last photo's camera: how far to walk around the robot (positive to your right,
+    /// as you face it) and how much higher to look from, degrees.
+    pub walk_deg: Option<f64>,
+    pub raise_deg: Option<f64>,
+    pub say: String,
+}
+
+fn degrees(v: f64) -> f64 {
+    (v.to_degrees() * 10.0).round() / 10.0
+}
+
+fn wrap_deg(v: f64) -> f64 {
+    let a = (v + 180.0).rem_euclid(360.0) - 180.0;
+    if a == -180.0 { 180.0 } else { a }
+}
+
+/// Azimuth and elevation of a direction in the base frame, radians.
+fn angles(d: &Vector3<f64>) -> (f64, f64) {
+    (d.y.atan2(d.x), d.z.atan2(d.x.hypot(d.y)))
+}
+
+/// What the guide needs of the answer: the tree, its refined state and the cameras.
+pub struct Scene<'a> {
+    pub result: &'a ChainResult,
+    pub observed: &'a [ObservedModule],
+    /// T_base_view of every photo used, in the order they were given (the last is "the last
+    /// photo").
+    pub cameras: Vec<Isometry3<f64>>,
+}
+
+/// The suggestions for everything `scene` leaves open; none when the answer is complete.
+pub fn suggest(scene: &Scene) -> Vec<Suggestion> {
+    let result = scene.result;
+    let (Some(tree), Some(refined)) = (&result.tree, &result.refined) else {
+        return Vec::new();
+    };
+    if result.status == ChainStatus::Complete {
+        return Vec::new();
+    }
+    let robot = &tree.robot;
+    let angles_now: Vec<f64> = refined
+        .joints
+        .iter()
+        .map(|j| j.as_ref().map_or(0.0, |j| j.angle))
+        .collect();
+    let kinematics = robot.forward(&angles_now);
+    let origins: Vec<Vector3<f64>> = (0..robot.modules.len())
+        .filter_map(|i| robot.attach_pose(&kinematics, i))
+        .map(|p| p.translation.vector)
+        .collect();
+    let centre = origins.iter().sum::<Vector3<f64>>() / origins.len().max(1) as f64;
+    let seen_from: Vec<Vector3<f64>> = scene
+        .cameras
+        .iter()
+        .map(|c| (c.translation.vector - centre).normalize())
+        .collect();
+    let last = seen_from.last().copied();
+    let serial_of = |i: usize| robot.modules[i].serial.clone().unwrap_or_default();
+    let index_of = |serial: &str| {
+        robot
+            .modules
+            .iter()
+            .position(|m| m.serial.as_deref() == Some(serial))
+    };
+    // Of several slot normals, the one the photos so far have seen least.
+    let least_seen = |normals: Vec<Vector3<f64>>| {
+        normals.into_iter().max_by(|a, b| {
+            let cover = |n: &Vector3<f64>| {
+                seen_from
+                    .iter()
+                    .map(|s| s.dot(n))
+                    .fold(f64::NEG_INFINITY, f64::max)
+            };
+            cover(b).total_cmp(&cover(a))
+        })
+    };
+    let mut out = Vec::new();
+    let mut push = |item: &'static str, serial: String, side: String, d: Option<Vector3<f64>>| {
+        if let Some(d) = d.filter(|d| d.norm() > 1e-9) {
+            out.push(suggestion(item, serial, side, d.normalize(), last));
+        }
+    };
+
+    for end in &result.open_ends {
+        let Some(i) = index_of(&end.serial) else {
+            continue;
+        };
+        let axis = robot
+            .port_pose(&kinematics, i, &end.port)
+            .map(|p| p.rotation * Vector3::z());
+        push(
+            "open_end",
+            end.serial.clone(),
+            format!("port `{}`", end.port),
+            axis,
+        );
+    }
+    for (i, joint) in refined.joints.iter().enumerate() {
+        let Some(joint) = joint else { continue };
+        if joint.determined {
+            continue;
+        }
+        let Some((_, far, _)) = robot.modules[i].joint_motion(0.0) else {
+            continue;
+        };
+        let normals = slots_beyond(robot, &kinematics, i, &far);
+        push(
+            "undetermined_joint",
+            serial_of(i),
+            format!("link `{far}` and what is bolted beyond it"),
+            least_seen(normals),
+        );
+    }
+    if let Some(alternative) = &result.alternative {
+        for i in super::chain::differing_modules(tree, alternative) {
+            let normals = slot_normals(robot, &kinematics, i, None);
+            push(
+                "ambiguous",
+                serial_of(i),
+                "its connection to its parent".into(),
+                least_seen(normals),
+            );
+        }
+    }
+    // Modules outside the tree: seen from across the line between them and the robot.
+    let base_from_reference = refined.base_pose.inverse();
+    let in_base = |serial: &str| {
+        scene
+            .observed
+            .iter()
+            .find(|m| m.serial == serial)
+            .map(|m| base_from_reference * Point3::from(m.origin()))
+            .map(|p| p.coords)
+    };
+    let across = |from: Vector3<f64>, to: Vector3<f64>| {
+        let line = to - from;
+        let side = Vector3::new(-line.y, line.x, 0.0);
+        match last {
+            Some(l) if side.dot(&l) < 0.0 => -side,
+            _ => side,
+        }
+    };
+    for u in &result.unattached {
+        let d = in_base(&u.serial).map(|p| across(centre, p));
+        push(
+            "unattached",
+            u.serial.clone(),
+            "where it meets the robot".into(),
+            d,
+        );
+    }
+    for gap in &result.gaps {
+        let (Some(a), Some(b)) = (in_base(&gap.between[0]), in_base(&gap.between[1])) else {
+            continue;
+        };
+        push(
+            "gap",
+            gap.between[1].clone(),
+            format!("the space between it and {}", gap.between[0]),
+            Some(across(a, b)),
+        );
+    }
+    out
+}
+
+/// Normals (base frame) of module `i`'s tag slots, those on `link` only when given.
+fn slot_normals(
+    robot: &Robot,
+    kinematics: &Kinematics,
+    i: usize,
+    link: Option<&str>,
+) -> Vec<Vector3<f64>> {
+    robot.modules[i]
+        .spec
+        .tag_slots
+        .iter()
+        .filter(|s| link.is_none_or(|l| s.link == l))
+        .filter_map(|s| robot.tag_pose(kinematics, i, &s.name))
+        .map(|p| p.rotation * Vector3::z())
+        .collect()
+}
+
+/// The slots that turn with module `i`'s joint: on its far link, else on the first modules
+/// beyond it that carry any.
+fn slots_beyond(robot: &Robot, kinematics: &Kinematics, i: usize, far: &str) -> Vec<Vector3<f64>> {
+    let own = slot_normals(robot, kinematics, i, Some(far));
+    if !own.is_empty() {
+        return own;
+    }
+    let mut next = robot.modules[i].children.clone();
+    while !next.is_empty() {
+        let normals: Vec<Vector3<f64>> = next
+            .iter()
+            .flat_map(|c| slot_normals(robot, kinematics, *c, None))
+            .collect();
+        if !normals.is_empty() {
+            return normals;
+        }
+        next = next
+            .iter()
+            .flat_map(|c| robot.modules[*c].children.clone())
+            .collect();
+    }
+    Vec::new()
+}
+
+/// The suggestion for looking from `direction`, in words relative to the last photo.
+fn suggestion(
+    item: &'static str,
+    serial: String,
+    side: String,
+    direction: Vector3<f64>,
+    last: Option<Vector3<f64>>,
+) -> Suggestion {
+    let (azimuth, elevation) = angles(&direction);
+    let elevation = elevation.clamp(LOWEST, HIGHEST);
+    let (az, el) = (degrees(azimuth), degrees(elevation));
+    let (walk, raise) = match last {
+        Some(l) => {
+            let (a, e) = angles(&l);
+            (
+                Some(wrap_deg(az - degrees(a))),
+                Some(degrees(elevation - e.clamp(LOWEST, HIGHEST))),
+            )
+        }
+        None => (None, None),
+    };
+    let walking = match walk {
+        Some(w) if w.abs() < SMALL_DEG => "stay about where the last photo was taken".to_string(),
+        Some(w) => format!(
+            "walk about {:.0}° to your {} around the robot",
+            w.abs(),
+            if w > 0.0 { "right" } else { "left" }
+        ),
+        None => format!("stand at {az:.0}° around the robot's base"),
+    };
+    let height = match raise {
+        Some(r) if r.abs() < SMALL_DEG => "keep the camera at the same height".to_string(),
+        _ if el >= 45.0 => format!("hold the camera high, looking down at about {el:.0}°"),
+        _ if el <= 5.0 => "hold the camera low, level with the base".to_string(),
+        Some(r) if r > 0.0 => format!("hold the camera higher, about {el:.0}° above level"),
+        _ => format!("hold the camera lower, about {el:.0}° above level"),
+    };
+    Suggestion {
+        say: format!("{walking} and {height}, so that {side} of {serial} faces the camera"),
+        item,
+        serial,
+        side,
+        direction: [direction.x, direction.y, direction.z],
+        azimuth_deg: az,
+        elevation_deg: el,
+        walk_deg: walk,
+        raise_deg: raise,
+    }
+}
