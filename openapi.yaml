@@ -28,6 +28,7 @@ tags:
   - name: labels
   - name: detections
   - name: cameras
+  - name: scans
   - name: identify
 paths:
   /healthz:
@@ -1054,6 +1055,144 @@ paths:
                 $ref: "#/components/schemas/IdentificationPage"
         "400":
           $ref: "#/components/responses/Problem"
+  /v1/scans:
+    post:
+      tags: [scans]
+      operationId: createScan
+      summary: Start a scan of one robot, photographed one photo at a time
+      description: |
+        The body is the scan's options (`IdentifyOptions` without `async`): its camera (each
+        photo may carry its own instead), `base`, `expect`/`expect_modules`, detector and
+        tolerance settings. Add photos with `POST /v1/scans/{id}/photos`; after each the scan's
+        `result` is the robot as all photos so far show it (see `/v1/identify` with several
+        photos), with `result.next_photo` saying where to take the next one from. Close it to
+        make an identification record. Photos are kept in the database while the scan is open.
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              $ref: "#/components/schemas/IdentifyOptions"
+      responses:
+        "201":
+          description: The new scan, open, without photos.
+          headers:
+            Location:
+              $ref: "#/components/headers/Location"
+          content:
+            application/json:
+              schema:
+                $ref: "#/components/schemas/Scan"
+        "400":
+          $ref: "#/components/responses/Problem"
+        "415":
+          $ref: "#/components/responses/Problem"
+        "422":
+          $ref: "#/components/responses/Problem"
+  /v1/scans/{id}:
+    parameters:
+      - $ref: "#/components/parameters/ScanId"
+    get:
+      tags: [scans]
+      operationId: getScan
+      summary: A scan, its photo count and its answer for all photos so far
+      responses:
+        "200":
+          description: The scan.
+          content:
+            application/json:
+              schema:
+                $ref: "#/components/schemas/Scan"
+        "404":
+          $ref: "#/components/responses/Problem"
+  /v1/scans/{id}/photos:
+    parameters:
+      - $ref: "#/components/parameters/ScanId"
+    post:
+      tags: [scans]
+      operationId: addScanPhoto
+      summary: Add a photo to a scan and get the robot as all photos so far show it
+      description: |
+        One photo, as `/v1/identify` takes it (raw body with options in the query, or
+        multipart with one `image` and a JSON `options` part); its options may only be its
+        own camera (`fx` … `k3`, or `camera`), used instead of the scan's. The photo is
+        identified with every photo before it on a worker. It is added only if it fits: a
+        photo that shares no module link with the others, shows none, or whose shared links do
+        not fit where the others put them (another robot, or the robot moved) is a 422
+        `/problems/photo-does-not-fit`, and the scan is left as it was. A closed scan is a 409;
+        more than `CHAINSIGHT_MAX_PHOTOS` photos a 413. With `Idempotency-Key`, the same key
+        and photo again adds nothing and answers the scan as it stands; the same key with
+        another photo is a 422 `/problems/idempotency-key-reused`.
+      parameters:
+        - name: Idempotency-Key
+          in: header
+          description: 1 to 255 visible ASCII characters chosen by the client.
+          schema:
+            type: string
+      requestBody:
+        required: true
+        content:
+          image/jpeg:
+            schema:
+              type: string
+              format: binary
+          image/png:
+            schema:
+              type: string
+              format: binary
+          multipart/form-data:
+            schema:
+              type: object
+              required: [image]
+              properties:
+                image:
+                  type: string
+                  format: binary
+                options:
+                  $ref: "#/components/schemas/IdentifyOptions"
+      responses:
+        "200":
+          description: The scan with its new answer.
+          content:
+            application/json:
+              schema:
+                $ref: "#/components/schemas/Scan"
+        "400":
+          $ref: "#/components/responses/Problem"
+        "404":
+          $ref: "#/components/responses/Problem"
+        "409":
+          $ref: "#/components/responses/Problem"
+        "413":
+          $ref: "#/components/responses/Problem"
+        "415":
+          $ref: "#/components/responses/Problem"
+        "422":
+          $ref: "#/components/responses/Problem"
+        "503":
+          $ref: "#/components/responses/Problem"
+  /v1/scans/{id}/close:
+    parameters:
+      - $ref: "#/components/parameters/ScanId"
+    post:
+      tags: [scans]
+      operationId: closeScan
+      summary: Close a scan; its photos and last answer become an identification record
+      description: |
+        The record (`links.identification`) is like any other: in the history, with `/urdf`,
+        `/xacro` and an overlay per photo (`?photo=k`). A scan without photos is a 409
+        `/problems/not-ready`; a closed scan a 409 `/problems/conflict`.
+      responses:
+        "200":
+          description: The closed scan.
+          content:
+            application/json:
+              schema:
+                $ref: "#/components/schemas/Scan"
+        "404":
+          $ref: "#/components/responses/Problem"
+        "409":
+          $ref: "#/components/responses/Problem"
   /v1/identifications/{id}:
     parameters:
       - $ref: "#/components/parameters/IdentificationId"
@@ -1159,6 +1298,13 @@ components:
       required: true
       schema:
         type: string
+    ScanId:
+      name: id
+      in: path
+      required: true
+      description: The scan's ID (a UUID, time-ordered).
+      schema:
+        type: string
     IdentificationId:
       name: id
       in: path
@@ -1228,6 +1374,9 @@ components:
           different photo or options.
         - `/problems/not-ready` (409): the identification is not done, or placed no module.
         - `/problems/photo-expired` (410): the identification's photo is past its retention.
+        - `/problems/photo-does-not-fit` (422): a scan's new photo shares no module link with
+          its photos so far, or its shared links do not fit where those put them (another
+          robot, or the robot moved); it is not added.
         - `/problems/unavailable` (503), `/problems/internal` (500).
       enum:
         - /problems/validation
@@ -1243,6 +1392,7 @@ components:
         - /problems/method-not-allowed
         - /problems/conflict
         - /problems/stale-version
+        - /problems/photo-does-not-fit
         - /problems/precondition-required
         - /problems/busy
         - /problems/deadline-exceeded
@@ -2268,6 +2418,50 @@ components:
           type: [string, "null"]
         xacro:
           type: [string, "null"]
+    Scan:
+      type: object
+      additionalProperties: false
+      required: [id, state, photo_count, max_photos, options, result, identification_id, created_at, updated_at, closed_at, links]
+      properties:
+        id:
+          type: string
+        state:
+          type: string
+          enum: [open, closed]
+        photo_count:
+          type: integer
+        max_photos:
+          type: integer
+        options:
+          description: The scan's options as given.
+          type: object
+        result:
+          description: The answer for all photos so far (its `id` is the scan's); null before the first photo.
+          oneOf:
+            - type: "null"
+            - $ref: "#/components/schemas/IdentifyAnswer"
+        identification_id:
+          description: The identification made when the scan was closed.
+          type: [string, "null"]
+        created_at:
+          type: string
+        updated_at:
+          type: string
+        closed_at:
+          type: [string, "null"]
+        links:
+          type: object
+          additionalProperties: false
+          required: [self, photos, close, identification]
+          properties:
+            self:
+              type: string
+            photos:
+              type: string
+            close:
+              type: string
+            identification:
+              type: [string, "null"]
     PhotoAnswer:
       type: object
       additionalProperties: false

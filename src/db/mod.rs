@@ -4,6 +4,7 @@ pub mod cameras;
 pub mod identifications;
 pub mod module_types;
 pub mod modules;
+pub mod scans;
 pub mod tags;
 
 use std::path::Path;

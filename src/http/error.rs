@@ -59,6 +59,9 @@ pub enum ApiError {
     /// The stored photo is past its retention.
     #[error("{0}")]
     PhotoExpired(String),
+    /// A scan's new photo cannot be placed with its photos so far.
+    #[error("{0}")]
+    PhotoDoesNotFit(String),
     /// A problem answered before and stored with its identification, answered again as is.
     #[error("{}", .0["detail"].as_str().unwrap_or("a stored problem"))]
     Recorded(serde_json::Value),
@@ -146,6 +149,11 @@ impl ApiError {
             ),
             NotReady(_) => (StatusCode::CONFLICT, "not-ready", "Not ready"),
             PhotoExpired(_) => (StatusCode::GONE, "photo-expired", "Photo expired"),
+            PhotoDoesNotFit(_) => (
+                StatusCode::UNPROCESSABLE_ENTITY,
+                "photo-does-not-fit",
+                "Photo does not fit the scan",
+            ),
             // Never used: `problem()` answers a recorded problem with its own status and body.
             Recorded(_) => (
                 StatusCode::INTERNAL_SERVER_ERROR,

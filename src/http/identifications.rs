@@ -33,16 +33,16 @@ use crate::pipeline::{Identification, PhotoOptions, ms};
 const MAX_IDEMPOTENCY_KEY: usize = 255;
 pub const SERVICE_VERSION: &str = env!("CARGO_PKG_VERSION");
 
-fn url(id: &str) -> String {
+pub(super) fn url(id: &str) -> String {
     format!("/v1/identifications/{id}")
 }
 
-fn hex(bytes: &[u8]) -> String {
+pub(super) fn hex(bytes: &[u8]) -> String {
     bytes.iter().map(|b| format!("{b:02x}")).collect()
 }
 
 /// The options as stored and hashed: only those set, without the answer mode.
-fn stored_options(options: &PhotoOptions) -> Value {
+pub(super) fn stored_options(options: &PhotoOptions) -> Value {
     let mut options = options.clone();
     options.respond_async = None;
     let mut value = serde_json::to_value(&options).unwrap_or(Value::Null);
@@ -54,7 +54,7 @@ fn stored_options(options: &PhotoOptions) -> Value {
 
 /// The SHA-256 of the one photo; of several, the SHA-256 of their hashes one per line in order
 /// (so a record of one photo keeps the plain hash a client can check).
-fn photos_sha256(images: &[axum::body::Bytes]) -> String {
+pub(super) fn photos_sha256(images: &[axum::body::Bytes]) -> String {
     match images {
         [one] => hex(&Sha256::digest(one)),
         several => {
@@ -80,7 +80,7 @@ fn prefers_async(headers: &HeaderMap) -> bool {
         })
 }
 
-fn idempotency_key(headers: &HeaderMap) -> ApiResult<Option<String>> {
+pub(super) fn idempotency_key(headers: &HeaderMap) -> ApiResult<Option<String>> {
     let Some(value) = headers.get("idempotency-key") else {
         return Ok(None);
     };

@@ -13,6 +13,7 @@ mod paging;
 mod photo_job;
 mod photo_request;
 mod robots;
+mod scans;
 mod tags;
 
 use std::sync::Arc;
@@ -126,6 +127,15 @@ fn api(image_limit: usize) -> Api {
             identifications::submit,
             Some(image_limit),
         )
+        .route(M::POST, "/v1/scans", scans::create)
+        .route(M::GET, "/v1/scans/{id}", scans::get)
+        .route_limited(
+            M::POST,
+            "/v1/scans/{id}/photos",
+            scans::add_photo,
+            Some(image_limit),
+        )
+        .route(M::POST, "/v1/scans/{id}/close", scans::close)
         .route(M::GET, "/v1/identifications", identifications::list)
         .route(M::GET, "/v1/identifications/{id}", identifications::get)
         .route(

@@ -11,17 +11,23 @@ use super::error::{ApiError, ApiResult};
 use crate::db;
 use crate::db::tags::BlockingInventory;
 use crate::model::Catalog;
-use crate::pipeline::camera::NamedCamera;
+use crate::pipeline::camera::{Intrinsics, NamedCamera};
 use crate::pipeline::intake::Limits;
 use crate::pipeline::{
     self, Cancel, Context, DetectionAnswer, Identification, PhotoOptions, PipelineError, View,
 };
 use crate::workers::Worker;
 
-pub struct PhotoJob {
-    images: Vec<Bytes>,
-    options: PhotoOptions,
+/// One photo of a job with its camera: the request's, or (in a scan) the photo's own.
+struct JobPhoto {
+    bytes: Bytes,
+    intrinsics: Intrinsics,
     profile: Option<NamedCamera>,
+}
+
+pub struct PhotoJob {
+    photos: Vec<JobPhoto>,
+    options: PhotoOptions,
     catalog: Catalog,
     limits: Limits,
     inventory: BlockingInventory,
@@ -58,14 +64,21 @@ impl PhotoJob {
             )));
         }
         let profile = requested_profile(state, &options).await?;
+        let photos = images
+            .into_iter()
+            .map(|bytes| JobPhoto {
+                bytes,
+                intrinsics: options.intrinsics(),
+                profile: profile.clone(),
+            })
+            .collect();
         let catalog = match purpose {
             Purpose::Identify => db::load_catalog(&state.pool).await?,
             Purpose::Detections => Catalog::new([], []),
         };
         Ok(PhotoJob {
-            images,
+            photos,
             options,
-            profile,
             catalog,
             limits: Limits {
                 max_bytes: state.settings.max_image_bytes,
@@ -83,9 +96,13 @@ impl PhotoJob {
         run: impl FnOnce(&[View], &PhotoOptions, &mut Context) -> Result<T, PipelineError>,
     ) -> Result<T, PipelineError> {
         let views: Vec<View> = self
-            .images
+            .photos
             .iter()
-            .map(|image| View::new(image, &self.options, self.profile.as_ref()))
+            .map(|p| View {
+                image: &p.bytes,
+                intrinsics: p.intrinsics,
+                profile: p.profile.as_ref(),
+            })
             .collect();
         let mut context = Context {
             catalog: &self.catalog,
@@ -95,6 +112,32 @@ impl PhotoJob {
             cancel,
         };
         run(&views, &self.options, &mut context)
+    }
+
+    /// A scan's job: its photos, each with its own camera options where it gave any (`fx` or
+    /// a `camera` profile) and the scan's otherwise, identified together with the scan's
+    /// options.
+    pub async fn prepare_scan(
+        state: &AppState,
+        photos: Vec<(Bytes, PhotoOptions)>,
+        options: PhotoOptions,
+    ) -> ApiResult<Self> {
+        let mut job = PhotoJob::prepare(state, Vec::new(), options, Purpose::Identify).await?;
+        let scan_profile = requested_profile(state, &job.options).await?;
+        for (bytes, own) in photos {
+            let has_own = own.fx.is_some() || own.camera.is_some();
+            let (intrinsics, profile) = if has_own {
+                (own.intrinsics(), requested_profile(state, &own).await?)
+            } else {
+                (job.options.intrinsics(), scan_profile.clone())
+            };
+            job.photos.push(JobPhoto {
+                bytes,
+                intrinsics,
+                profile,
+            });
+        }
+        Ok(job)
     }
 
     pub fn identify(

@@ -10,7 +10,7 @@ use crate::camera::Camera;
 
 /// Intrinsics as a request gives them, for the image as stored (sensor orientation); any may
 /// be missing.
-#[derive(Debug, Clone, Copy, Default)]
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct Intrinsics {
     pub fx: Option<f64>,
     pub fy: Option<f64>,

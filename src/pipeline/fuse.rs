@@ -238,15 +238,17 @@ struct Sighting<'a> {
 }
 
 /// The photos placed so far: the views, the world they make, and every sighting.
-struct Registrar<'p> {
+type PhotoLinks<'p> = BTreeMap<LinkKey, (&'p ObservedModule, &'p ObservedLink)>;
+
+struct Registrar<'p, 'l> {
     photos: &'p [Option<(Camera, Vec<ObservedModule>)>],
-    links: Vec<Option<BTreeMap<LinkKey, (&'p ObservedModule, &'p ObservedLink)>>>,
+    links: &'l [Option<PhotoLinks<'p>>],
     fused: Fused,
     world: World,
     sightings: BTreeMap<LinkKey, Vec<Sighting<'p>>>,
 }
 
-impl<'p> Registrar<'p> {
+impl<'p> Registrar<'p, '_> {
     /// Adds `photo` as a view at `from_reference` (T_view_reference): its links join the world
     /// (those the proposal matched with the pose they matched with) and the sightings.
     fn add_view(
@@ -288,16 +290,45 @@ impl<'p> Registrar<'p> {
 }
 
 /// Registers the photos (each with its camera and the modules the pose stage found in it, in
-/// its own camera frame) and fuses what they show.
+/// its own camera frame) and fuses what they show. Every photo with a link pose is tried as
+/// the reference; the one that places the most photos wins (then the one with the most links,
+/// then the first), so a photo of another robot, or of the robot moved, cannot take the
+/// others out by showing more links than any of them.
 pub fn fuse(photos: &[Option<(Camera, Vec<ObservedModule>)>], params: &ChainParams) -> Fused {
-    let links: Vec<_> = photos
+    let links: Vec<Option<PhotoLinks>> = photos
         .iter()
         .map(|p| p.as_ref().map(|(_, modules)| links_of(modules)))
         .collect();
-    let fused = Fused {
+    let usable: Vec<usize> = (0..photos.len())
+        .filter(|p| links[*p].as_ref().is_some_and(|l| !l.is_empty()))
+        .collect();
+    let link_count = |p: usize| links[p].as_ref().map_or(0, |l| l.len());
+    let best = usable
+        .iter()
+        .map(|&reference| register(photos, &links, &usable, reference, params))
+        .max_by_key(|r| {
+            let reference = r.fused.photo_of_view[0];
+            (
+                r.fused.views.len(),
+                link_count(reference),
+                std::cmp::Reverse(reference),
+            )
+        });
+    let Some(mut registrar) = best else {
+        return unplaced(photos.len());
+    };
+    let (modules, warnings) = fuse_links(&registrar.fused.views, &registrar.sightings, params);
+    registrar.fused.modules = modules;
+    registrar.fused.warnings.extend(warnings);
+    registrar.fused
+}
+
+/// Nothing placed yet: every photo unused.
+fn unplaced(count: usize) -> Fused {
+    Fused {
         views: Vec::new(),
         photo_of_view: Vec::new(),
-        photos: (0..photos.len())
+        photos: (0..count)
             .map(|photo| PhotoRegistration {
                 photo,
                 registration: Registration::Unused,
@@ -309,30 +340,30 @@ pub fn fuse(photos: &[Option<(Camera, Vec<ObservedModule>)>], params: &ChainPara
             .collect(),
         modules: Vec::new(),
         warnings: Vec::new(),
-    };
-    let usable: Vec<usize> = (0..photos.len())
-        .filter(|p| links[*p].as_ref().is_some_and(|l| !l.is_empty()))
-        .collect();
+    }
+}
+
+/// Every usable photo placed, from `reference` on: the next is always the one the most
+/// shared links agree on.
+fn register<'p, 'l>(
+    photos: &'p [Option<(Camera, Vec<ObservedModule>)>],
+    links: &'l [Option<PhotoLinks<'p>>],
+    usable: &[usize],
+    reference: usize,
+    params: &ChainParams,
+) -> Registrar<'p, 'l> {
     let mut registrar = Registrar {
         photos,
         links,
-        fused,
+        fused: unplaced(photos.len()),
         world: World::new(),
         sightings: BTreeMap::new(),
-    };
-    let link_count = |r: &Registrar, p: usize| r.links[p].as_ref().map_or(0, |l| l.len());
-    let Some(reference) = usable
-        .iter()
-        .copied()
-        .max_by_key(|p| (link_count(&registrar, *p), std::cmp::Reverse(*p)))
-    else {
-        return registrar.fused;
     };
     registrar.add_view(reference, Isometry3::identity(), None);
     registrar.fused.photos[reference].registration = Registration::Reference;
     registrar.fused.photos[reference].reason = None;
 
-    let mut pending: Vec<usize> = usable.into_iter().filter(|p| *p != reference).collect();
+    let mut pending: Vec<usize> = usable.iter().copied().filter(|p| *p != reference).collect();
     loop {
         // The photo the most shared links agree on goes next.
         let next = pending
@@ -397,10 +428,7 @@ pub fn fuse(photos: &[Option<(Camera, Vec<ObservedModule>)>], params: &ChainPara
             "photo {photo} shares no link with the others and is left out"
         ));
     }
-    let (modules, warnings) = fuse_links(&registrar.fused.views, &registrar.sightings, params);
-    registrar.fused.modules = modules;
-    registrar.fused.warnings.extend(warnings);
-    registrar.fused
+    registrar
 }
 
 /// A link seen in several photos: its pose from all their tags at once, started from every

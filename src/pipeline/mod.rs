@@ -121,7 +121,7 @@ pub enum PipelineError {
     #[error("an identification takes one photo or more; {0} were given")]
     ViewCount(usize),
     #[error(
-        "photo {photo} is {w} × {h} and photo 0 is {w0} × {h0}: the photos of one identification share one camera, so they must be of one size"
+        "photo {photo} is {w} × {h} and photo 0 is {w0} × {h0}: photos given one camera (fx, cx, cy in pixels) must be of one size"
     )]
     PhotoSizes {
         photo: usize,
@@ -244,8 +244,12 @@ pub fn identify(
     let mut photos: Vec<Photo> = Vec::with_capacity(views.len());
     for (k, view) in views.iter().enumerate() {
         let photo = examine(view, options, context)?;
+        // One explicit camera (pixels of the image as stored) cannot fit photos of two sizes;
+        // a stored profile scales to each, and a photo may carry its own intrinsics.
         let size = |p: &Photo| (p.intake.gray.width(), p.intake.gray.height());
+        let shared_camera = view.intrinsics.fx.is_some() && view.intrinsics == views[0].intrinsics;
         if let Some(first) = photos.first()
+            && shared_camera
             && size(first) != size(&photo)
         {
             let ((w0, h0), (w, h)) = (size(first), size(&photo));

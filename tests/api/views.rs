@@ -321,3 +321,121 @@ async fn the_suggested_next_photo_names_the_hidden_side_and_settles_it() {
     assert_eq!(both.body["status"], "complete", "{}", summary(&both.body));
     assert_eq!(both.body["next_photo"], json!([]));
 }
+
+/// A scan of the biped, photo by photo: each answer from all photos so far, guidance until it
+/// is complete, idempotent uploads, a photo of another robot refused, the photo limit, and the
+/// closed scan an identification like any other.
+#[tokio::test]
+async fn a_scan_answers_after_every_photo_and_closes_into_an_identification() {
+    let app = crate::helpers::spawn_app_with(|s| s.max_photos = 4).await;
+    let dir = tempfile::tempdir().unwrap();
+    let cameras: Vec<String> = [0.3, 2.4, 4.5].iter().map(|a| camera(*a, 0.5)).collect();
+    let (photos, truths) = views(&app, dir.path(), BIPED, 4, &cameras, None).await;
+    let hidden: [&[usize]; 3] = [&[5, 6, 7], &[0, 1, 2], &[3, 4]];
+    let photos: Vec<Vec<u8>> = photos
+        .iter()
+        .zip(&truths)
+        .zip(hidden)
+        .map(|((png, truth), hide)| hide_modules(png, truth, hide))
+        .collect();
+    let options = options(&truths[0]);
+
+    let empty = app.post("/v1/scans", options.clone()).await;
+    assert_eq!(empty.status, 201, "{}", empty.body);
+    let close_empty = app
+        .post(
+            &format!("/v1/scans/{}/close", empty.body["id"].as_str().unwrap()),
+            json!({}),
+        )
+        .await;
+    assert_eq!(close_empty.status, 409);
+    assert_eq!(close_empty.problem_type(), "/problems/not-ready");
+
+    let created = app.post("/v1/scans", options).await;
+    assert_eq!(created.status, 201, "{}", created.body);
+    assert_eq!(created.body["state"], "open");
+    assert!(created.body["result"].is_null());
+    let id = created.body["id"].as_str().unwrap().to_string();
+    let upload = |photo: Vec<u8>, key: &'static str| {
+        let app = &app;
+        let path = format!("/v1/scans/{id}/photos");
+        async move {
+            app.send_raw_with(
+                reqwest::Method::POST,
+                &path,
+                "image/png",
+                photo,
+                &[("idempotency-key", key)],
+            )
+            .await
+        }
+    };
+    for (k, photo) in photos.iter().enumerate() {
+        let key = ["photo-0", "photo-1", "photo-2"][k];
+        let reply = upload(photo.clone(), key).await;
+        assert_eq!(reply.status, 200, "{}", reply.body);
+        let result = &reply.body["result"];
+        eprintln!("after photo {k}: {}", summary(result));
+        assert_eq!(reply.body["photo_count"], k + 1);
+        // Photos 0 and 1 together show every module.
+        if k == 0 {
+            assert_ne!(result["status"], "complete", "{}", summary(result));
+            assert!(!result["next_photo"].as_array().unwrap().is_empty());
+        } else {
+            assert_eq!(result["chain"], BIPED, "{}", summary(result));
+            assert_eq!(result["status"], "complete", "{}", summary(result));
+            assert_eq!(result["next_photo"], json!([]));
+        }
+    }
+    // The last upload retried: nothing added. The key with another photo: refused.
+    let again = upload(photos[2].clone(), "photo-2").await;
+    assert_eq!(again.status, 200);
+    assert_eq!(again.body["photo_count"], 3);
+    let reused = upload(photos[0].clone(), "photo-2").await;
+    assert_eq!(reused.status, 422);
+    assert_eq!(reused.problem_type(), "/problems/idempotency-key-reused");
+
+    // A photo of another robot (it shares serials with the biped, at other places): refused,
+    // the scan as it was.
+    let (arm, _) = views(&app, dir.path(), ARM, 2, &[camera(0.4, 0.5)], None).await;
+    let other = upload(arm[0].clone(), "arm").await;
+    assert_eq!(other.status, 422, "{}", other.body);
+    assert_eq!(other.problem_type(), "/problems/photo-does-not-fit");
+    let scan = app.get(&format!("/v1/scans/{id}")).await;
+    assert_eq!(scan.body["photo_count"], 3);
+    assert_eq!(scan.body["result"]["status"], "complete");
+
+    // Up to the limit, then 413.
+    assert_eq!(upload(photos[0].clone(), "photo-3").await.status, 200);
+    let over = upload(photos[1].clone(), "photo-4").await;
+    assert_eq!(over.status, 413, "{}", over.body);
+
+    let closed = app.post(&format!("/v1/scans/{id}/close"), json!({})).await;
+    assert_eq!(closed.status, 200, "{}", closed.body);
+    assert_eq!(closed.body["state"], "closed");
+    let record_url = closed.body["links"]["identification"]
+        .as_str()
+        .unwrap()
+        .to_string();
+    let record = app.get(&record_url).await;
+    assert_eq!(record.body["state"], "done");
+    assert_eq!(record.body["result"]["chain"], BIPED);
+    assert_eq!(record.body["photo"]["count"], 4);
+    let (status, ..) = app
+        .get_bytes(&format!("{record_url}/overlay.png?photo=3"))
+        .await;
+    assert_eq!(status, 200);
+    let (status, kind, urdf) = app.get_bytes(&format!("{record_url}/urdf")).await;
+    assert_eq!(status, 200, "{kind}");
+    assert!(String::from_utf8(urdf).unwrap().contains("<robot"));
+    let listed = app.get("/v1/identifications").await;
+    assert_eq!(listed.body["items"].as_array().unwrap().len(), 1);
+
+    assert_eq!(
+        app.post(&format!("/v1/scans/{id}/close"), json!({}))
+            .await
+            .status,
+        409
+    );
+    assert_eq!(upload(photos[2].clone(), "late").await.status, 409);
+}
