@@ -22,17 +22,21 @@ pub struct IdentifyArgs {
     /// '{"fx":1171.5,"base":"I-001"}'.
     #[arg(long, default_value = "{}")]
     pub options: String,
-    /// The photo (JPEG or PNG).
-    pub photo: PathBuf,
+    /// The photos (JPEG or PNG): one, or several of one robot standing still.
+    #[arg(required = true)]
+    pub photos: Vec<PathBuf>,
 }
 
-/// Identifies the photo `args` names.
+/// Identifies the photos `args` names, together.
 pub async fn run(args: IdentifyArgs) -> anyhow::Result<IdentifyAnswer> {
     let options: PhotoOptions =
         serde_json::from_str(&args.options).context("--options is not valid options JSON")?;
     options.validate().map_err(anyhow::Error::msg)?;
-    let image =
-        std::fs::read(&args.photo).with_context(|| format!("reading {}", args.photo.display()))?;
+    let images = args
+        .photos
+        .iter()
+        .map(|p| std::fs::read(p).with_context(|| format!("reading {}", p.display())))
+        .collect::<anyhow::Result<Vec<Vec<u8>>>>()?;
     let pool = db::connect(&args.database).await?;
     db::seed_once(&pool, true).await?;
     let profile = match options.profile_name() {
@@ -43,7 +47,7 @@ pub async fn run(args: IdentifyArgs) -> anyhow::Result<IdentifyAnswer> {
     let inventory = BlockingInventory::new(&pool);
     // The inventory is read from this thread through the runtime, as a worker does.
     let answer = tokio::task::spawn_blocking(move || {
-        identify(&image, &options, profile.as_ref(), &catalog, &inventory)
+        identify(&images, &options, profile.as_ref(), &catalog, &inventory)
     })
     .await??;
     pool.close().await;
@@ -51,13 +55,16 @@ pub async fn run(args: IdentifyArgs) -> anyhow::Result<IdentifyAnswer> {
 }
 
 fn identify(
-    image: &[u8],
+    images: &[Vec<u8>],
     options: &PhotoOptions,
     profile: Option<&NamedCamera>,
     catalog: &crate::model::Catalog,
     inventory: &BlockingInventory,
 ) -> anyhow::Result<IdentifyAnswer> {
-    let view = View::new(image, options, profile);
+    let views: Vec<View> = images
+        .iter()
+        .map(|image| View::new(image, options, profile))
+        .collect();
     let mut detectors = Detectors::default();
     let mut context = Context {
         catalog,
@@ -70,5 +77,5 @@ fn identify(
         detectors: &mut detectors,
         cancel: &Cancel::default(),
     };
-    Ok(pipeline::identify(&[view], options, &mut context)?.answer)
+    Ok(pipeline::identify(&views, options, &mut context)?.answer)
 }

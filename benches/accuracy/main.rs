@@ -44,6 +44,19 @@ pub enum ExpectArg {
 }
 use scoring::{SceneResult, run_scene, summarise};
 
+/// How the photos of a scene are taken and sent.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum, serde::Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Capture {
+    /// `--views` seeded photos, identified together.
+    All,
+    /// The seeded photos one more at a time, until the answer is complete.
+    Incremental,
+    /// The first photo seeded, each next one where the last answer's `next_photo` says,
+    /// until the answer is complete.
+    Guided,
+}
+
 #[derive(Parser, Debug)]
 #[command(about = "Exact-chain rate and joint-angle error against graded nuisances")]
 pub struct Args {
@@ -82,6 +95,10 @@ pub struct Args {
     /// others spread evenly around the robot; all go to one identification.
     #[arg(long, default_value_t = 1)]
     pub views: usize,
+    /// `all` photos at once, or one at a time until complete: the seeded ones
+    /// (`incremental`) or where the guidance says (`guided`); `--views` is then the most.
+    #[arg(long, value_enum, default_value = "all")]
+    pub capture: Capture,
     /// Passed by `cargo bench`; ignored.
     #[arg(long, hide = true)]
     pub bench: bool,

@@ -17,14 +17,15 @@ pub fn markdown(
 ) -> String {
     let mut md = format!(
         "{} scenes ({} per level), {}×{}, random robots of up to 9 modules from the default \
-         catalog, `--seed {}`, `--expect {}`, `--views {}`, {jobs} threads.\n\n",
+         catalog, `--seed {}`, `--expect {}`, `--views {}`, `--capture {:?}`, {jobs} threads.\n\n",
         overall.scenes,
         args.per_level,
         args.width,
         args.height,
         args.seed,
         format!("{:?}", args.expect).to_lowercase(),
-        args.views
+        args.views,
+        args.capture
     );
     md += "| nuisance | level | scenes | exact chain | exact, all modules seen | wrong `complete` (all seen) | connection angles | \
            joint error median (°) | p95 (°) | tag recall | decode ms | detect ms | pose ms | \
@@ -87,6 +88,7 @@ pub fn json(
             "seed": args.seed,
             "expect": args.expect,
             "views": args.views,
+            "capture": args.capture,
             "jobs": jobs,
             "wall_s": wall_s,
         },

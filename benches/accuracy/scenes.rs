@@ -181,21 +181,28 @@ pub struct Photographed {
 /// Renders the scene `spec` names from `--views` camera positions: the first drawn from the
 /// seed, the others spread evenly around the robot from it (each a little off, at its own
 /// height); with `--only`, writes the photos beside the report.
-pub fn photograph(spec: SceneSpec, args: &Args, catalog: &Catalog) -> Result<Photographed, String> {
+pub fn photograph(
+    spec: SceneSpec,
+    args: &Args,
+    catalog: &Catalog,
+    views: usize,
+) -> Result<Photographed, String> {
     let mut rng = ChaCha8Rng::seed_from_u64(spec.seed);
     let built = build_robot(catalog, &mut rng);
     let camera = Camera::with_fov(args.width, args.height, 1.0);
     let first_azimuth = rng.random_range(0.0..std::f64::consts::TAU);
     let start = Instant::now();
     let mut shots = Vec::new();
-    for k in 0..args.views.max(1) {
+    for k in 0..views.max(1) {
         let azimuth = if k == 0 {
             first_azimuth
         } else {
-            let spread = std::f64::consts::TAU / args.views as f64;
+            let spread = std::f64::consts::TAU / views as f64;
             first_azimuth + spread * k as f64 + rng.random_range(-0.2..0.2) * spread
         };
-        shots.push(shoot(spec, args, &built, camera, azimuth, k, &mut rng)?);
+        shots.push(shoot(
+            spec, args, &built, camera, azimuth, None, k, &mut rng,
+        )?);
     }
     let render_ms = start.elapsed().as_secs_f64() * 1000.0;
     Ok(Photographed {
@@ -206,13 +213,40 @@ pub fn photograph(spec: SceneSpec, args: &Args, catalog: &Catalog) -> Result<Pho
     })
 }
 
-/// One photo of the scene from `azimuth`, at the scene's level of its nuisance.
+/// Photo `k` of the scene from where the guidance says (azimuth and elevation in the base
+/// frame, radians), with noise of its own drawn from the scene's seed.
+pub fn shoot_at(
+    spec: SceneSpec,
+    args: &Args,
+    scene: &Photographed,
+    azimuth: f64,
+    elevation: f64,
+    k: usize,
+) -> Result<Shot, String> {
+    let mut rng = ChaCha8Rng::seed_from_u64(spec.seed.wrapping_add(1_000 + k as u64));
+    let elevation = Some(elevation);
+    shoot(
+        spec,
+        args,
+        &scene.built,
+        scene.camera,
+        azimuth,
+        elevation,
+        k,
+        &mut rng,
+    )
+}
+
+/// One photo of the scene from `azimuth` (and `elevation`, else one drawn), at the scene's
+/// level of its nuisance.
+#[allow(clippy::too_many_arguments)]
 fn shoot(
     spec: SceneSpec,
     args: &Args,
     built: &Built,
     camera: Camera,
     azimuth: f64,
+    elevation: Option<f64>,
     k: usize,
     rng: &mut ChaCha8Rng,
 ) -> Result<Shot, String> {
@@ -222,7 +256,7 @@ fn shoot(
     let fill = radius / (fov / 2.0).sin() * 1.1;
     let view = View {
         azimuth,
-        elevation: rng.random_range(0.25..0.8),
+        elevation: elevation.unwrap_or_else(|| rng.random_range(0.25..0.8)),
         distance: Some(
             fill * if spec.axis == Axis::Distance {
                 value

@@ -13,7 +13,7 @@ use chainsight::pipeline::{self, Cancel, Context, PhotoOptions, View};
 use serde::Serialize;
 
 use crate::scenes::{Axis, SceneSpec, photograph};
-use crate::{Args, ExpectArg};
+use crate::{Args, Capture, ExpectArg};
 
 #[derive(Debug, Clone, Serialize)]
 pub struct SceneResult {
@@ -38,6 +38,8 @@ pub struct SceneResult {
     pub connections_placed: usize,
     /// Joint-angle errors of determined joints in exact chains, degrees.
     pub joint_errors_deg: Vec<f64>,
+    /// Photos identified together for the final answer.
+    pub photos_used: usize,
     pub visible_tags: usize,
     pub detected_tags: usize,
     /// Modules the answer left out, with the reason it gave.
@@ -66,6 +68,7 @@ impl SceneResult {
             connections_right: 0,
             connections_placed: 0,
             joint_errors_deg: Vec::new(),
+            photos_used: 0,
             visible_tags: 0,
             detected_tags: 0,
             unattached: Vec::new(),
@@ -84,13 +87,14 @@ pub fn run_scene(
     catalog: &Catalog,
     detectors: &mut Detectors,
 ) -> Result<SceneResult, String> {
-    let photographed = photograph(spec, args, catalog)?;
-    let (built, camera, render_ms) = (
-        &photographed.built,
-        photographed.camera,
-        photographed.render_ms,
-    );
-    let truth = &photographed.shots[0].truth;
+    let seeded = match args.capture {
+        Capture::Guided => 1,
+        Capture::All | Capture::Incremental => args.views,
+    };
+    let mut photographed = photograph(spec, args, catalog, seeded)?;
+    let (camera, mut render_ms) = (photographed.camera, photographed.render_ms);
+    let truth = photographed.shots[0].truth.clone();
+    let truth = &truth;
     let base = truth.serials[0].clone().unwrap_or_default();
 
     let options = PhotoOptions {
@@ -110,21 +114,55 @@ pub fn run_scene(
         max_pixels: u64::MAX,
     };
     let cancel = Cancel::default();
+    let inventory = photographed.built.inventory.clone();
     let mut context = Context {
         catalog,
-        inventory: &built.inventory,
+        inventory: &inventory,
         limits,
         detectors,
         cancel: &cancel,
     };
-    let views: Vec<View> = photographed
-        .shots
-        .iter()
-        .map(|shot| View::new(&shot.jpeg, &options, None))
-        .collect();
+    // `all`: every photo at once. `incremental` and `guided`: one photo more at a time until
+    // the answer is complete or `--views` are taken; the next photo is the next seeded one,
+    // or taken where the last answer's first `next_photo` says.
     let start = Instant::now();
-    let identification =
-        pipeline::identify(&views, &options, &mut context).map_err(|e| e.to_string())?;
+    let mut used = match args.capture {
+        Capture::All => photographed.shots.len(),
+        Capture::Incremental | Capture::Guided => 1,
+    };
+    let identification = loop {
+        let views: Vec<View> = photographed.shots[..used]
+            .iter()
+            .map(|shot| View::new(&shot.jpeg, &options, None))
+            .collect();
+        let identification =
+            pipeline::identify(&views, &options, &mut context).map_err(|e| e.to_string())?;
+        let complete = identification
+            .chain
+            .as_ref()
+            .is_some_and(|c| c.status == ChainStatus::Complete);
+        if complete || used >= args.views {
+            break identification;
+        }
+        if args.capture == Capture::Guided {
+            let Some(next) = identification.answer.next_photo.first() else {
+                break identification;
+            };
+            let rendering = Instant::now();
+            let shot = crate::scenes::shoot_at(
+                spec,
+                args,
+                &photographed,
+                next.azimuth_deg.to_radians(),
+                next.elevation_deg.to_radians(),
+                used,
+            )?;
+            render_ms += rendering.elapsed().as_secs_f64() * 1000.0;
+            photographed.shots.push(shot);
+        }
+        used += 1;
+    };
+    let built = &photographed.built;
     let photo = &identification.photos[0];
     if args.only.is_some() {
         for r in &identification.registrations {
@@ -148,7 +186,10 @@ pub fn run_scene(
         .iter()
         .map(|(k, v)| (k.to_string(), *v))
         .collect();
-    timings.insert("total".into(), start.elapsed().as_secs_f64() * 1000.0);
+    timings.insert(
+        "total".into(),
+        start.elapsed().as_secs_f64() * 1000.0 - (render_ms - photographed.render_ms),
+    );
     timings.insert("render".into(), render_ms);
 
     // The truth by serial: parent serial, connection angle, joint angle.
@@ -179,8 +220,8 @@ pub fn run_scene(
                 .iter()
                 .all(|m| m.serial.as_deref().is_some_and(|s| seen.contains(s)))
         },
-        visible_tags: photographed
-            .shots
+        photos_used: used,
+        visible_tags: photographed.shots[..used]
             .iter()
             .flat_map(|shot| &shot.truth.tags)
             .filter(|t| t.visible && !t.distractor)
@@ -287,6 +328,10 @@ pub struct LevelSummary {
     pub joint_error_p95_deg: Option<f64>,
     pub joints_measured: usize,
     pub tag_recall: f64,
+    /// Photos identified together for the final answers, on average; and, of the answers
+    /// that ended `complete`, how many photos that took on average.
+    pub photos_used_mean: f64,
+    pub photos_to_complete_mean: Option<f64>,
     /// Median stage times, milliseconds.
     pub stage_ms: BTreeMap<String, f64>,
 }
@@ -306,6 +351,14 @@ pub fn summarise(
     let right: usize = results.iter().map(|r| r.connections_right).sum();
     let visible: usize = results.iter().map(|r| r.visible_tags).sum();
     let detected: usize = results.iter().map(|r| r.detected_tags).sum();
+    let photos_used_mean = results.iter().map(|r| r.photos_used as f64).sum::<f64>() / n;
+    let completed: Vec<f64> = results
+        .iter()
+        .filter(|r| r.status == Some(ChainStatus::Complete))
+        .map(|r| r.photos_used as f64)
+        .collect();
+    let photos_to_complete_mean =
+        (!completed.is_empty()).then(|| completed.iter().sum::<f64>() / completed.len() as f64);
     let mut stages: BTreeMap<String, Vec<f64>> = BTreeMap::new();
     for r in results {
         for (k, v) in &r.timings_ms {
@@ -346,6 +399,8 @@ pub fn summarise(
         } else {
             0.0
         },
+        photos_used_mean,
+        photos_to_complete_mean,
         stage_ms,
     }
 }

@@ -317,10 +317,55 @@ pub fn fuse(photos: &[Option<(Camera, Vec<ObservedModule>)>], params: &ChainPara
     let Some(mut registrar) = best else {
         return unplaced(photos.len());
     };
+    // Registration placed each camera against the first photo's view of the shared links,
+    // which is least sure in depth. Alternating between fusing every link over all its photos
+    // and placing every camera again against the fused links makes them agree.
+    for _ in 0..REFINEMENT_ROUNDS {
+        let (modules, _) = fuse_links(&registrar.fused.views, &registrar.sightings, params);
+        replace_cameras(&mut registrar, &modules);
+    }
     let (modules, warnings) = fuse_links(&registrar.fused.views, &registrar.sightings, params);
     registrar.fused.modules = modules;
     registrar.fused.warnings.extend(warnings);
     registrar.fused
+}
+
+/// Rounds of fusing links and placing cameras again after registration.
+const REFINEMENT_ROUNDS: usize = 2;
+
+/// Every camera but the reference's placed again against the fused links it sees (the pose it
+/// has as the start).
+fn replace_cameras(registrar: &mut Registrar, modules: &[ObservedModule]) {
+    let fused_pose = |(serial, link): &LinkKey| {
+        modules
+            .iter()
+            .find(|m| &m.serial == serial)
+            .and_then(|m| m.links.get(link))
+            .map(|l| l.pose)
+    };
+    for view in 1..registrar.fused.views.len() {
+        let placed: Vec<TagObservation> = registrar
+            .sightings
+            .iter()
+            .filter_map(|(key, seen)| Some((fused_pose(key)?, seen)))
+            .flat_map(|(at, seen)| {
+                seen.iter()
+                    .filter(move |s| s.view == view)
+                    .flat_map(move |s| {
+                        s.link.tags.iter().map(move |t| TagObservation {
+                            slot: at * t.observation.slot,
+                            ..t.observation.clone()
+                        })
+                    })
+            })
+            .collect();
+        if placed.is_empty() {
+            continue;
+        }
+        let refs: Vec<&TagObservation> = placed.iter().collect();
+        let camera = &mut registrar.fused.views[view];
+        camera.from_reference = pose::refine(&camera.camera, camera.from_reference, &refs).0;
+    }
 }
 
 /// Nothing placed yet: every photo unused.

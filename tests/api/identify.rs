@@ -403,7 +403,7 @@ async fn the_identify_command_answers_as_the_service_does() {
     let answer = chainsight::identify_command::run(chainsight::identify_command::IdentifyArgs {
         database: dir.path().join("offline.db"),
         options: json!({"fx": c["fx"], "fy": c["fy"], "cx": c["cx"], "cy": c["cy"]}).to_string(),
-        photo,
+        photos: vec![photo],
     })
     .await
     .unwrap();
