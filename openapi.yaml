@@ -2166,7 +2166,7 @@ components:
     IdentifyAnswer:
       type: object
       additionalProperties: false
-      required: [id, status, chain, serials, base, cost, modules, base_pose, reference_photo, joint_states, alternative, unattached, gaps, open_ends, expectation, rejected, residuals, image, camera, tags, photos, next_photo, warnings, timings_ms, urdf, xacro]
+      required: [id, status, chain, serials, base, cost, modules, base_pose, reference_photo, joint_states, alternative, alternatives, unattached, gaps, open_ends, expectation, rejected, residuals, image, camera, tags, photos, next_photo, warnings, timings_ms, urdf, xacro]
       properties:
         id:
           description: The identification's ID (`/v1/identifications/{id}`).
@@ -2239,6 +2239,31 @@ components:
                   type: array
                   items:
                     type: string
+        alternatives:
+          description: |
+            Every reading within `ambiguity_margin` of the best, best first (`alternative` is
+            the first): other chains among the runner-up forests, or a lone module's other
+            install direction. A joint is `determined` only where every one of them agrees.
+          type: array
+          items:
+            type: object
+            additionalProperties: false
+            required: [chain, serials, cost, best_cost, differs_in]
+            properties:
+              chain:
+                type: string
+              serials:
+                type: array
+                items:
+                  type: string
+              cost:
+                type: number
+              best_cost:
+                type: number
+              differs_in:
+                type: array
+                items:
+                  type: string
         unattached:
           description: Detected modules not in the chain, and why.
           type: array

@@ -203,6 +203,8 @@ pub struct IdentifyAnswer {
     pub reference_photo: Option<usize>,
     pub joint_states: serde_json::Map<String, serde_json::Value>,
     pub alternative: Option<AlternativeAnswer>,
+    /// Every reading within the margin, best first (`alternative` is the first).
+    pub alternatives: Vec<AlternativeAnswer>,
     pub unattached: Vec<Unattached>,
     pub gaps: Vec<Gap>,
     /// Free ports at the ends of the tree; without a met `expect`, each makes it partial.
@@ -336,10 +338,17 @@ pub fn identification(
         base_pose,
         reference_photo: fused.photo_of_view.first().copied(),
         joint_states,
-        alternative: match (tree, &result.alternative) {
+        alternative: match (tree, result.alternatives.first()) {
             (Some(best), Some(other)) => Some(alternative(best, other)),
             _ => None,
         },
+        alternatives: tree.map_or_else(Vec::new, |best| {
+            result
+                .alternatives
+                .iter()
+                .map(|other| alternative(best, other))
+                .collect()
+        }),
         unattached: result.unattached.clone(),
         gaps: result.gaps.clone(),
         open_ends: result.open_ends.clone(),

@@ -1,8 +1,9 @@
 //! Guide: where to take the next photo from. For every item the photos leave open (a free port
 //! at an end, a joint nothing seen depends on, two readings within the margin, a module not
 //! attached, a probable gap) it names the module and the side that would settle it, and a
-//! camera direction computed from the model: the outward axis of the port, or the normal of
-//! the tag slot on the needed side that the photos so far have seen least. The direction is
+//! camera direction computed from the model: 45° off the outward axis of the port, or the
+//! normal of the tag slot on the needed side, whichever of those the photos so far have seen
+//! least. The direction is
 //! given in the robot's base frame (z up from the base flange) and as a walk from the last
 //! photo's camera, in words a person can follow. Nothing open, nothing suggested.
 //!
@@ -99,8 +100,19 @@ pub fn suggest(scene: &Scene) -> Vec<Suggestion> {
             .iter()
             .position(|m| m.serial.as_deref() == Some(serial))
     };
-    // Of several slot normals, the one the photos so far have seen least.
+    // Of several directions, the one the photos so far have seen least, among those a person
+    // can take (not from under the floor) when there are any.
     let least_seen = |normals: Vec<Vector3<f64>>| {
+        let reachable: Vec<Vector3<f64>> = normals
+            .iter()
+            .copied()
+            .filter(|n| (LOWEST..=HIGHEST).contains(&angles(n).1))
+            .collect();
+        let normals = if reachable.is_empty() {
+            normals
+        } else {
+            reachable
+        };
         normals.into_iter().max_by(|a, b| {
             let cover = |n: &Vector3<f64>| {
                 seen_from
@@ -113,7 +125,10 @@ pub fn suggest(scene: &Scene) -> Vec<Suggestion> {
     };
     let mut out = Vec::new();
     let mut push = |item: &'static str, serial: String, side: String, d: Option<Vector3<f64>>| {
-        if let Some(d) = d.filter(|d| d.norm() > 1e-9) {
+        let repeated = out
+            .iter()
+            .any(|s: &Suggestion| s.item == item && s.serial == serial);
+        if let Some(d) = d.filter(|d| d.norm() > 1e-9 && !repeated) {
             out.push(suggestion(item, serial, side, d.normalize(), last));
         }
     };
@@ -122,14 +137,21 @@ pub fn suggest(scene: &Scene) -> Vec<Suggestion> {
         let Some(i) = index_of(&end.serial) else {
             continue;
         };
-        let axis = robot
-            .port_pose(&kinematics, i, &end.port)
-            .map(|p| p.rotation * Vector3::z());
+        // A module bolted to the port would show its tags on its sides: the port is seen at
+        // 45° to its axis, from whichever side the photos have seen least.
+        let around = robot.port_pose(&kinematics, i, &end.port).map(|p| {
+            let (axis, x, y) = (
+                p.rotation * Vector3::z(),
+                p.rotation * Vector3::x(),
+                p.rotation * Vector3::y(),
+            );
+            [x, -x, y, -y].map(|side| axis + side).to_vec()
+        });
         push(
             "open_end",
             end.serial.clone(),
             format!("port `{}`", end.port),
-            axis,
+            around.and_then(least_seen),
         );
     }
     for (i, joint) in refined.joints.iter().enumerate() {
@@ -148,7 +170,7 @@ pub fn suggest(scene: &Scene) -> Vec<Suggestion> {
             least_seen(normals),
         );
     }
-    if let Some(alternative) = &result.alternative {
+    for alternative in &result.alternatives {
         for i in super::chain::differing_modules(tree, alternative) {
             let normals = slot_normals(robot, &kinematics, i, None);
             push(

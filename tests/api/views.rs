@@ -70,6 +70,21 @@ fn options(truth: &Value) -> Value {
     })
 }
 
+/// The biped from three sides, each photo with some modules painted over: photo 0 shows
+/// modules 0–4, photo 1 modules 3–7, photo 2 all but 3 and 4.
+async fn biped_in_parts(app: &TestApp, dir: &std::path::Path) -> (Vec<Vec<u8>>, Vec<Value>) {
+    let cameras: Vec<String> = [0.3, 2.4, 4.5].iter().map(|a| camera(*a, 0.5)).collect();
+    let (photos, truths) = views(app, dir, BIPED, 4, &cameras, None).await;
+    let hidden: [&[usize]; 3] = [&[5, 6, 7], &[0, 1, 2], &[3, 4]];
+    let photos = photos
+        .iter()
+        .zip(&truths)
+        .zip(hidden)
+        .map(|((png, truth), hide)| hide_modules(png, truth, hide))
+        .collect();
+    (photos, truths)
+}
+
 /// The biped in three photos from around it, each with some modules hidden (painted over),
 /// so none shows it all: each alone is not the complete robot; together they are, exactly,
 /// with every joint within half a degree.
@@ -77,16 +92,7 @@ fn options(truth: &Value) -> Value {
 async fn three_photos_of_the_biped_give_it_complete_where_each_alone_does_not() {
     let app = spawn_app().await;
     let dir = tempfile::tempdir().unwrap();
-    let cameras: Vec<String> = [0.3, 2.4, 4.5].iter().map(|a| camera(*a, 0.5)).collect();
-    let (photos, truths) = views(&app, dir.path(), BIPED, 4, &cameras, None).await;
-    // Photo 0 shows modules 0–4, photo 1 modules 3–7, photo 2 all but 3 and 4.
-    let hidden: [&[usize]; 3] = [&[5, 6, 7], &[0, 1, 2], &[3, 4]];
-    let photos: Vec<Vec<u8>> = photos
-        .iter()
-        .zip(&truths)
-        .zip(hidden)
-        .map(|((png, truth), hide)| hide_modules(png, truth, hide))
-        .collect();
+    let (photos, truths) = biped_in_parts(&app, dir.path()).await;
     let truth = &truths[0];
     let options = options(truth);
     for (k, photo) in photos.iter().enumerate() {
@@ -329,15 +335,7 @@ async fn the_suggested_next_photo_names_the_hidden_side_and_settles_it() {
 async fn a_scan_answers_after_every_photo_and_closes_into_an_identification() {
     let app = crate::helpers::spawn_app_with(|s| s.max_photos = 4).await;
     let dir = tempfile::tempdir().unwrap();
-    let cameras: Vec<String> = [0.3, 2.4, 4.5].iter().map(|a| camera(*a, 0.5)).collect();
-    let (photos, truths) = views(&app, dir.path(), BIPED, 4, &cameras, None).await;
-    let hidden: [&[usize]; 3] = [&[5, 6, 7], &[0, 1, 2], &[3, 4]];
-    let photos: Vec<Vec<u8>> = photos
-        .iter()
-        .zip(&truths)
-        .zip(hidden)
-        .map(|((png, truth), hide)| hide_modules(png, truth, hide))
-        .collect();
+    let (photos, truths) = biped_in_parts(&app, dir.path()).await;
     let options = options(&truths[0]);
 
     let empty = app.post("/v1/scans", options.clone()).await;

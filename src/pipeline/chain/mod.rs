@@ -330,8 +330,9 @@ pub struct ChainResult {
     pub status: ChainStatus,
     pub tree: Option<Tree>,
     pub refined: Option<Refined>,
-    /// A second tree within the ambiguity margin.
-    pub alternative: Option<Tree>,
+    /// Every other reading within the ambiguity margin, best first (a different chain of the
+    /// runner-up forests, or a lone module's other install direction).
+    pub alternatives: Vec<Tree>,
     pub unattached: Vec<Unattached>,
     pub gaps: Vec<Gap>,
     /// Free ports of the tree: without an expectation that is met, each makes it partial.
@@ -348,7 +349,7 @@ impl ChainResult {
             status: ChainStatus::Partial,
             tree: None,
             refined: None,
-            alternative: None,
+            alternatives: Vec::new(),
             unattached: Vec::new(),
             gaps: Vec::new(),
             open_ends: Vec::new(),
@@ -512,17 +513,21 @@ pub fn identify(
     let gaps = main.map_or_else(Vec::new, |main| {
         gaps(observed, &components, main, catalog, params)
     });
-    let alternative = tree.as_ref().and_then(|t| {
-        alternative_tree(observed, &candidates, &forests, t, base, catalog, params)
-            .or_else(|| lone_module_flipped(t, catalog))
+    let alternatives = tree.as_ref().map_or_else(Vec::new, |t| {
+        let mut all = alternative_trees(observed, &candidates, &forests, t, base, catalog, params);
+        all.extend(lone_module_flipped(t, catalog));
+        all
     });
     let mut refined = tree
         .as_ref()
         .map(|t| refine_tree(views, t, observed, &candidates, best, params));
-    if let (Some(t), Some(other), Some(r)) = (&tree, &alternative, &mut refined) {
-        for i in readings_differ(t, other) {
-            if let Some(joint) = r.joints[i].as_mut() {
-                joint.determined = false;
+    // A joint is determined only where every reading within the margin agrees on it.
+    if let (Some(t), Some(r)) = (&tree, &mut refined) {
+        for other in &alternatives {
+            for i in readings_differ(t, other) {
+                if let Some(joint) = r.joints[i].as_mut() {
+                    joint.determined = false;
+                }
             }
         }
     }
@@ -545,7 +550,7 @@ pub fn identify(
             r.rms, params.max_fit_rms
         ));
     }
-    let status = if alternative.is_some() || !finished {
+    let status = if !alternatives.is_empty() || !finished {
         ChainStatus::Ambiguous
     } else if !unattached.is_empty() || tree.is_none() || base_missing || !ends_known || bad_fit {
         ChainStatus::Partial
@@ -556,7 +561,7 @@ pub fn identify(
         status,
         tree,
         refined,
-        alternative,
+        alternatives,
         unattached,
         gaps,
         open_ends,
@@ -772,9 +777,9 @@ fn gaps(
     out
 }
 
-/// A runner-up forest with as many connections, within the ambiguity margin of the best,
-/// whose main tree is a different chain.
-fn alternative_tree(
+/// The runner-up forests with as many connections, within the ambiguity margin of the best,
+/// whose main trees are other chains (each chain once), best first.
+fn alternative_trees(
     observed: &[ObservedModule],
     candidates: &[Mating],
     forests: &[Forest],
@@ -782,8 +787,9 @@ fn alternative_tree(
     base: Option<&str>,
     catalog: &Catalog,
     params: &ChainParams,
-) -> Option<Tree> {
+) -> Vec<Tree> {
     let best = &forests[0];
+    let mut seen = vec![tree.robot.chain()];
     forests[1..]
         .iter()
         .filter(|f| {
@@ -794,7 +800,13 @@ fn alternative_tree(
             let k = main_component(observed, &components, base)?;
             build_tree(observed, candidates, f, &components[k], base, catalog)
         })
-        .find(|other| other.robot.chain() != tree.robot.chain())
+        .filter(|other| {
+            let chain = other.robot.chain();
+            let new = !seen.contains(&chain);
+            seen.push(chain);
+            new
+        })
+        .collect()
 }
 
 /// First joint angles (from two tag bundles, else from the connection that fixed them) and
@@ -991,7 +1003,7 @@ mod tests {
                 ChainStatus::Complete,
                 "{}: {:?}",
                 robot.chain(),
-                result.alternative.map(|a| a.robot.chain())
+                result.alternatives.first().map(|a| a.robot.chain())
             );
             let refined = result.refined.as_ref().unwrap();
             for (i, j) in refined.joints.iter().enumerate() {
@@ -1409,7 +1421,8 @@ mod tests {
             Some(&Expectation::Modules(1)),
         );
         assert_eq!(result.status, ChainStatus::Ambiguous);
-        let (best, other) = (result.tree.unwrap(), result.alternative.unwrap());
+        assert_eq!(result.alternatives.len(), 1, "one other reading, once");
+        let (best, other) = (result.tree.unwrap(), result.alternatives[0].clone());
         assert_eq!(
             best.robot.modules[0].inverted,
             !other.robot.modules[0].inverted
