@@ -20,7 +20,7 @@ use std::collections::BTreeMap;
 use nalgebra::Isometry3;
 use serde::Serialize;
 
-use super::chain::{ChainParams, LinkTag, ObservedLink, ObservedModule, ViewCamera};
+use super::chain::{ChainParams, LinkTag, ObservedLink, ObservedModule, SeenIn, ViewCamera};
 use super::pose::{self, TagObservation, perturb, pose_difference_step, weighted_residuals};
 use crate::camera::Camera;
 use crate::least_squares;
@@ -554,6 +554,25 @@ fn fuse_links(
             .iter()
             .map(|s| s.link.depth)
             .fold(f64::INFINITY, f64::min);
+        // With several photos, each one's own view of the link too: the chain search compares
+        // two links within one photo, where no registration error comes between them.
+        let seen_in: Vec<SeenIn> = if views.len() > 1 {
+            seen.iter()
+                .map(|s| {
+                    let reference_from_view = views[s.view].from_reference.inverse();
+                    SeenIn {
+                        view: s.view,
+                        pose: reference_from_view * s.local,
+                        alternative: poses(s.link)
+                            .into_iter()
+                            .find(|pose| *pose != s.local)
+                            .map(|a| reference_from_view * a),
+                    }
+                })
+                .collect()
+        } else {
+            Vec::new()
+        };
         let link = if let [only] = seen.as_slice() {
             let reference_from_view = views[only.view].from_reference.inverse();
             ObservedLink {
@@ -572,6 +591,7 @@ fn fuse_links(
                         ..t.clone()
                     })
                     .collect(),
+                seen: seen_in,
             }
         } else {
             let (pose, tags) = fuse_sightings(views, key, seen, params, &mut warnings);
@@ -581,6 +601,7 @@ fn fuse_links(
                 alternative: None,
                 depth,
                 tags,
+                seen: seen_in,
             }
         };
         let module = modules

@@ -443,6 +443,7 @@ pub fn observed_modules(
                 alternative: e.pose.alternative,
                 depth: e.pose.pose.translation.z,
                 tags,
+                seen: Vec::new(),
             },
         );
     }

@@ -118,6 +118,10 @@ struct FlangeView {
     joint: Option<(Unit<Vector3<f64>>, f64, f64)>,
     /// The flange frame (port or attach) on its link.
     far: Isometry3<f64>,
+    /// The photo whose own view of the link this is; `None` for all photos fused. Two flanges
+    /// are compared in one photo's view (whatever error placed that photo cancels out, Eq. 3
+    /// being unchanged when both frames move together), or both fused.
+    photo: Option<usize>,
 }
 
 impl FlangeView {
@@ -141,13 +145,24 @@ impl FlangeView {
 
 /// How `flange` of `module` looks from the camera; `as_port` picks the frame the connection
 /// uses (the port frame of a parent, the attach frame of a child). One view per pose of the
-/// observed link: two when its tag's mirror pose fits about as well.
+/// observed link (two when its tag's mirror pose fits about as well), as all photos put it
+/// (`photo: None`) and, with several photos, as each photo alone put it.
 fn views(module: &ObservedModule, flange: &Flange, as_port: bool) -> Vec<FlangeView> {
-    let Some(first) = view(module, flange, as_port, false) else {
-        return Vec::new();
-    };
-    let mut all = vec![first];
-    all.extend(view(module, flange, as_port, true));
+    let mut all = Vec::new();
+    let mut photos: Vec<Option<usize>> = vec![None];
+    photos.extend(
+        module
+            .links
+            .values()
+            .flat_map(|l| l.seen.iter().map(|s| Some(s.view))),
+    );
+    photos.sort_unstable();
+    photos.dedup();
+    for photo in photos {
+        for alternative in [false, true] {
+            all.extend(view(module, flange, as_port, photo, alternative));
+        }
+    }
     all
 }
 
@@ -155,14 +170,18 @@ fn view(
     module: &ObservedModule,
     flange: &Flange,
     as_port: bool,
+    photo: Option<usize>,
     alternative: bool,
 ) -> Option<FlangeView> {
     let pose_of = |link: &ObservedLink| {
-        if alternative {
-            link.alternative
-        } else {
-            Some(link.pose)
-        }
+        let (pose, mirror) = match photo {
+            None => (link.pose, link.alternative),
+            Some(v) => {
+                let seen = link.seen.iter().find(|s| s.view == v)?;
+                (seen.pose, seen.alternative)
+            }
+        };
+        if alternative { mirror } else { Some(pose) }
     };
     // A port at the input, or an attach frame at an output, faces the other way.
     let frame = if as_port == flange.is_input {
@@ -175,6 +194,7 @@ fn view(
             near: pose_of(link)?,
             joint: None,
             far: frame,
+            photo,
         });
     }
     let joint = module.spec.joint.as_ref()?;
@@ -189,6 +209,7 @@ fn view(
         near,
         joint: Some((Unit::new_normalize(axis), joint.lower, joint.upper)),
         far: frame,
+        photo,
     })
 }
 
@@ -320,7 +341,12 @@ pub fn candidates(
                         // The best over the poses each observed link may have.
                         let (theta, cost) = views_a
                             .iter()
-                            .flat_map(|va| views_b.iter().map(move |vb| (va, vb)))
+                            .flat_map(|va| {
+                                views_b
+                                    .iter()
+                                    .filter(move |vb| vb.photo == va.photo)
+                                    .map(move |vb| (va, vb))
+                            })
                             .map(|(va, vb)| {
                                 let cost_at = |t: &[f64]| {
                                     let (ta, tb) = split(t);

@@ -152,6 +152,19 @@ pub struct ObservedLink {
     pub depth: f64,
     /// The tags that gave the pose.
     pub tags: Vec<LinkTag>,
+    /// With several photos, where each photo that shows the link alone puts it (in the
+    /// reference frame, through that photo's camera); empty with one photo.
+    pub seen: Vec<SeenIn>,
+}
+
+/// A link as one photo of several shows it.
+#[derive(Debug, Clone)]
+pub struct SeenIn {
+    pub view: usize,
+    /// T_reference_link through that photo's camera, and its mirror pose when one small tag
+    /// cannot tell.
+    pub pose: Isometry3<f64>,
+    pub alternative: Option<Isometry3<f64>>,
 }
 
 /// One tag seen on a link in one photo.
@@ -924,6 +937,7 @@ mod tests {
                             alternative: None,
                             depth: pose.translation.z,
                             tags: Vec::new(),
+                            seen: Vec::new(),
                         })
                         .tags
                         .push(LinkTag {
