@@ -2394,7 +2394,7 @@ components:
             unattached module, a gap), with the module and side it needs, a direction computed
             from the model (the port's outward axis, or the least-seen tag slot's normal on
             the needed side), and that direction as a walk from the last photo. Empty when
-            the answer is `complete`. Occlusion by the robot's own bodies is not checked yet.
+            the answer is `complete`. Views the robot's own bodies hide are chosen only when no other is left.
           type: array
           items:
             type: object

@@ -6,8 +6,9 @@
 //! least. The direction is
 //! given in the robot's base frame (z up from the base flange) and as a walk from the last
 //! photo's camera, in words a person can follow. Nothing open, nothing suggested.
-//!
-//! Not yet checked: whether the robot's own bodies hide the slot from that direction.
+//! A view the robot's own bodies hide (a ray from the slot or port to a camera at the last
+//! photo's distance meets a body at the refined joint angles) is taken only when no other is
+//! left.
 
 use nalgebra::{Isometry3, Point3, Vector3};
 use serde::Serialize;
@@ -100,19 +101,43 @@ pub fn suggest(scene: &Scene) -> Vec<Suggestion> {
             .iter()
             .position(|m| m.serial.as_deref() == Some(serial))
     };
-    // Of several directions, the one the photos so far have seen least, among those a person
-    // can take (not from under the floor) when there are any.
-    let least_seen = |normals: Vec<Vector3<f64>>| {
-        let reachable: Vec<Vector3<f64>> = normals
+    // A point seen from `direction` at the last photo's distance: no body of the robot (at
+    // its refined angles) in between.
+    let bodies = crate::render::body_triangles(robot, &kinematics);
+    let distance = scene
+        .cameras
+        .last()
+        .map_or(1.0, |c| (c.translation.vector - centre).norm().max(0.2));
+    let unhidden = |point: &Vector3<f64>, direction: &Vector3<f64>| {
+        let eye = point + direction.normalize() * distance;
+        let target = Point3::from(point - eye);
+        !bodies.iter().any(|t| {
+            let t = t.map(|v| Point3::from(v.coords - eye));
+            crate::render::raster::ray_hit(&target, &t).is_some_and(|h| h < 1.0 - 1e-3)
+        })
+    };
+    // Of several views (a point and the direction to see it from), the one the photos so far
+    // have seen least, among those a person can take (not from under the floor) that no body
+    // hides, when there are any; else among those a person can take.
+    let least_seen = |views: Vec<(Vector3<f64>, Vector3<f64>)>| {
+        let takeable =
+            |(_, n): &(Vector3<f64>, Vector3<f64>)| (LOWEST..=HIGHEST).contains(&angles(n).1);
+        let clear: Vec<_> = views
             .iter()
             .copied()
-            .filter(|n| (LOWEST..=HIGHEST).contains(&angles(n).1))
+            .filter(|v| takeable(v) && unhidden(&v.0, &v.1))
             .collect();
-        let normals = if reachable.is_empty() {
-            normals
-        } else {
+        let reachable: Vec<_> = views.iter().copied().filter(takeable).collect();
+        let normals: Vec<Vector3<f64>> = if !clear.is_empty() {
+            clear
+        } else if !reachable.is_empty() {
             reachable
-        };
+        } else {
+            views
+        }
+        .into_iter()
+        .map(|(_, n)| n)
+        .collect();
         normals.into_iter().max_by(|a, b| {
             let cover = |n: &Vector3<f64>| {
                 seen_from
@@ -145,7 +170,8 @@ pub fn suggest(scene: &Scene) -> Vec<Suggestion> {
                 p.rotation * Vector3::x(),
                 p.rotation * Vector3::y(),
             );
-            [x, -x, y, -y].map(|side| axis + side).to_vec()
+            let at = p.translation.vector;
+            [x, -x, y, -y].map(|side| (at, axis + side)).to_vec()
         });
         push(
             "open_end",
@@ -222,33 +248,38 @@ pub fn suggest(scene: &Scene) -> Vec<Suggestion> {
     out
 }
 
-/// Normals (base frame) of module `i`'s tag slots, those on `link` only when given.
+/// Centres and normals (base frame) of module `i`'s tag slots, those on `link` only when given.
 fn slot_normals(
     robot: &Robot,
     kinematics: &Kinematics,
     i: usize,
     link: Option<&str>,
-) -> Vec<Vector3<f64>> {
+) -> Vec<(Vector3<f64>, Vector3<f64>)> {
     robot.modules[i]
         .spec
         .tag_slots
         .iter()
         .filter(|s| link.is_none_or(|l| s.link == l))
         .filter_map(|s| robot.tag_pose(kinematics, i, &s.name))
-        .map(|p| p.rotation * Vector3::z())
+        .map(|p| (p.translation.vector, p.rotation * Vector3::z()))
         .collect()
 }
 
 /// The slots that turn with module `i`'s joint: on its far link, else on the first modules
 /// beyond it that carry any.
-fn slots_beyond(robot: &Robot, kinematics: &Kinematics, i: usize, far: &str) -> Vec<Vector3<f64>> {
+fn slots_beyond(
+    robot: &Robot,
+    kinematics: &Kinematics,
+    i: usize,
+    far: &str,
+) -> Vec<(Vector3<f64>, Vector3<f64>)> {
     let own = slot_normals(robot, kinematics, i, Some(far));
     if !own.is_empty() {
         return own;
     }
     let mut next = robot.modules[i].children.clone();
     while !next.is_empty() {
-        let normals: Vec<Vector3<f64>> = next
+        let normals: Vec<(Vector3<f64>, Vector3<f64>)> = next
             .iter()
             .flat_map(|c| slot_normals(robot, kinematics, *c, None))
             .collect();

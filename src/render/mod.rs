@@ -344,6 +344,30 @@ fn srgb(c: f64) -> f32 {
     c.clamp(0.0, 1.0) as f32
 }
 
+/// Every body triangle of `robot` at `kinematics`, in the base frame (what hides a tag).
+pub fn body_triangles(
+    robot: &Robot,
+    kinematics: &crate::model::Kinematics,
+) -> Vec<[Point3<f64>; 3]> {
+    let mut out = Vec::new();
+    for (index, m) in robot.modules.iter().enumerate() {
+        for link in &m.spec.links {
+            let Some(link_pose) = kinematics.link(index, &link.name) else {
+                continue;
+            };
+            for visual in &link.visuals {
+                let at = link_pose * visual.origin.isometry();
+                out.extend(
+                    primitive(&visual.shape)
+                        .into_iter()
+                        .map(|t| [at * t[0], at * t[1], at * t[2]]),
+                );
+            }
+        }
+    }
+    out
+}
+
 /// Renders the scene and its ground truth.
 pub fn render(scene: &Scene, image_name: &str) -> Result<Rendered, String> {
     let mut rng = ChaCha8Rng::seed_from_u64(scene.seed);
