@@ -17,6 +17,18 @@ fn camera(azimuth: f64, elevation: f64) -> String {
     .to_string()
 }
 
+/// Render settings for the robot of `truth` as it stood: its serials and joint angles.
+fn same_robot_as(args: &mut chainsight::scenes::RenderArgs, truth: &Value) {
+    let serials: Vec<&str> = truth["serials"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|s| s.as_str().unwrap())
+        .collect();
+    args.serials = Some(serials.join(","));
+    args.joints = Some(truth["joints"].to_string());
+}
+
 /// Photos of `chain` in one configuration (the first view's, drawn from `seed`, unless
 /// `joints` gives it) from each of `cameras`: the image bytes and each view's truth.
 async fn views(
@@ -33,14 +45,7 @@ async fn views(
         let mut args = render_args(dir, Some(chain), seed, camera);
         args.out = dir.join(format!("view{seed}-{k}.png"));
         if let Some(first) = truths.first() {
-            let serials: Vec<&str> = first["serials"]
-                .as_array()
-                .unwrap()
-                .iter()
-                .map(|s| s.as_str().unwrap())
-                .collect();
-            args.serials = Some(serials.join(","));
-            args.joints = Some(first["joints"].to_string());
+            same_robot_as(&mut args, first);
         } else if let Some(joints) = joints {
             args.joints = Some(joints.to_string());
         }
@@ -310,14 +315,7 @@ async fn the_suggested_next_photo_names_the_hidden_side_and_settles_it() {
     .to_string();
     let mut args = render_args(dir.path(), Some(ARM), 2, &there);
     args.out = dir.path().join("suggested.png");
-    let serials: Vec<&str> = truth["serials"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|s| s.as_str().unwrap())
-        .collect();
-    args.serials = Some(serials.join(","));
-    args.joints = Some(truth["joints"].to_string());
+    same_robot_as(&mut args, truth);
     let (second, _) = render(&app, &args).await;
     let both = app
         .send_photos("/v1/identify", &[first, second], Some(options))
