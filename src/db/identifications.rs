@@ -71,7 +71,7 @@ pub struct NewIdentification<'a> {
 /// Stores a new identification in the `queued` state (with its photos, if kept). A second
 /// identification with the same idempotency key is a conflict on `Idempotency-Key`.
 pub async fn insert(pool: &SqlitePool, new: &NewIdentification<'_>) -> Result<()> {
-    let mut tx = pool.begin().await?;
+    let mut tx = super::begin_write(pool).await?;
     sqlx::query(
         "INSERT INTO identifications (id, state, photo_sha256, photo_bytes, photo_count,
              photo_format, options, async, service_version, idempotency_key, request_hash)

@@ -35,6 +35,13 @@ pub enum Error {
 
 pub type Result<T> = std::result::Result<T, Error>;
 
+/// Begins a write transaction. `BEGIN IMMEDIATE` takes the write lock at once, waiting up to
+/// the busy timeout: a deferred transaction that reads first cannot upgrade to a writer while
+/// another writer holds the lock (SQLite answers SQLITE_BUSY at once, whatever the timeout).
+pub async fn begin_write(pool: &SqlitePool) -> sqlx::Result<Transaction<'static, Sqlite>> {
+    pool.begin_with("BEGIN IMMEDIATE").await
+}
+
 /// Opens (creating if missing) and migrates the database at `path`.
 pub async fn connect(path: &Path) -> anyhow::Result<SqlitePool> {
     let options = SqliteConnectOptions::from_str("sqlite://")?
@@ -57,7 +64,7 @@ const SEEDED_KEY: &str = "default_catalog_seeded_at";
 /// Seeds the default catalog (and, if asked, the demo inventory) once, on a new database.
 /// A database that was seeded before is left alone, whatever the user has done to it since.
 pub async fn seed_once(pool: &SqlitePool, with_demo: bool) -> anyhow::Result<bool> {
-    let mut tx = pool.begin().await?;
+    let mut tx = begin_write(pool).await?;
     let seeded: Option<String> = sqlx::query_scalar("SELECT value FROM meta WHERE key = ?")
         .bind(SEEDED_KEY)
         .fetch_optional(&mut *tx)
@@ -120,6 +127,14 @@ pub async fn interface_sizes(tx: &mut Transaction<'_, Sqlite>) -> Result<Vec<Str
             .fetch_all(&mut **tx)
             .await?,
     )
+}
+
+/// Whether SQLite gave up waiting for a lock (SQLITE_BUSY or SQLITE_LOCKED, any extended code).
+pub fn is_busy(err: &sqlx::Error) -> bool {
+    err.as_database_error()
+        .and_then(|db| db.code())
+        .and_then(|code| code.parse::<i32>().ok())
+        .is_some_and(|code| matches!(code & 0xff, 5 | 6))
 }
 
 /// Maps a constraint violation to a conflict naming `field`; other errors pass through.

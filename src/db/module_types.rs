@@ -84,7 +84,7 @@ pub async fn insert(tx: &mut Transaction<'_, Sqlite>, spec: &ModuleTypeSpec) -> 
 }
 
 pub async fn create(pool: &SqlitePool, spec: &ModuleTypeSpec) -> Result<ModuleTypeRecord> {
-    let mut tx = pool.begin().await?;
+    let mut tx = super::begin_write(pool).await?;
     insert(&mut tx, spec).await?;
     tx.commit().await?;
     get(pool, &spec.code).await
@@ -143,7 +143,7 @@ pub async fn replace(
             ),
         )]));
     }
-    let mut tx = pool.begin().await?;
+    let mut tx = super::begin_write(pool).await?;
     let current: i64 = sqlx::query_scalar("SELECT version FROM module_types WHERE code = ?")
         .bind(code)
         .fetch_optional(&mut *tx)
@@ -173,7 +173,7 @@ pub async fn replace(
 
 /// Deletes a module type that no serial uses.
 pub async fn delete(pool: &SqlitePool, code: &str, expected_version: Option<i64>) -> Result<()> {
-    let mut tx = pool.begin().await?;
+    let mut tx = super::begin_write(pool).await?;
     let current: i64 = sqlx::query_scalar("SELECT version FROM module_types WHERE code = ?")
         .bind(code)
         .fetch_optional(&mut *tx)

@@ -242,7 +242,7 @@ pub async fn insert(tx: &mut Transaction<'_, Sqlite>, new: &NewModule) -> Result
 }
 
 pub async fn create(pool: &SqlitePool, new: &NewModule) -> Result<Module> {
-    let mut tx = pool.begin().await?;
+    let mut tx = super::begin_write(pool).await?;
     insert(&mut tx, new).await?;
     tx.commit().await?;
     get(pool, &new.serial).await

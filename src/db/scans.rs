@@ -99,16 +99,10 @@ pub struct Added<'a> {
 /// at once cannot both read the count and then fail to upgrade; the one that finds the count
 /// moved on, or the scan closed, is a conflict and stores nothing.
 pub async fn add_photo(pool: &SqlitePool, id: &str, index: i64, added: &Added<'_>) -> Result<()> {
-    let mut conn = pool.acquire().await?;
-    sqlx::query("BEGIN IMMEDIATE").execute(&mut *conn).await?;
-    let outcome = add_photo_in(&mut conn, id, index, added).await;
-    let end = if outcome.is_ok() {
-        "COMMIT"
-    } else {
-        "ROLLBACK"
-    };
-    sqlx::query(end).execute(&mut *conn).await?;
-    outcome
+    let mut tx = super::begin_write(pool).await?;
+    add_photo_in(&mut tx, id, index, added).await?;
+    tx.commit().await?;
+    Ok(())
 }
 
 async fn add_photo_in(
@@ -201,7 +195,7 @@ pub async fn link_identification(
     id: &str,
     identification_id: &str,
 ) -> Result<()> {
-    let mut tx = pool.begin().await?;
+    let mut tx = super::begin_write(pool).await?;
     sqlx::query("UPDATE scans SET identification_id = ? WHERE id = ?")
         .bind(identification_id)
         .bind(id)

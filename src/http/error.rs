@@ -234,6 +234,10 @@ impl From<db::Error> for ApiError {
                 ApiError::StaleVersion { expected, current }
             }
             db::Error::Invalid(errors) => ApiError::Validation(errors),
+            db::Error::Sqlx(e) if db::is_busy(&e) => ApiError::Unavailable(
+                "the database stayed locked by other writers past its busy timeout; try again"
+                    .into(),
+            ),
             db::Error::Sqlx(e) => ApiError::Internal(e.into()),
         }
     }

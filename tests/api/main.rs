@@ -8,6 +8,7 @@ mod identify;
 mod detection;
 mod detections;
 mod errors;
+mod hostile;
 mod inventory_seed;
 mod labels;
 mod module_types;
