@@ -1609,11 +1609,14 @@ components:
           pattern: "^[A-Za-z][A-Za-z_]{0,15}$"
         name:
           type: string
+          minLength: 1
+          maxLength: 200
         kind:
           type: string
           enum: [joint, tool, link, adapter]
         description:
           type: string
+          maxLength: 2000
         links:
           type: array
           items:
@@ -1710,7 +1713,8 @@ components:
       properties:
         serial:
           type: string
-          pattern: "^[A-Za-z0-9._-]{1,64}$"
+          description: Starts with a letter or digit (never `.` or `..`).
+          pattern: "^[A-Za-z0-9][A-Za-z0-9._-]{0,63}$"
         type:
           type: string
         bus_id:
@@ -1720,6 +1724,7 @@ components:
           $ref: "#/components/schemas/Status"
         notes:
           type: string
+          maxLength: 2000
         family:
           type: string
           default: tag36h11
@@ -1746,6 +1751,7 @@ components:
           $ref: "#/components/schemas/Status"
         notes:
           type: string
+          maxLength: 2000
         version:
           description: The version this edit is based on (alternative to `If-Match`).
           type: integer
@@ -2539,6 +2545,11 @@ components:
           additionalProperties:
             type: number
     CameraFields:
+      description: |
+        Pinhole intrinsics in pixels of a `width` × `height` image. Refused (422 on profiles,
+        400 as identify options) unless `fx` and `fy` are 0.05 to 100 times the larger side
+        (fields of view from about 0.6° to 170°), `cx` lies in [0, width], `cy` in [0, height],
+        and every distortion coefficient is at most 100 in size.
       type: object
       required: [width, height, fx, fy, cx, cy]
       properties:
@@ -2571,6 +2582,7 @@ components:
       properties:
         name:
           type: string
+          pattern: "^[A-Za-z0-9][A-Za-z0-9._-]{0,63}$"
       unevaluatedProperties: false
     CameraRecord:
       allOf:

@@ -37,6 +37,53 @@ impl Camera {
         }
     }
 
+    /// What is implausible about these intrinsics, field by field (empty when they are usable).
+    /// Focal lengths between 0.05 and 100 image widths cover fields of view from about 0.6°
+    /// to 170°; the principal point lies on the image; distortion coefficients are at most
+    /// 100 in size. Outside that no lens a photo of a robot is taken with fits, and the
+    /// solvers would answer nonsense rather than fail.
+    pub fn implausible(&self) -> Vec<(&'static str, String)> {
+        let mut wrong = Vec::new();
+        if self.width == 0 || self.height == 0 {
+            wrong.push(("width", "width and height must be positive".to_string()));
+            return wrong;
+        }
+        let size = f64::from(self.width.max(self.height));
+        for (field, f) in [("fx", self.fx), ("fy", self.fy)] {
+            if !(f.is_finite() && (0.05 * size..=100.0 * size).contains(&f)) {
+                wrong.push((
+                    field,
+                    format!(
+                        "must be between {} and {} pixels for a {}×{} image (0.05 to 100 times its larger side), got {f}",
+                        0.05 * size,
+                        100.0 * size,
+                        self.width,
+                        self.height
+                    ),
+                ));
+            }
+        }
+        for (field, c, side) in [("cx", self.cx, self.width), ("cy", self.cy, self.height)] {
+            if !(c.is_finite() && (0.0..=f64::from(side)).contains(&c)) {
+                wrong.push((
+                    field,
+                    format!("must lie on the image, between 0 and {side}, got {c}"),
+                ));
+            }
+        }
+        if self
+            .distortion
+            .iter()
+            .any(|d| !(d.is_finite() && d.abs() <= 100.0))
+        {
+            wrong.push((
+                "distortion",
+                "every coefficient must be finite and at most 100 in size".to_string(),
+            ));
+        }
+        wrong
+    }
+
     pub fn has_distortion(&self) -> bool {
         self.distortion.iter().any(|d| *d != 0.0)
     }

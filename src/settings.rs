@@ -45,6 +45,12 @@ pub struct Settings {
     #[arg(long, env = "CHAINSIGHT_MAX_PHOTOS", default_value_t = 8)]
     pub max_photos: usize,
 
+    /// Most modules one robot may have (a chain string or `modules` list given to
+    /// `/v1/robots/describe`); past it the request is a 422. At most 1000 (`MAX_MODULES`).
+    #[arg(long, env = "CHAINSIGHT_MAX_MODULES", default_value_t = 64,
+          value_parser = clap::value_parser!(u16).range(1..=crate::model::MAX_MODULES as i64))]
+    pub max_modules: u16,
+
     /// Page size of list endpoints when the request gives no `limit`.
     #[arg(long, env = "CHAINSIGHT_DEFAULT_PAGE_SIZE", default_value_t = 50)]
     pub default_page_size: u32,

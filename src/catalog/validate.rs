@@ -35,6 +35,9 @@ pub fn is_valid_code(code: &str) -> bool {
         && code.len() <= 16
 }
 
+/// Longest `description` of a module type, in characters.
+pub const MAX_DESCRIPTION_CHARS: usize = 2000;
+
 /// Names of links, outputs and tag slots: short identifiers safe in URDF names and URLs.
 fn is_valid_name(name: &str) -> bool {
     !name.is_empty()
@@ -143,8 +146,16 @@ pub fn validate_module_type(
             ),
         );
     }
-    if spec.name.trim().is_empty() || spec.name.len() > 200 {
+    if spec.name.trim().is_empty() || spec.name.chars().count() > 200 {
         c.fail("/name", "must be 1–200 characters");
+    }
+    if let Some(description) = &spec.description
+        && description.chars().count() > MAX_DESCRIPTION_CHARS
+    {
+        c.fail(
+            "/description",
+            format!("must be at most {MAX_DESCRIPTION_CHARS} characters"),
+        );
     }
 
     let mut link_names = HashSet::new();

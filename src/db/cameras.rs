@@ -28,7 +28,7 @@ pub struct CameraRecord {
 fn validate(p: &CameraProfile) -> Result<()> {
     let mut errors = Vec::new();
     let c = &p.camera;
-    if p.name.is_empty()
+    if !p.name.starts_with(|ch: char| ch.is_ascii_alphanumeric())
         || p.name.len() > 64
         || !p
             .name
@@ -37,33 +37,11 @@ fn validate(p: &CameraProfile) -> Result<()> {
     {
         errors.push(FieldError::new(
             "/name",
-            "a camera name is 1–64 letters, digits, `.`, `_` or `-`",
+            "a camera name is 1–64 letters, digits, `.`, `_` or `-`, starting with a letter or digit",
         ));
     }
-    if c.width == 0 || c.height == 0 {
-        errors.push(FieldError::new(
-            "/width",
-            "width and height must be positive",
-        ));
-    }
-    for (field, v) in [("fx", c.fx), ("fy", c.fy)] {
-        if !(v.is_finite() && v > 0.0) {
-            errors.push(FieldError::new(
-                format!("/{field}"),
-                format!("must be a positive number, got {v}"),
-            ));
-        }
-    }
-    for (field, v) in [("cx", c.cx), ("cy", c.cy)] {
-        if !v.is_finite() {
-            errors.push(FieldError::new(format!("/{field}"), "must be finite"));
-        }
-    }
-    if c.distortion.iter().any(|v| !v.is_finite()) {
-        errors.push(FieldError::new(
-            "/distortion",
-            "every coefficient must be finite",
-        ));
+    for (field, why) in c.implausible() {
+        errors.push(FieldError::new(format!("/{field}"), why));
     }
     if errors.is_empty() {
         Ok(())

@@ -70,13 +70,27 @@ pub struct ModulePatch {
 
 pub const DEFAULT_FAMILY: &str = "tag36h11";
 
-/// Serials appear in URLs and labels: keep them to a plain alphabet.
+/// Serials appear in URLs and labels: keep them to a plain alphabet, starting with a letter
+/// or digit (so never `.` or `..`, which a URL path cannot name).
 fn is_valid_serial(serial: &str) -> bool {
-    !serial.is_empty()
-        && serial.len() <= 64
+    serial.len() <= 64
+        && serial.starts_with(|c: char| c.is_ascii_alphanumeric())
         && serial
             .chars()
             .all(|c| c.is_ascii_alphanumeric() || matches!(c, '-' | '_' | '.'))
+}
+
+/// Longest `notes` of a module, in characters.
+pub const MAX_NOTES_CHARS: usize = 2000;
+
+fn check_notes(notes: &str, invalid: &mut Vec<FieldError>) {
+    let chars = notes.chars().count();
+    if chars > MAX_NOTES_CHARS {
+        invalid.push(FieldError::new(
+            "/notes",
+            format!("notes are at most {MAX_NOTES_CHARS} characters, got {chars}"),
+        ));
+    }
 }
 
 fn module_conflict(err: sqlx::Error, new: &NewModule) -> Error {
@@ -106,9 +120,10 @@ pub async fn insert(tx: &mut Transaction<'_, Sqlite>, new: &NewModule) -> Result
     if !is_valid_serial(&new.serial) {
         invalid.push(FieldError::new(
             "/serial",
-            "a serial is 1–64 letters, digits, `-`, `_` or `.`",
+            "a serial is 1–64 letters, digits, `-`, `_` or `.`, starting with a letter or digit",
         ));
     }
+    check_notes(&new.notes, &mut invalid);
     if let Some(bus) = new.bus_id.filter(|b| *b < 0) {
         invalid.push(FieldError::new(
             "/bus_id",
@@ -367,11 +382,18 @@ pub async fn update(
     patch: &ModulePatch,
     expected_version: i64,
 ) -> Result<Module> {
+    let mut invalid = Vec::new();
     if let Some(Some(bus)) = patch.bus_id.filter(|b| b.is_some_and(|b| b < 0)) {
-        return Err(Error::Invalid(vec![FieldError::new(
+        invalid.push(FieldError::new(
             "/bus_id",
             format!("must be non-negative, got {bus}"),
-        )]));
+        ));
+    }
+    if let Some(notes) = &patch.notes {
+        check_notes(notes, &mut invalid);
+    }
+    if !invalid.is_empty() {
+        return Err(Error::Invalid(invalid));
     }
     let result = sqlx::query(
         "UPDATE modules SET

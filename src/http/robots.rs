@@ -15,7 +15,7 @@ use super::extract::{ApiJson, ApiQuery};
 use crate::catalog::FieldError;
 use crate::db::{self, modules::Status};
 use crate::describe::{self, Description, JointInput};
-use crate::model::{Assembly, AssemblyModule, Robot, parse};
+use crate::model::{Assembly, AssemblyModule, Robot, parse_at_most};
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -100,10 +100,21 @@ pub async fn describe(
     }
 
     // The assembly, from the string or the JSON form, and where each module is written.
+    let max_modules = usize::from(state.settings.max_modules);
     let (mut assembly, offsets, pointer) = match (&body.chain, &body.modules) {
         (Some(chain), None) => {
-            let parsed = parse(chain).map_err(|e| invalid("/chain", e.to_string()))?;
+            let parsed =
+                parse_at_most(chain, max_modules).map_err(|e| invalid("/chain", e.to_string()))?;
             (parsed.assembly, Some(parsed.offsets), "/chain")
+        }
+        (None, Some(modules)) if modules.len() > max_modules => {
+            return Err(invalid(
+                "/modules",
+                format!(
+                    "{} modules; the limit is {max_modules} modules per robot",
+                    modules.len()
+                ),
+            ));
         }
         (None, Some(modules)) => (
             Assembly {

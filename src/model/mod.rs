@@ -7,7 +7,9 @@ pub mod random;
 pub mod robot;
 
 pub use kinematics::Kinematics;
-pub use notation::{Assembly, AssemblyModule, Mount, ParseError, Parsed, parse};
+pub use notation::{
+    Assembly, AssemblyModule, MAX_MODULES, Mount, ParseError, Parsed, parse, parse_at_most,
+};
 pub use robot::{AssemblyError, Catalog, Robot, RobotModule};
 
 impl From<crate::catalog::DefaultCatalog> for Catalog {

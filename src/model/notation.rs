@@ -73,6 +73,10 @@ pub struct Parsed {
     pub offsets: Vec<usize>,
 }
 
+/// The most modules any assembly may have, whatever the service's setting: the parser and
+/// the printer recurse once per module, and this keeps them far inside a thread's stack.
+pub const MAX_MODULES: usize = 1000;
+
 /// The quote marks accepted for an inverted install: ASCII and the typographic one the paper
 /// prints.
 fn is_quote(c: char) -> bool {
@@ -84,6 +88,7 @@ struct Parser {
     pos: usize,
     modules: Vec<AssemblyModule>,
     offsets: Vec<usize>,
+    max_modules: usize,
 }
 
 impl Parser {
@@ -138,6 +143,13 @@ impl Parser {
                 Some(c) => self.error(format!("expected a module type code, found `{c}`")),
                 None => self.error("expected a module type code, found the end"),
             };
+        }
+        if self.modules.len() == self.max_modules {
+            self.pos = start;
+            return self.error(format!(
+                "more than {} modules; the limit is {} modules per robot",
+                self.max_modules, self.max_modules
+            ));
         }
         let code: String = self.chars[start..self.pos].iter().collect();
         let inverted = self.peek().is_some_and(is_quote);
@@ -238,13 +250,20 @@ impl Parser {
     }
 }
 
-/// Parses a chain string.
+/// Parses a chain string of at most [`MAX_MODULES`] modules.
 pub fn parse(text: &str) -> Result<Parsed, ParseError> {
+    parse_at_most(text, MAX_MODULES)
+}
+
+/// Parses a chain string of at most `max_modules` modules (and never more than
+/// [`MAX_MODULES`]); a longer one is an error at the first module past the limit.
+pub fn parse_at_most(text: &str, max_modules: usize) -> Result<Parsed, ParseError> {
     let mut parser = Parser {
         chars: text.trim().chars().collect(),
         pos: 0,
         modules: Vec::new(),
         offsets: Vec::new(),
+        max_modules: max_modules.min(MAX_MODULES),
     };
     parser.chain(None)?;
     if let Some(c) = parser.peek() {

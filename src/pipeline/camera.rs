@@ -39,15 +39,8 @@ impl Intrinsics {
             cy: self.cy.unwrap_or(f64::from(height) / 2.0),
             distortion: self.distortion.map(|d| d.unwrap_or(0.0)),
         };
-        let values = [camera.fx, camera.fy, camera.cx, camera.cy];
-        if values
-            .iter()
-            .chain(camera.distortion.iter())
-            .any(|v| !v.is_finite())
-            || camera.fx <= 0.0
-            || camera.fy <= 0.0
-        {
-            return Err("fx and fy must be positive and every intrinsic finite".into());
+        if let Some((field, why)) = camera.implausible().into_iter().next() {
+            return Err(format!("camera intrinsic {field} {why}"));
         }
         Ok(Some(camera))
     }

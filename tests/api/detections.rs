@@ -520,6 +520,7 @@ async fn a_stored_camera_profile_gives_the_poses_and_is_versioned() {
     assert_eq!(unknown.status, 400);
     let mut narrow = profile.clone();
     narrow["width"] = serde_json::json!(1000);
+    narrow["cx"] = serde_json::json!(500.0);
     let stale = app
         .send(
             Method::PUT,

@@ -114,6 +114,11 @@ impl TestApp {
         }
     }
 
+    /// The plain HTTP client, for answers that are not JSON.
+    pub fn client(&self) -> &reqwest::Client {
+        &self.client
+    }
+
     pub async fn get(&self, path: &str) -> Reply {
         self.send(reqwest::Method::GET, path, None, &[]).await
     }

@@ -4,7 +4,7 @@
 use futures_util::future::join_all;
 use serde_json::{Value, json};
 
-use crate::helpers::{Reply, TestApp, spawn_app_with};
+use crate::helpers::{Reply, TestApp, spawn_app, spawn_app_with};
 
 async fn all_at_once(app: &TestApp, path: &str, bodies: Vec<Value>) -> Vec<Reply> {
     join_all(bodies.into_iter().map(|body| app.post(path, body))).await
@@ -53,4 +53,165 @@ async fn concurrent_inventory_writes_never_fail_with_a_500() {
         .unwrap()
         .len();
     assert_eq!(listed, 41);
+}
+
+#[tokio::test]
+async fn a_chain_too_long_or_too_deep_is_a_422_not_a_stack_overflow() {
+    let app = spawn_app_with(|s| s.max_modules = 40).await;
+    let deep = format!("I{}", "[T0".repeat(7000));
+    let reply = app
+        .post("/v1/robots/describe", json!({ "chain": deep }))
+        .await;
+    assert_eq!(reply.status, 422, "{}", reply.body);
+    assert_eq!(reply.pointers(), ["/chain"]);
+    assert!(
+        reply.body["detail"]
+            .as_str()
+            .unwrap()
+            .contains("40 modules"),
+        "{}",
+        reply.body
+    );
+
+    let mut modules = vec![json!({"type": "I"})];
+    modules.extend((0..14_000).map(|i| json!({"type": "T", "mount": {"parent": i}})));
+    let reply = app
+        .post("/v1/robots/describe", json!({ "modules": modules }))
+        .await;
+    assert_eq!(reply.status, 422, "{}", reply.body);
+    assert_eq!(reply.pointers(), ["/modules"]);
+
+    // At the limit the chain is described as usual.
+    let longest = format!("I{}", "-T0".repeat(39));
+    let reply = app
+        .post("/v1/robots/describe", json!({ "chain": longest }))
+        .await;
+    assert_eq!(reply.status, 200, "{}", reply.body);
+    assert_eq!(app.get("/healthz").await.status, 200);
+}
+
+#[tokio::test]
+async fn names_a_url_cannot_reach_and_unbounded_text_are_refused() {
+    let app = spawn_app_with(|s| s.seed_demo = false).await;
+    let before = app.row_counts().await;
+    for serial in [".", "..", ".hidden", "-x"] {
+        let reply = app
+            .post("/v1/modules", json!({"serial": serial, "type": "T"}))
+            .await;
+        assert_eq!(reply.status, 422, "{serial}: {}", reply.body);
+        assert_eq!(reply.pointers(), ["/serial"], "{serial}");
+    }
+    let long_notes = "n".repeat(2001);
+    let reply = app
+        .post(
+            "/v1/modules",
+            json!({"serial": "T-1", "type": "T", "notes": long_notes}),
+        )
+        .await;
+    assert_eq!(reply.status, 422, "{}", reply.body);
+    assert_eq!(reply.pointers(), ["/notes"]);
+    assert_eq!(app.row_counts().await, before, "nothing stored");
+
+    let created = app
+        .post(
+            "/v1/modules",
+            json!({"serial": "T-1", "type": "T", "notes": "n".repeat(2000)}),
+        )
+        .await;
+    assert_eq!(created.status, 201, "{}", created.body);
+    let patched = app
+        .send(
+            reqwest::Method::PATCH,
+            "/v1/modules/T-1",
+            Some(json!({"notes": "é".repeat(2001)})),
+            &[("if-match", "\"1\"")],
+        )
+        .await;
+    assert_eq!(patched.status, 422, "{}", patched.body);
+    assert_eq!(patched.pointers(), ["/notes"]);
+    assert_eq!(app.get("/v1/modules/T-1").await.body["version"], 1);
+
+    let mut spec = app.get("/v1/module-types/T").await.body;
+    for key in ["version", "created_at", "updated_at"] {
+        spec.as_object_mut().unwrap().remove(key);
+    }
+    spec["code"] = json!("Wordy");
+    spec["description"] = json!("d".repeat(2001));
+    let reply = app.post("/v1/module-types", spec).await;
+    assert_eq!(reply.status, 422, "{}", reply.body);
+    assert_eq!(reply.pointers(), ["/description"]);
+
+    let camera = json!({"name": "..", "width": 640, "height": 480,
+        "fx": 500.0, "fy": 500.0, "cx": 320.0, "cy": 240.0, "distortion": [0.0, 0.0, 0.0, 0.0, 0.0]});
+    let reply = app.post("/v1/cameras", camera).await;
+    assert_eq!(reply.status, 422, "{}", reply.body);
+    assert_eq!(reply.pointers(), ["/name"]);
+}
+
+#[tokio::test]
+async fn intrinsics_no_lens_could_have_are_refused() {
+    let app = spawn_app().await;
+    for (field, value) in [("fx", 1e308), ("fy", 1e-3), ("cx", 1e9), ("cy", -5.0)] {
+        let mut camera = json!({"name": "wild", "width": 640, "height": 480,
+            "fx": 500.0, "fy": 500.0, "cx": 320.0, "cy": 240.0, "distortion": [0.0, 0.0, 0.0, 0.0, 0.0]});
+        camera[field] = json!(value);
+        let reply = app.post("/v1/cameras", camera).await;
+        assert_eq!(reply.status, 422, "{field}={value}: {}", reply.body);
+        assert_eq!(reply.pointers(), [format!("/{field}")]);
+    }
+    let photo = std::fs::read("examples/fig8a-manipulator.jpg").unwrap();
+    for query in ["fx=1e308", "fx=3000&cx=1e9", "fx=3000&k1=1e6"] {
+        let reply = app
+            .send_raw(
+                reqwest::Method::POST,
+                &format!("/v1/identify?{query}"),
+                "image/jpeg",
+                photo.clone(),
+            )
+            .await;
+        assert_eq!(reply.status, 400, "{query}: {}", reply.body);
+        assert!(
+            reply.body["detail"].as_str().unwrap().contains("intrinsic"),
+            "{query}: {}",
+            reply.body
+        );
+    }
+}
+
+#[tokio::test]
+async fn module_type_names_with_comment_dashes_give_well_formed_urdf_and_xacro() {
+    let app = spawn_app().await;
+    let mut spec = app.get("/v1/module-types/T").await.body;
+    for key in ["version", "created_at", "updated_at"] {
+        spec.as_object_mut().unwrap().remove(key);
+    }
+    spec["code"] = json!("Dash");
+    spec["name"] = json!("Elbow --> <!-- --- -");
+    let created = app.post("/v1/module-types", spec).await;
+    assert_eq!(created.status, 201, "{}", created.body);
+    for format in ["urdf", "xacro"] {
+        let reply = app
+            .client()
+            .post(format!("{}/v1/robots/describe?format={format}", app.base))
+            .json(&json!({"chain": "I-Dash0-Dash0-T0"}))
+            .send()
+            .await
+            .unwrap();
+        assert_eq!(reply.status(), 200);
+        let text = reply.text().await.unwrap();
+        let doc = roxmltree::Document::parse(&text)
+            .unwrap_or_else(|e| panic!("{format} is not XML: {e}\n{text}"));
+        let comments: Vec<&str> = doc
+            .descendants()
+            .filter(|n| n.is_comment())
+            .filter_map(|n| n.text())
+            .collect();
+        assert!(
+            comments.iter().any(|c| c.contains("Elbow")),
+            "{format}: the name is in a comment"
+        );
+        if format == "urdf" {
+            urdf_rs::read_from_string(&text).expect("urdf-rs reads it");
+        }
+    }
 }
