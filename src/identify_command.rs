@@ -9,7 +9,7 @@ use anyhow::Context as _;
 use crate::db;
 use crate::db::tags::BlockingInventory;
 use crate::pipeline::camera::NamedCamera;
-use crate::pipeline::detect::Detectors;
+use crate::pipeline::detect::{Detectors, FamilyLimits};
 use crate::pipeline::intake::Limits;
 use crate::pipeline::{self, Cancel, Context, IdentifyAnswer, PhotoOptions, View};
 
@@ -65,7 +65,11 @@ fn identify(
         .iter()
         .map(|image| View::new(image, options, profile))
         .collect();
-    let mut detectors = Detectors::default();
+    // The operator's own run decodes what the options ask for, once checked for size.
+    let config = options.detector();
+    let families = FamilyLimits::only(&config.family, config.max_hamming);
+    families.table_bytes().map_err(|e| anyhow::anyhow!(e))?;
+    let mut detectors = Detectors::new(families);
     let mut context = Context {
         catalog,
         inventory,

@@ -30,6 +30,7 @@ pub use settings::Settings;
 
 /// Opens, migrates and (once) seeds the database, giving the state the handlers share.
 pub async fn prepare(settings: Settings) -> anyhow::Result<http::AppState> {
+    settings.check()?;
     let pool = db::connect(&settings.database).await?;
     if db::seed_once(&pool, settings.seed_demo).await? {
         tracing::info!(database = %settings.database.display(), "seeded the default catalog");
@@ -50,6 +51,7 @@ pub async fn prepare(settings: Settings) -> anyhow::Result<http::AppState> {
     let workers = Arc::new(workers::WorkerPool::new(
         settings.worker_count(),
         settings.queue_depth,
+        &settings.tag_families,
     ));
     Ok(http::AppState {
         pool,

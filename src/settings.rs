@@ -1,5 +1,6 @@
 //! Service configuration, from flags and `CHAINSIGHT_*` environment variables.
 
+use crate::pipeline::detect::FamilyLimits;
 use std::net::SocketAddr;
 use std::path::PathBuf;
 
@@ -51,6 +52,17 @@ pub struct Settings {
           value_parser = clap::value_parser!(u16).range(1..=crate::model::MAX_MODULES as i64))]
     pub max_modules: u16,
 
+    /// Tag families the detectors decode, each with the largest Hamming distance they correct
+    /// (`family:distance`, comma-separated). A request chooses among these (422 otherwise);
+    /// the decode tables' size follows from this list alone.
+    #[arg(long, env = "CHAINSIGHT_TAG_FAMILIES", default_value = "tag36h11:2")]
+    pub tag_families: FamilyLimits,
+
+    /// Memory the decode tables of all workers' detectors may take together, MiB. The
+    /// service refuses to start when `--tag-families` times `--workers` needs more.
+    #[arg(long, env = "CHAINSIGHT_DETECTOR_MEMORY_MIB", default_value_t = 1024)]
+    pub detector_memory_mib: u64,
+
     /// Page size of list endpoints when the request gives no `limit`.
     #[arg(long, env = "CHAINSIGHT_DEFAULT_PAGE_SIZE", default_value_t = 50)]
     pub default_page_size: u32,
@@ -83,6 +95,26 @@ pub struct Settings {
 }
 
 impl Settings {
+    /// Checks what cannot be checked flag by flag: the detectors' memory against its budget.
+    pub fn check(&self) -> anyhow::Result<()> {
+        let per_worker = self
+            .tag_families
+            .table_bytes()
+            .map_err(|e| anyhow::anyhow!(e))?;
+        let total = per_worker * self.worker_count() as u64;
+        let budget = self.detector_memory_mib << 20;
+        anyhow::ensure!(
+            total <= budget,
+            "--tag-families needs {} MiB of decode tables per worker, {} MiB for {} workers, \
+             over --detector-memory-mib {}",
+            per_worker >> 20,
+            total >> 20,
+            self.worker_count(),
+            self.detector_memory_mib
+        );
+        Ok(())
+    }
+
     /// The worker count in effect.
     pub fn worker_count(&self) -> usize {
         self.workers.unwrap_or_else(|| {

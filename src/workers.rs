@@ -14,12 +14,11 @@ use std::thread::JoinHandle;
 use std::time::{Duration, Instant};
 
 use crate::pipeline::Cancel;
-use crate::pipeline::detect::Detectors;
+use crate::pipeline::detect::{Detectors, FamilyLimits};
 
 type Job = Box<dyn FnOnce(&mut Worker) + Send>;
 
 /// What a worker thread owns across jobs.
-#[derive(Default)]
 pub struct Worker {
     pub detectors: Detectors,
 }
@@ -64,17 +63,21 @@ pub struct WorkerPool {
 }
 
 impl WorkerPool {
-    /// `workers` threads (at least one) and room for `queue` more jobs waiting.
-    pub fn new(workers: usize, queue: usize) -> Self {
+    /// `workers` threads (at least one) and room for `queue` more jobs waiting; each thread
+    /// decodes the families `families` allows.
+    pub fn new(workers: usize, queue: usize, families: &FamilyLimits) -> Self {
         let workers = workers.max(1);
         let (sender, receiver) = crossbeam_channel::unbounded::<Job>();
         let threads = (0..workers)
             .map(|k| {
                 let receiver = receiver.clone();
+                let families = families.clone();
                 std::thread::Builder::new()
                     .name(format!("chainsight-worker-{k}"))
                     .spawn(move || {
-                        let mut worker = Worker::default();
+                        let mut worker = Worker {
+                            detectors: Detectors::new(families),
+                        };
                         while let Ok(job) = receiver.recv() {
                             job(&mut worker);
                         }
@@ -196,7 +199,7 @@ impl Reservation {
             let outcome = std::panic::catch_unwind(AssertUnwindSafe(|| job(worker, &cancel)));
             if outcome.is_err() {
                 // Whatever the detector held may be broken: start again with a fresh one.
-                *worker = Worker::default();
+                worker.detectors = worker.detectors.fresh();
             }
             let took = start.elapsed().as_micros() as u64;
             let old = mean_us.load(Ordering::Relaxed);
@@ -223,7 +226,7 @@ mod tests {
 
     #[tokio::test]
     async fn a_full_pool_refuses_at_once_and_a_late_job_frees_its_slot() {
-        let pool = Arc::new(WorkerPool::new(1, 1));
+        let pool = Arc::new(WorkerPool::new(1, 1, &FamilyLimits::default()));
         let slow = |ms: u64| {
             move |_: &mut Worker, _: &Cancel| {
                 std::thread::sleep(Duration::from_millis(ms));

@@ -8,10 +8,12 @@ use axum::body::Bytes;
 
 use super::AppState;
 use super::error::{ApiError, ApiResult};
+use crate::catalog::FieldError;
 use crate::db;
 use crate::db::tags::BlockingInventory;
 use crate::model::Catalog;
 use crate::pipeline::camera::{Intrinsics, NamedCamera};
+use crate::pipeline::detect::DetectorError;
 use crate::pipeline::intake::Limits;
 use crate::pipeline::{
     self, Cancel, Context, DetectionAnswer, Identification, PhotoOptions, PipelineError, View,
@@ -40,6 +42,21 @@ pub enum Purpose {
     Identify,
 }
 
+/// A family or Hamming distance the service was not configured for: a 422 that lists the
+/// configured ones, before anything is stored or queued.
+pub fn check_families(state: &AppState, options: &PhotoOptions) -> ApiResult<()> {
+    match state.settings.tag_families.check(&options.detector()) {
+        Ok(_) => Ok(()),
+        Err(DetectorError::NotAllowed { field, message }) => {
+            Err(ApiError::Validation(vec![FieldError::new(
+                format!("/options/{field}"),
+                message,
+            )]))
+        }
+        Err(e) => Err(ApiError::BadQuery(e.to_string())),
+    }
+}
+
 impl PhotoJob {
     /// Checks the options and fetches what the job needs; a refusal here stores nothing.
     pub async fn prepare(
@@ -56,6 +73,7 @@ impl PhotoJob {
             )));
         }
         options.validate().map_err(ApiError::BadQuery)?;
+        check_families(state, &options)?;
         let max = state.settings.max_photos;
         if images.len() > max {
             return Err(ApiError::PayloadTooLarge(format!(

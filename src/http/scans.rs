@@ -108,6 +108,7 @@ pub async fn create(
     ApiJson(options): ApiJson<PhotoOptions>,
 ) -> ApiResult<Response> {
     options.validate().map_err(ApiError::BadQuery)?;
+    super::photo_job::check_families(&state, &options)?;
     if options.respond_async.is_some() {
         return Err(ApiError::BadQuery(
             "`async` is an option of /v1/identify; a scan answers each photo as it comes".into(),

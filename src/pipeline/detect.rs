@@ -52,6 +52,13 @@ pub enum DetectorError {
     UnknownFamily(String),
     #[error("invalid detector settings: {0}")]
     Invalid(String),
+    /// A family or Hamming distance the service is not configured to decode.
+    #[error("{message}")]
+    NotAllowed {
+        /// `family` or `max_hamming`.
+        field: &'static str,
+        message: String,
+    },
 }
 
 impl DetectorConfig {
@@ -84,6 +91,151 @@ impl DetectorConfig {
     }
 }
 
+/// A family the detectors decode and the largest Hamming distance they correct in it.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct FamilyLimit {
+    pub family: String,
+    pub max_hamming: u32,
+}
+
+/// The families a service decodes, each with its largest Hamming distance: configuration
+/// (`--tag-families tag36h11:2,tag25h9:1`), so that no request decides how much memory a
+/// detector's decode table takes. A request may choose among these families and any
+/// distance up to the configured one; its detections are filtered to that distance.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct FamilyLimits(Vec<FamilyLimit>);
+
+/// Bytes of one entry of the C library's decode table (`struct quick_decode_entry`: a u64
+/// code, a u16 ID and two u8, padded to 16).
+const DECODE_ENTRY_BYTES: u64 = 16;
+
+impl FamilyLimit {
+    /// Bytes of this family's decode table, computed as the C library's `quick_decode_init`
+    /// sizes it: three slots for every code and for every code with 1, 2 or 3 bits flipped,
+    /// up to the Hamming distance. Its slot count is a C `int`: past `i32::MAX` the library
+    /// overflows and calls `exit()`, so such a family is refused here instead.
+    pub fn table_bytes(&self) -> Result<u64, String> {
+        let codes = crate::tagfamily::TagFamilyCodes::get(&self.family).ok_or_else(|| {
+            format!(
+                "unknown tag family `{}`; known: tag36h11, tag25h9, tag16h5, tagStandard41h12, tagCircle21h7",
+                self.family
+            )
+        })?;
+        if self.max_hamming > 3 {
+            return Err(format!(
+                "{}: a Hamming distance of at most 3, got {}",
+                self.family, self.max_hamming
+            ));
+        }
+        let (n, bits) = (codes.codes.len() as u64, codes.bit_x.len() as u64);
+        let mut capacity = n;
+        let mut flips = 1;
+        for h in 0..u64::from(self.max_hamming) {
+            flips *= bits - h;
+            capacity += n * flips;
+        }
+        let slots = capacity * 3;
+        if slots > i32::MAX as u64 {
+            return Err(format!(
+                "{} at Hamming distance {} needs a decode table larger than the detector can hold",
+                self.family, self.max_hamming
+            ));
+        }
+        Ok(slots * DECODE_ENTRY_BYTES)
+    }
+}
+
+impl FamilyLimits {
+    /// Exactly one family at one distance (a local run that decodes what it is asked).
+    pub fn only(family: &str, max_hamming: u32) -> Self {
+        FamilyLimits(vec![FamilyLimit {
+            family: family.to_string(),
+            max_hamming,
+        }])
+    }
+
+    pub fn families(&self) -> &[FamilyLimit] {
+        &self.0
+    }
+
+    /// Bytes of all the decode tables of one worker's detectors.
+    pub fn table_bytes(&self) -> Result<u64, String> {
+        self.0.iter().map(FamilyLimit::table_bytes).sum()
+    }
+
+    fn allowed(&self) -> String {
+        self.0
+            .iter()
+            .map(|l| format!("{} (max_hamming up to {})", l.family, l.max_hamming))
+            .collect::<Vec<_>>()
+            .join(", ")
+    }
+
+    /// Whether a request's settings are among the configured ones; the error lists them.
+    pub fn check(&self, config: &DetectorConfig) -> Result<&FamilyLimit, DetectorError> {
+        let Some(limit) = self.0.iter().find(|l| l.family == config.family) else {
+            return Err(DetectorError::NotAllowed {
+                field: "family",
+                message: format!(
+                    "this service does not decode tag family `{}`; it decodes {}",
+                    config.family,
+                    self.allowed()
+                ),
+            });
+        };
+        if config.max_hamming > limit.max_hamming {
+            return Err(DetectorError::NotAllowed {
+                field: "max_hamming",
+                message: format!(
+                    "max_hamming {} is over this service's limit for {}: it decodes {}",
+                    config.max_hamming,
+                    config.family,
+                    self.allowed()
+                ),
+            });
+        }
+        Ok(limit)
+    }
+}
+
+impl Default for FamilyLimits {
+    fn default() -> Self {
+        FamilyLimits::only("tag36h11", 2)
+    }
+}
+
+impl std::str::FromStr for FamilyLimits {
+    type Err = String;
+
+    /// `family:max_hamming` pairs separated by commas; each family once; each checked for
+    /// size (an unknown family or a table the detector cannot hold is an error).
+    fn from_str(text: &str) -> Result<Self, String> {
+        let mut limits = Vec::new();
+        for item in text.split(',').map(str::trim) {
+            let (family, hamming) = item
+                .split_once(':')
+                .ok_or_else(|| format!("`{item}`: write family:max_hamming, e.g. tag36h11:2"))?;
+            let max_hamming = hamming
+                .trim()
+                .parse()
+                .map_err(|_| format!("`{item}`: the Hamming distance is a number 0 to 3"))?;
+            let limit = FamilyLimit {
+                family: family.trim().to_string(),
+                max_hamming,
+            };
+            limit.table_bytes()?;
+            if limits
+                .iter()
+                .any(|l: &FamilyLimit| l.family == limit.family)
+            {
+                return Err(format!("`{}` is listed twice", limit.family));
+            }
+            limits.push(limit);
+        }
+        Ok(FamilyLimits(limits))
+    }
+}
+
 /// Images narrower or lower than this have no room for a tag.
 pub const MIN_SIDE: usize = 16;
 
@@ -99,6 +251,9 @@ pub struct AprilTagDetector {
 }
 
 impl AprilTagDetector {
+    /// A detector for `config.family` whose decode table corrects `config.max_hamming` bits.
+    /// Build it only for a family and distance that passed `FamilyLimit::table_bytes`: the C
+    /// library calls `exit()` when it cannot allocate the table.
     pub fn new(config: DetectorConfig) -> Result<Self, DetectorError> {
         config.validate()?;
         let family: apriltag::Family = config
@@ -110,11 +265,22 @@ impl AprilTagDetector {
             .build()
             .map_err(|e| DetectorError::Invalid(e.to_string()))?;
         detector.set_thread_number(1);
-        detector.set_decimation(config.decimate);
-        detector.set_sigma(config.sigma);
-        detector.set_refine_edges(config.refine_edges);
-        detector.set_shapening(config.sharpening);
-        Ok(AprilTagDetector { detector, config })
+        let mut built = AprilTagDetector {
+            detector,
+            config: config.clone(),
+        };
+        built.configure(&config);
+        Ok(built)
+    }
+
+    /// Applies a request's quad and decode settings (cheap: the decode table stays). Tags
+    /// decoded with more bit errors than `config.max_hamming` are left out of the results.
+    pub fn configure(&mut self, config: &DetectorConfig) {
+        self.detector.set_decimation(config.decimate);
+        self.detector.set_sigma(config.sigma);
+        self.detector.set_refine_edges(config.refine_edges);
+        self.detector.set_shapening(config.sharpening);
+        self.config = config.clone();
     }
 
     pub fn config(&self) -> &DetectorConfig {
@@ -153,18 +319,107 @@ impl TagDetector for AprilTagDetector {
     }
 }
 
-/// A thread's detector, kept across jobs and made again only when the settings change (the
-/// C detector's decode tables take a while to build). Owned by one worker thread.
-#[derive(Default)]
+/// A thread's detectors, one per configured family, each built on first use and kept (the C
+/// detector's decode tables take a while to build, and their size is set by the
+/// configuration alone). Owned by one worker thread.
 pub struct Detectors {
-    current: Option<AprilTagDetector>,
+    limits: FamilyLimits,
+    built: Vec<Option<AprilTagDetector>>,
 }
 
 impl Detectors {
+    pub fn new(limits: FamilyLimits) -> Self {
+        let built = limits.families().iter().map(|_| None).collect();
+        Detectors { limits, built }
+    }
+
+    /// The same configuration with nothing built yet (after a panic left a detector suspect).
+    pub fn fresh(&self) -> Self {
+        Detectors::new(self.limits.clone())
+    }
+
+    /// The detector of `config.family`, set to `config`; a family or distance outside the
+    /// configuration is an error (and builds nothing).
     pub fn get(&mut self, config: &DetectorConfig) -> Result<&mut AprilTagDetector, DetectorError> {
-        if self.current.as_ref().is_none_or(|d| d.config() != config) {
-            self.current = Some(AprilTagDetector::new(config.clone())?);
+        config.validate()?;
+        let limit = self.limits.check(config)?.clone();
+        let index = self
+            .limits
+            .families()
+            .iter()
+            .position(|l| *l == limit)
+            .expect("checked");
+        let slot = &mut self.built[index];
+        if slot.is_none() {
+            *slot = Some(AprilTagDetector::new(DetectorConfig {
+                max_hamming: limit.max_hamming,
+                ..config.clone()
+            })?);
         }
-        Ok(self.current.as_mut().expect("just set"))
+        let detector = slot.as_mut().expect("just built");
+        detector.configure(config);
+        Ok(detector)
+    }
+}
+
+impl Default for Detectors {
+    fn default() -> Self {
+        Detectors::new(FamilyLimits::default())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn decode_tables_are_sized_as_the_c_library_sizes_them() {
+        let at = |family: &str, h| {
+            FamilyLimit {
+                family: family.into(),
+                max_hamming: h,
+            }
+            .table_bytes()
+        };
+        // 587 codes of 36 bits: (1 + 36 + 36·35) · 587 · 3 slots of 16 bytes.
+        assert_eq!(at("tag36h11", 2), Ok((1 + 36 + 36 * 35) * 587 * 3 * 16));
+        assert!(
+            at("tag36h11", 3).unwrap() > 1_000_000_000,
+            "over a gigabyte"
+        );
+        assert!(
+            at("tagStandard52h13", 2).is_err(),
+            "not a family it can build"
+        );
+        assert!(at("tag36h11", 4).is_err());
+    }
+
+    #[test]
+    fn a_request_chooses_among_the_configured_families_only() {
+        let limits: FamilyLimits = "tag36h11:2, tag16h5:0".parse().unwrap();
+        let mut detectors = Detectors::new(limits);
+        let config = |family: &str, max_hamming| DetectorConfig {
+            family: family.into(),
+            max_hamming,
+            ..DetectorConfig::default()
+        };
+        assert!(detectors.get(&config("tag36h11", 1)).is_ok());
+        assert!(matches!(
+            detectors.get(&config("tag36h11", 3)),
+            Err(DetectorError::NotAllowed {
+                field: "max_hamming",
+                ..
+            })
+        ));
+        assert!(matches!(
+            detectors.get(&config("tag25h9", 0)),
+            Err(DetectorError::NotAllowed {
+                field: "family",
+                ..
+            })
+        ));
+        assert!("tag36h11:2,tag36h11:1".parse::<FamilyLimits>().is_err());
+        assert!("tagStandard52h13:2".parse::<FamilyLimits>().is_err());
+        assert!("tag36h11".parse::<FamilyLimits>().is_err());
     }
 }

@@ -215,3 +215,63 @@ async fn module_type_names_with_comment_dashes_give_well_formed_urdf_and_xacro()
         }
     }
 }
+
+#[tokio::test]
+async fn request_options_never_decide_how_much_memory_a_detector_takes() {
+    let app = spawn_app().await;
+    let photo = std::fs::read("examples/fig8a-manipulator.jpg").unwrap();
+    let cases = [
+        ("family=tagStandard52h13&max_hamming=3", "/options/family"),
+        ("family=tagStandard41h12", "/options/family"),
+        ("max_hamming=3", "/options/max_hamming"),
+    ];
+    for (path, (query, pointer)) in ["/v1/identify", "/v1/detections"]
+        .iter()
+        .flat_map(|p| cases.iter().map(move |c| (p, c)))
+    {
+        let reply = app
+            .send_raw(
+                reqwest::Method::POST,
+                &format!("{path}?{query}"),
+                "image/jpeg",
+                photo.clone(),
+            )
+            .await;
+        assert_eq!(reply.status, 422, "{path}?{query}: {}", reply.body);
+        assert_eq!(reply.pointers(), [*pointer], "{query}");
+        let detail = reply.body["detail"].as_str().unwrap();
+        assert!(
+            detail.contains("tag36h11 (max_hamming up to 2)"),
+            "the allowed values are named: {detail}"
+        );
+    }
+    let reply = app
+        .post("/v1/scans", json!({"family": "tagStandard52h13"}))
+        .await;
+    assert_eq!(reply.status, 422, "{}", reply.body);
+    let allowed = app
+        .send_raw(
+            reqwest::Method::POST,
+            "/v1/detections?max_hamming=1",
+            "image/jpeg",
+            photo,
+        )
+        .await;
+    assert_eq!(allowed.status, 200, "{}", allowed.body);
+    assert_eq!(app.get("/healthz").await.status, 200);
+}
+
+#[tokio::test]
+async fn a_configuration_whose_decode_tables_exceed_the_budget_does_not_start() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut settings = chainsight::Settings::for_database(dir.path().join("c.db"));
+    settings.tag_families = "tag36h11:3".parse().unwrap();
+    settings.workers = Some(2);
+    let err = chainsight::prepare(settings).await.err().expect("refused");
+    assert!(err.to_string().contains("--detector-memory-mib"), "{err}");
+    assert!(
+        "tagStandard52h13:2"
+            .parse::<chainsight::pipeline::detect::FamilyLimits>()
+            .is_err()
+    );
+}
