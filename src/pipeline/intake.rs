@@ -194,19 +194,52 @@ pub fn sniff(bytes: &[u8]) -> Option<Format> {
     }
 }
 
-/// Whether a JPEG ends with its end-of-image marker (FF D9), allowing some trailing bytes:
-/// the marker cannot occur inside entropy-coded data, so a truncated file lacks it.
-fn has_end_marker(bytes: &[u8]) -> bool {
-    let tail = &bytes[bytes.len().saturating_sub(4096)..];
-    tail.windows(2).any(|w| w == [0xFF, 0xD9])
+/// Whether a JPEG's compressed data is complete: an end-of-image marker (FF D9) follows the
+/// first start-of-scan. The segments before the scan are stepped over by their lengths (an
+/// EXIF thumbnail there ends in FF D9 of its own), and anything after the end marker is
+/// allowed (phones append the video of a "motion photo"). FF D9 cannot occur inside
+/// entropy-coded data (an FF there is followed by 00 or a restart marker), so a file cut
+/// short lacks it. Written by hand: the decoder fills a cut-off scan with grey instead of
+/// failing, and no crate answers this question alone.
+fn has_complete_scan(bytes: &[u8]) -> bool {
+    let mut pos = 2;
+    loop {
+        // Markers may be preceded by fill bytes (FF).
+        while bytes.get(pos) == Some(&0xFF) && bytes.get(pos + 1) == Some(&0xFF) {
+            pos += 1;
+        }
+        let (Some(0xFF), Some(&marker)) = (bytes.get(pos), bytes.get(pos + 1)) else {
+            return false;
+        };
+        match marker {
+            0xDA => break,
+            0x01 | 0xD0..=0xD8 => pos += 2,
+            _ => {
+                let Some(length) = bytes.get(pos + 2..pos + 4) else {
+                    return false;
+                };
+                pos += 2 + usize::from(u16::from_be_bytes([length[0], length[1]]));
+            }
+        }
+    }
+    bytes[pos..].windows(2).any(|w| w == [0xFF, 0xD9])
 }
+
+/// The largest side a JPEG can state (its header holds 16-bit sizes); the pixel limit is what
+/// bounds the decode.
+const JPEG_MAX_SIDE: usize = u16::MAX as usize;
 
 /// The image's size from its header alone.
 fn header_size(bytes: &[u8], format: Format) -> Result<(u32, u32), IntakeError> {
     match format {
         Format::Jpeg => {
-            let mut decoder =
-                zune_jpeg::JpegDecoder::new(zune_core::bytestream::ZCursor::new(bytes));
+            let options = zune_core::options::DecoderOptions::default()
+                .set_max_width(JPEG_MAX_SIDE)
+                .set_max_height(JPEG_MAX_SIDE);
+            let mut decoder = zune_jpeg::JpegDecoder::new_with_options(
+                zune_core::bytestream::ZCursor::new(bytes),
+                options,
+            );
             decoder
                 .decode_headers()
                 .map_err(|e| IntakeError::Corrupt(format!("{e:?}")))?;
@@ -230,30 +263,97 @@ fn header_size(bytes: &[u8], format: Format) -> Result<(u32, u32), IntakeError> 
 fn decode_gray(bytes: &[u8], format: Format, size: (u32, u32)) -> Result<GrayImage, IntakeError> {
     match format {
         Format::Jpeg => {
-            let options = zune_core::options::DecoderOptions::default()
-                .jpeg_set_out_colorspace(zune_core::colorspace::ColorSpace::Luma)
-                .set_max_width(size.0 as usize + 1)
-                .set_max_height(size.1 as usize + 1);
-            let mut decoder = zune_jpeg::JpegDecoder::new_with_options(
-                zune_core::bytestream::ZCursor::new(bytes),
-                options,
+            use zune_core::colorspace::ColorSpace;
+            let open = |out: ColorSpace| {
+                let options = zune_core::options::DecoderOptions::default()
+                    .jpeg_set_out_colorspace(out)
+                    .set_max_width(size.0 as usize + 1)
+                    .set_max_height(size.1 as usize + 1);
+                zune_jpeg::JpegDecoder::new_with_options(
+                    zune_core::bytestream::ZCursor::new(bytes),
+                    options,
+                )
+            };
+            let corrupt =
+                |e: zune_jpeg::errors::DecodeErrors| IntakeError::Corrupt(format!("{e:?}"));
+            let mut decoder = open(ColorSpace::Luma);
+            decoder.decode_headers().map_err(corrupt)?;
+            // The decoder maps CMYK and YCCK (print workflows) to RGB but not to gray.
+            let four_channels = matches!(
+                decoder.input_colorspace(),
+                Some(ColorSpace::CMYK | ColorSpace::YCCK)
             );
-            let pixels = decoder
-                .decode()
-                .map_err(|e| IntakeError::Corrupt(format!("{e:?}")))?;
+            if four_channels {
+                decoder = open(ColorSpace::RGB);
+            }
+            let pixels = decoder.decode().map_err(corrupt)?;
             let info = decoder
                 .info()
                 .ok_or_else(|| IntakeError::Corrupt("no frame header".into()))?;
-            GrayImage::from_raw(u32::from(info.width), u32::from(info.height), pixels).ok_or_else(
-                || IntakeError::Corrupt("the decoded size does not match the header".into()),
-            )
+            let (w, h) = (u32::from(info.width), u32::from(info.height));
+            let gray = if four_channels {
+                image::RgbImage::from_raw(w, h, pixels)
+                    .map(|rgb| image::DynamicImage::ImageRgb8(rgb).into_luma8())
+            } else {
+                GrayImage::from_raw(w, h, pixels)
+            };
+            gray.ok_or_else(|| {
+                IntakeError::Corrupt("the decoded size does not match the header".into())
+            })
         }
-        Format::Png => {
-            let image = image::load_from_memory_with_format(bytes, image::ImageFormat::Png)
-                .map_err(|e| IntakeError::Corrupt(e.to_string()))?;
-            Ok(image.into_luma8())
-        }
+        Format::Png => decode_png(bytes),
     }
+}
+
+/// A PNG to 8-bit gray, row by row: whatever its bit depth and channels, the memory is the
+/// gray image (one byte a pixel) and one row, not the full-depth colour image (a 16-bit RGBA
+/// one is eight bytes a pixel); interlaced rows are spread into place pass by pass. The gray
+/// values are the `image` crate's (`Pixel::to_luma`).
+fn decode_png(bytes: &[u8]) -> Result<GrayImage, IntakeError> {
+    use image::Pixel;
+    let corrupt = |e: png::DecodingError| IntakeError::Corrupt(e.to_string());
+    let mut decoder = png::Decoder::new(Cursor::new(bytes));
+    decoder.set_transformations(png::Transformations::normalize_to_color8());
+    let mut reader = decoder.read_info().map_err(corrupt)?;
+    let (width, height) = (reader.info().width, reader.info().height);
+    let channels = reader.output_color_type().0.samples();
+    let luma = |p: &[u8]| -> u8 {
+        match p {
+            [l] | [l, _] => *l,
+            [r, g, b] | [r, g, b, _] => image::Rgb([*r, *g, *b]).to_luma()[0],
+            _ => 0,
+        }
+    };
+    let mut gray = vec![0u8; width as usize * height as usize];
+    let mut row_gray = Vec::with_capacity(width as usize);
+    let mut rows = 0;
+    while let Some(row) = reader.next_interlaced_row().map_err(corrupt)? {
+        row_gray.clear();
+        row_gray.extend(row.data().chunks_exact(channels).map(luma));
+        match row.interlace() {
+            // Not interlaced: rows come top to bottom.
+            png::InterlaceInfo::Null(_) => {
+                let start = rows * width as usize;
+                let Some(line) = gray.get_mut(start..start + row_gray.len()) else {
+                    return Err(IntakeError::Corrupt(
+                        "the PNG has more rows than its size".into(),
+                    ));
+                };
+                line.copy_from_slice(&row_gray);
+            }
+            png::InterlaceInfo::Adam7(info) => {
+                png::expand_interlaced_row(&mut gray, width as usize, &row_gray, info, 8);
+            }
+        }
+        rows += 1;
+    }
+    if rows == 0 || (!reader.info().interlaced && rows != height as usize) {
+        return Err(IntakeError::Corrupt(
+            "the PNG ended before its last row".into(),
+        ));
+    }
+    GrayImage::from_raw(width, height, gray)
+        .ok_or_else(|| IntakeError::Corrupt("the PNG's rows do not match its size".into()))
 }
 
 /// Checks and decodes an uploaded image.
@@ -268,7 +368,7 @@ pub fn intake(bytes: &[u8], limits: Limits) -> Result<Intake, IntakeError> {
         });
     }
     let format = sniff(bytes).ok_or(IntakeError::UnsupportedFormat)?;
-    if format == Format::Jpeg && !has_end_marker(bytes) {
+    if format == Format::Jpeg && !has_complete_scan(bytes) {
         return Err(IntakeError::Corrupt(
             "the JPEG is truncated: it has no end-of-image marker".into(),
         ));
@@ -291,11 +391,16 @@ pub fn intake(bytes: &[u8], limits: Limits) -> Result<Intake, IntakeError> {
         .map_err(|_| IntakeError::Corrupt("the decoder gave up on this file".into()))??;
     let exif = read_exif(bytes);
     let orientation = Orientation::from_exif(exif.orientation.unwrap_or(1));
-    let gray = orientation.apply(&stored);
+    let stored_size = (stored.width(), stored.height());
+    let gray = if orientation.exif == 1 {
+        stored
+    } else {
+        orientation.apply(&stored)
+    };
     Ok(Intake {
         format,
         gray,
-        stored_size: (stored.width(), stored.height()),
+        stored_size,
         orientation,
         exif,
     })
@@ -376,5 +481,111 @@ mod tests {
             intake(&[0xFF, 0xD8, 0xFF, 0xE0, 0, 4], limits),
             Err(IntakeError::Corrupt(_))
         ));
+    }
+
+    fn jpeg(
+        width: u16,
+        height: u16,
+        color: jpeg_encoder::ColorType,
+        pixel: impl Fn(u16, u16) -> Vec<u8>,
+    ) -> Vec<u8> {
+        let data: Vec<u8> = (0..height)
+            .flat_map(|y| (0..width).map(move |x| (x, y)))
+            .flat_map(|(x, y)| pixel(x, y))
+            .collect();
+        let mut out = Vec::new();
+        jpeg_encoder::Encoder::new(&mut out, 90)
+            .encode(&data, width, height, color)
+            .unwrap();
+        out
+    }
+
+    const ANY: Limits = Limits {
+        max_bytes: usize::MAX,
+        max_pixels: 50_000_000,
+    };
+
+    #[test]
+    fn jpegs_phones_and_print_shops_write_are_read() {
+        // CMYK: black ink in a rectangle reads dark, no ink reads white.
+        let cmyk = jpeg(64, 48, jpeg_encoder::ColorType::Cmyk, |x, y| {
+            let ink = (10..40).contains(&x) && (10..30).contains(&y);
+            vec![0, 0, 0, if ink { 255 } else { 0 }]
+        });
+        let read = intake(&cmyk, ANY).expect("a CMYK JPEG");
+        assert!(read.gray.get_pixel(20, 20)[0] < 40);
+        assert!(read.gray.get_pixel(2, 2)[0] > 215);
+
+        // Wider than the decoder's default limit of 16 384.
+        let wide = jpeg(17_000, 16, jpeg_encoder::ColorType::Luma, |x, _| {
+            vec![(x % 251) as u8]
+        });
+        assert_eq!(
+            intake(&wide, ANY).expect("a wide JPEG").gray.width(),
+            17_000
+        );
+
+        // A motion photo: a megabyte of video after the end marker.
+        let still = jpeg(64, 48, jpeg_encoder::ColorType::Luma, |x, _| {
+            vec![(x * 4) as u8]
+        });
+        let mut motion = still.clone();
+        motion.extend((0..1_000_000u32).map(|i| (i % 253) as u8));
+        let read = intake(&motion, ANY).expect("a JPEG with trailing data");
+        assert_eq!(read.gray, intake(&still, ANY).unwrap().gray);
+
+        // Cut short: no end marker after the scan, even with one in the header's thumbnail.
+        let cut = &still[..still.len() - 40];
+        assert!(
+            matches!(intake(cut, ANY), Err(IntakeError::Corrupt(m)) if m.contains("truncated"))
+        );
+        let mut with_thumbnail = still[..2].to_vec();
+        let thumbnail = jpeg(8, 8, jpeg_encoder::ColorType::Luma, |_, _| vec![9]);
+        with_thumbnail.extend([0xFF, 0xE1]);
+        with_thumbnail.extend(((thumbnail.len() + 2) as u16).to_be_bytes());
+        with_thumbnail.extend(&thumbnail);
+        with_thumbnail.extend(&cut[2..]);
+        assert!(matches!(
+            intake(&with_thumbnail, ANY),
+            Err(IntakeError::Corrupt(_))
+        ));
+    }
+
+    #[test]
+    fn pngs_of_any_depth_decode_to_the_gray_image_would_give() {
+        let rgba16 = image::ImageBuffer::from_fn(300, 200, |x, y| {
+            image::Rgba([
+                (x * 200) as u16,
+                (y * 300) as u16,
+                ((x + y) * 97) as u16,
+                40_000,
+            ])
+        });
+        let rgb8 = image::RgbImage::from_fn(300, 200, |x, y| {
+            image::Rgb([(x % 256) as u8, (y % 256) as u8, ((x * y) % 256) as u8])
+        });
+        for (name, dynamic, tolerance) in [
+            ("16-bit RGBA", image::DynamicImage::ImageRgba16(rgba16), 2),
+            ("8-bit RGB", image::DynamicImage::ImageRgb8(rgb8), 1),
+        ] {
+            let mut png = Vec::new();
+            dynamic
+                .write_to(&mut Cursor::new(&mut png), image::ImageFormat::Png)
+                .unwrap();
+            let ours = intake(&png, ANY).unwrap().gray;
+            let theirs = dynamic.into_luma8();
+            let worst = ours
+                .pixels()
+                .zip(theirs.pixels())
+                .map(|(a, b)| a[0].abs_diff(b[0]))
+                .max();
+            // Rounding differs by a level; 16-bit samples are cut to their high byte first.
+            assert!(worst <= Some(tolerance), "{name}: off by {worst:?}");
+            let cut = &png[..png.len() / 2];
+            assert!(
+                matches!(intake(cut, ANY), Err(IntakeError::Corrupt(_))),
+                "{name} cut"
+            );
+        }
     }
 }
