@@ -5,6 +5,7 @@
 use std::io::Cursor;
 use std::time::Instant;
 
+use chainsight::pipeline::detect::{AprilTagDetector, DetectorConfig, TagDetector};
 use chainsight::pipeline::intake::{Limits, intake};
 
 /// Peak resident memory since the last reset, bytes (Linux; `None` elsewhere).
@@ -92,6 +93,20 @@ fn main() {
             peaks[1] >> 20
         );
     }
+    // Detection on the decoded worst image (the gradient has no tags: quads are sought all
+    // over it, which is what a detector does with any image).
+    let gray = intake(&cases[1].1, limits).unwrap().gray;
+    let mut detector = AprilTagDetector::new(DetectorConfig::default()).unwrap();
+    reset_peak();
+    let before = current_rss().unwrap_or(0);
+    let start = Instant::now();
+    let found = detector.detect(&gray).len();
+    println!(
+        "detect (decimate 1.5) on the 8-bit gray PNG's image | {found} tags | {:.2} s | {} MiB",
+        start.elapsed().as_secs_f64(),
+        peak_rss().unwrap_or(0).saturating_sub(before) >> 20
+    );
+    drop(gray);
     // The baseline, same run: the `image` crate's decode to full depth, then to gray.
     let (name, bytes) = &cases[0];
     reset_peak();
