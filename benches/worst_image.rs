@@ -30,7 +30,9 @@ fn current_rss() -> Option<u64> {
 
 fn encode(image: image::DynamicImage, format: image::ImageFormat) -> Vec<u8> {
     let mut bytes = Vec::new();
-    image.write_to(&mut Cursor::new(&mut bytes), format).unwrap();
+    image
+        .write_to(&mut Cursor::new(&mut bytes), format)
+        .unwrap();
     bytes
 }
 
@@ -45,9 +47,11 @@ fn main() {
         (
             "16-bit RGBA PNG",
             encode(
-                image::DynamicImage::ImageRgba16(image::ImageBuffer::from_fn(side, side, |x, y| {
-                    image::Rgba([(x * 9) as u16, (y * 9) as u16, 30_000, 65_535])
-                })),
+                image::DynamicImage::ImageRgba16(image::ImageBuffer::from_fn(
+                    side,
+                    side,
+                    |x, y| image::Rgba([(x * 9) as u16, (y * 9) as u16, 30_000, 65_535]),
+                )),
                 image::ImageFormat::Png,
             ),
         ),
@@ -70,7 +74,10 @@ fn main() {
             ),
         ),
     ];
-    println!("image ({side} × {side} = {} MP) | bytes | decode | peak memory above the bytes", side * side / 1_000_000);
+    println!(
+        "image ({side} × {side} = {} MP) | bytes | decode | peak memory above the bytes",
+        side * side / 1_000_000
+    );
     for (name, bytes) in &cases {
         assert!(bytes.len() <= limits.max_bytes, "{name} is admitted");
         let mut times = Vec::new();

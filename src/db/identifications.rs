@@ -162,7 +162,11 @@ pub struct Outcome {
     pub xacro: Option<String>,
 }
 
+/// Stores how an identification ended. A failed one keeps its record (and problem) but not
+/// its photos: a photo that could not be identified is nothing to draw an overlay on, and a
+/// stream of bad uploads must not fill the database.
 pub async fn finish(pool: &SqlitePool, id: &str, outcome: &Outcome) -> Result<()> {
+    let mut tx = super::begin_write(pool).await?;
     sqlx::query(
         "UPDATE identifications SET state = ?, status = ?, chain = ?, serials = ?, result = ?,
              problem = ?, timings = ?, urdf = ?, xacro = ?,
@@ -179,8 +183,15 @@ pub async fn finish(pool: &SqlitePool, id: &str, outcome: &Outcome) -> Result<()
     .bind(outcome.urdf.as_deref())
     .bind(outcome.xacro.as_deref())
     .bind(id)
-    .execute(pool)
+    .execute(&mut *tx)
     .await?;
+    if outcome.state == State::Failed {
+        sqlx::query("DELETE FROM identification_photos WHERE identification_id = ?")
+            .bind(id)
+            .execute(&mut *tx)
+            .await?;
+    }
+    tx.commit().await?;
     Ok(())
 }
 

@@ -81,6 +81,15 @@ impl PhotoJob {
                 images.len()
             )));
         }
+        let limits = Limits {
+            max_bytes: state.settings.max_image_bytes,
+            max_pixels: state.settings.max_image_pixels,
+        };
+        // What needs no decoding is refused here, before anything is stored or queued.
+        for bytes in &images {
+            crate::pipeline::intake::check(bytes, limits)
+                .map_err(|e| ApiError::from(PipelineError::Intake(e)))?;
+        }
         let profile = requested_profile(state, &options).await?;
         let photos = images
             .into_iter()
@@ -98,10 +107,7 @@ impl PhotoJob {
             photos,
             options,
             catalog,
-            limits: Limits {
-                max_bytes: state.settings.max_image_bytes,
-                max_pixels: state.settings.max_image_pixels,
-            },
+            limits,
             inventory: BlockingInventory::new(&state.pool),
         })
     }

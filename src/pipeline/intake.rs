@@ -356,8 +356,10 @@ fn decode_png(bytes: &[u8]) -> Result<GrayImage, IntakeError> {
         .ok_or_else(|| IntakeError::Corrupt("the PNG's rows do not match its size".into()))
 }
 
-/// Checks and decodes an uploaded image.
-pub fn intake(bytes: &[u8], limits: Limits) -> Result<Intake, IntakeError> {
+/// The checks that need no decoding: not empty, within the byte limit, JPEG or PNG, a header
+/// with a size within the pixel limit, a JPEG's scan complete. Cheap (the header and one pass
+/// over the bytes), so a request can be refused before anything of it is stored.
+pub fn check(bytes: &[u8], limits: Limits) -> Result<(Format, (u32, u32)), IntakeError> {
     if bytes.is_empty() {
         return Err(IntakeError::Empty);
     }
@@ -386,6 +388,12 @@ pub fn intake(bytes: &[u8], limits: Limits) -> Result<Intake, IntakeError> {
     if pixels == 0 {
         return Err(IntakeError::Corrupt("the image has no pixels".into()));
     }
+    Ok((format, (w, h)))
+}
+
+/// Checks and decodes an uploaded image.
+pub fn intake(bytes: &[u8], limits: Limits) -> Result<Intake, IntakeError> {
+    let (format, (w, h)) = check(bytes, limits)?;
     // The decoders are fuzzed, but a panic must never escape a request: contain it.
     let stored = std::panic::catch_unwind(|| decode_gray(bytes, format, (w, h)))
         .map_err(|_| IntakeError::Corrupt("the decoder gave up on this file".into()))??;

@@ -411,6 +411,20 @@ impl Spec {
 }
 
 /// A ground-truth or detected tag's four corners, in pixels.
+/// A 64 × 64 PNG whose header is sound and whose pixel data is not: it passes every check
+/// before decoding and fails in the decoder.
+pub fn broken_png() -> Vec<u8> {
+    let mut png = Vec::new();
+    image::DynamicImage::ImageLuma8(image::GrayImage::from_pixel(64, 64, image::Luma([90])))
+        .write_to(&mut std::io::Cursor::new(&mut png), image::ImageFormat::Png)
+        .unwrap();
+    let idat = png.windows(4).position(|w| w == b"IDAT").unwrap();
+    for byte in &mut png[idat + 4..idat + 20] {
+        *byte ^= 0x5A;
+    }
+    png
+}
+
 pub fn corners(tag: &Value) -> Vec<[f64; 2]> {
     (0..4)
         .map(|k| {

@@ -4,7 +4,7 @@
 use futures_util::future::join_all;
 use serde_json::{Value, json};
 
-use crate::helpers::{Reply, TestApp, spawn_app, spawn_app_with};
+use crate::helpers::{Reply, TestApp, broken_png, spawn_app, spawn_app_with};
 
 async fn all_at_once(app: &TestApp, path: &str, bodies: Vec<Value>) -> Vec<Reply> {
     join_all(bodies.into_iter().map(|body| app.post(path, body))).await
@@ -273,5 +273,68 @@ async fn a_configuration_whose_decode_tables_exceed_the_budget_does_not_start() 
         "tagStandard52h13:2"
             .parse::<chainsight::pipeline::detect::FamilyLimits>()
             .is_err()
+    );
+}
+
+/// Rows of a table in the service's SQLite file.
+async fn rows(app: &TestApp, table: &str) -> i64 {
+    let pool = sqlx::SqlitePool::connect(&format!("sqlite://{}", app.db_path.display()))
+        .await
+        .unwrap();
+    let sql = format!("SELECT count(*) FROM {table}");
+    let n = sqlx::query_scalar(sqlx::AssertSqlSafe(sql))
+        .fetch_one(&pool)
+        .await
+        .unwrap();
+    pool.close().await;
+    n
+}
+
+#[tokio::test]
+async fn refused_uploads_store_nothing_and_failed_ones_keep_no_photo() {
+    let app = spawn_app().await;
+    let jpeg = std::fs::read("examples/fig8a-manipulator.jpg").unwrap();
+    let mut huge_png = vec![0x89, b'P', b'N', b'G', 0x0D, 0x0A, 0x1A, 0x0A, 0, 0, 0, 13];
+    huge_png.extend_from_slice(b"IHDR");
+    huge_png.extend_from_slice(&60_000u32.to_be_bytes());
+    huge_png.extend_from_slice(&60_000u32.to_be_bytes());
+    huge_png.extend_from_slice(&[8, 0, 0, 0, 0, 0, 0, 0, 0]);
+    huge_png.extend(vec![0u8; 1 << 20]);
+    let refused: [(&str, Vec<u8>, u16); 4] = [
+        ("image/jpeg", b"not an image at all".to_vec(), 415),
+        ("image/jpeg", Vec::new(), 422),
+        ("image/jpeg", jpeg[..jpeg.len() / 2].to_vec(), 422),
+        ("image/png", huge_png, 422),
+    ];
+    for (content_type, body, status) in refused {
+        for is_async in [false, true] {
+            let path = if is_async {
+                "/v1/identify?async=true"
+            } else {
+                "/v1/identify"
+            };
+            let reply = app
+                .send_raw(reqwest::Method::POST, path, content_type, body.clone())
+                .await;
+            assert_eq!(reply.status, status, "{path}: {}", reply.body);
+        }
+    }
+    assert_eq!(rows(&app, "identifications").await, 0, "nothing stored");
+    assert_eq!(rows(&app, "identification_photos").await, 0);
+
+    // A PNG whose header is fine and whose pixel data is not fails on the worker: the
+    // record stays (its problem is the answer) and the photo goes.
+    let png = broken_png();
+    let reply = app
+        .send_raw(reqwest::Method::POST, "/v1/identify", "image/png", png)
+        .await;
+    assert_eq!(reply.status, 422, "{}", reply.body);
+    assert_eq!(rows(&app, "identifications").await, 1);
+    assert_eq!(rows(&app, "identification_photos").await, 0);
+    let listed = app.get("/v1/identifications").await;
+    assert_eq!(
+        listed.body["items"][0]["state"], "failed",
+        "{}",
+        listed.body
     );
 }

@@ -345,8 +345,9 @@ async fn without_photo_retention_the_overlay_is_gone_but_the_record_stays() {
 #[tokio::test]
 async fn a_failed_identification_is_stored_with_its_problem() {
     let app = spawn_app().await;
-    // A PNG signature and nothing after it: accepted as a PNG, unreadable on the worker.
-    let broken = b"\x89PNG\r\n\x1a\n\0\0\0\rIHDR".to_vec();
+    // A PNG whose header is sound and whose pixel data is not: accepted, unreadable on the
+    // worker.
+    let broken = crate::helpers::broken_png();
     let reply = identify(&app, "", &broken, &[]).await;
     assert_eq!(reply.status, 422, "{}", reply.body);
     assert_eq!(reply.problem_type(), "/problems/unprocessable-image");
