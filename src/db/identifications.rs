@@ -127,6 +127,27 @@ pub async fn delete(pool: &SqlitePool, id: &str) -> Result<()> {
     Ok(())
 }
 
+/// Frees an idempotency key whose identification failed for a passing reason (a 503: the
+/// deadline, a restart, the database busy) with this same request, so that the retry runs
+/// again rather than getting that failure forever. The failed record stays, without the key.
+/// True if the key was freed.
+pub async fn release_transient_key(
+    pool: &SqlitePool,
+    key: &str,
+    request_hash: &str,
+) -> Result<bool> {
+    let done = sqlx::query(
+        "UPDATE identifications SET idempotency_key = NULL
+         WHERE idempotency_key = ? AND request_hash = ? AND state = 'failed'
+           AND json_extract(problem, '$.status') = 503",
+    )
+    .bind(key)
+    .bind(request_hash)
+    .execute(pool)
+    .await?;
+    Ok(done.rows_affected() > 0)
+}
+
 /// The identification stored under an idempotency key: its ID and request hash.
 pub async fn by_idempotency_key(pool: &SqlitePool, key: &str) -> Result<Option<(String, String)>> {
     Ok(

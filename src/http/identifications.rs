@@ -201,13 +201,21 @@ pub async fn submit(
     Ok(with_location(response, &id))
 }
 
-/// The answer to a request whose key is stored already, or `None` if it is not.
+/// The answer to a request whose key is stored already, or `None` if it is not (or its
+/// identification failed transiently and the request is to run again).
 async fn repeated(
     state: &AppState,
     key: &str,
     request_hash: &str,
     respond_async: bool,
 ) -> ApiResult<Option<Response>> {
+    if records::release_transient_key(&state.pool, key, request_hash).await? {
+        tracing::info!(
+            key,
+            "an idempotency key whose request failed transiently runs again"
+        );
+        return Ok(None);
+    }
     let Some((id, stored_hash)) = records::by_idempotency_key(&state.pool, key).await? else {
         return Ok(None);
     };

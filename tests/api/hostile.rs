@@ -338,3 +338,43 @@ async fn refused_uploads_store_nothing_and_failed_ones_keep_no_photo() {
         listed.body
     );
 }
+
+#[tokio::test]
+async fn a_retry_after_a_transient_failure_runs_again_under_the_same_key() {
+    let mut app = spawn_app_with(|s| s.job_deadline_ms = 1).await;
+    let jpeg = std::fs::read("examples/fig8a-manipulator.jpg").unwrap();
+    async fn send(app: &TestApp, jpeg: &[u8]) -> Reply {
+        app.send_raw_with(
+            reqwest::Method::POST,
+            "/v1/identify?fx=3000",
+            "image/jpeg",
+            jpeg.to_vec(),
+            &[("idempotency-key", "retry-me")],
+        )
+        .await
+    }
+    let first = send(&app, &jpeg).await;
+    assert_eq!(first.status, 503, "{}", first.body);
+    assert_eq!(first.problem_type(), "/problems/deadline-exceeded");
+    let first_id = first.header("location").map(str::to_string);
+
+    app = app.restart().await;
+    let retried = send(&app, &jpeg).await;
+    assert_eq!(retried.status, 200, "{}", retried.body);
+    let retried_id = retried.header("location").map(str::to_string);
+    assert_ne!(retried_id, first_id, "a new identification");
+    let again = send(&app, &jpeg).await;
+    assert_eq!(again.status, 200);
+    assert_eq!(
+        again.header("location").map(str::to_string),
+        retried_id,
+        "now replayed"
+    );
+    if let Some(first_id) = first_id {
+        assert_eq!(
+            app.get(&first_id).await.body["state"],
+            "failed",
+            "the failure is kept"
+        );
+    }
+}
