@@ -63,17 +63,59 @@ pub async fn prepare(settings: Settings) -> anyhow::Result<http::AppState> {
 
 /// Serves the API on `listener` until `shutdown` completes, then finishes in-flight requests
 /// (and the photos queued for them) before closing the worker pool and the database.
+///
+/// The accept loop is hyper's own rather than `axum::serve`, which offers neither a
+/// header-read timeout nor a bound on how long shutdown waits for open connections.
 pub async fn serve(
     listener: TcpListener,
     state: http::AppState,
     shutdown: impl Future<Output = ()> + Send + 'static,
 ) -> anyhow::Result<()> {
+    use hyper_util::rt::{TokioIo, TokioTimer};
+    use hyper_util::service::TowerToHyperService;
+
     let pool = state.pool.clone();
     let workers = state.workers.clone();
     let tasks = state.tasks.clone();
-    axum::serve(listener, http::router(state))
-        .with_graceful_shutdown(shutdown)
-        .await?;
+    let header_timeout = std::time::Duration::from_secs(state.settings.header_read_timeout_s);
+    let grace = std::time::Duration::from_secs(state.settings.shutdown_grace_s);
+    let app = http::router(state);
+    let connections = hyper_util::server::graceful::GracefulShutdown::new();
+    let mut open = tokio::task::JoinSet::new();
+    let mut shutdown = std::pin::pin!(shutdown);
+    loop {
+        while open.try_join_next().is_some() {}
+        let (stream, _peer) = tokio::select! {
+            accepted = listener.accept() => match accepted {
+                Ok(accepted) => accepted,
+                // Out of file descriptors and the like: pause rather than spin.
+                Err(e) => {
+                    tracing::warn!(error = %e, "accepting a connection failed");
+                    tokio::time::sleep(std::time::Duration::from_millis(50)).await;
+                    continue;
+                }
+            },
+            () = &mut shutdown => break,
+        };
+        let connection = hyper::server::conn::http1::Builder::new()
+            .timer(TokioTimer::new())
+            .header_read_timeout(header_timeout)
+            .serve_connection(TokioIo::new(stream), TowerToHyperService::new(app.clone()));
+        let connection = connections.watch(connection);
+        open.spawn(async move {
+            if let Err(e) = connection.await {
+                tracing::debug!(error = %e, "connection ended with an error");
+            }
+        });
+    }
+    drop(listener);
+    tokio::select! {
+        () = connections.shutdown() => {}
+        () = tokio::time::sleep(grace) => {
+            tracing::warn!(grace_s = grace.as_secs(), "connections still open after the shutdown grace; closing them");
+        }
+    }
+    open.shutdown().await;
     // Asynchronous identifications still queued or running are finished and stored.
     tasks.close();
     tasks.wait().await;

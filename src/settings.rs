@@ -89,6 +89,16 @@ pub struct Settings {
     )]
     pub photo_retention_s: u64,
 
+    /// How long a client may take to send a request's headers, seconds; past it the
+    /// connection is closed (a client that trickles headers cannot hold a connection).
+    #[arg(long, env = "CHAINSIGHT_HEADER_READ_TIMEOUT_S", default_value_t = 10)]
+    pub header_read_timeout_s: u64,
+
+    /// How long shutdown waits for open connections to finish their requests, seconds;
+    /// then they are closed. Accepted identifications are finished and stored either way.
+    #[arg(long, env = "CHAINSIGHT_SHUTDOWN_GRACE_S", default_value_t = 30)]
+    pub shutdown_grace_s: u64,
+
     /// Log filter (tracing's EnvFilter syntax).
     #[arg(long, env = "CHAINSIGHT_LOG", default_value = "info,sqlx=warn")]
     pub log: String,

@@ -378,3 +378,48 @@ async fn a_retry_after_a_transient_failure_runs_again_under_the_same_key() {
         );
     }
 }
+
+#[tokio::test]
+async fn a_client_that_trickles_headers_is_cut_off_and_cannot_hold_up_shutdown() {
+    use std::time::{Duration, Instant};
+    use tokio::io::{AsyncReadExt, AsyncWriteExt};
+
+    let mut app = spawn_app_with(|s| {
+        s.header_read_timeout_s = 1;
+        s.shutdown_grace_s = 2;
+    })
+    .await;
+    let addr = app.base.trim_start_matches("http://").to_string();
+
+    // Headers never finished: the server closes the connection after the timeout.
+    let mut slow = tokio::net::TcpStream::connect(&addr).await.unwrap();
+    slow.write_all(b"GET /healthz HTTP/1.1\r\nHost: x\r\n")
+        .await
+        .unwrap();
+    let start = Instant::now();
+    let mut buffer = Vec::new();
+    let read = tokio::time::timeout(Duration::from_secs(10), slow.read_to_end(&mut buffer)).await;
+    assert!(read.is_ok(), "the connection is closed, not held");
+    assert!(start.elapsed() < Duration::from_secs(5));
+
+    // A request in flight on a connection that stays open does not keep the service up past
+    // the grace: a body announced and never sent.
+    let mut holding = tokio::net::TcpStream::connect(&addr).await.unwrap();
+    holding
+        .write_all(
+            b"POST /v1/modules HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\nContent-Length: 100\r\n\r\n{",
+        )
+        .await
+        .unwrap();
+    tokio::time::sleep(Duration::from_millis(200)).await;
+    let start = Instant::now();
+    tokio::time::timeout(Duration::from_secs(15), app.stop())
+        .await
+        .expect("shutdown ends within its grace");
+    assert!(
+        start.elapsed() < Duration::from_secs(6),
+        "{:?}",
+        start.elapsed()
+    );
+    drop(holding);
+}
