@@ -12,6 +12,16 @@ info:
     Errors are `application/problem+json` (RFC 9457). The `type` member is one of the
     relative URIs listed under `ProblemType`, stable across versions.
 
+    Keys: every request but the probes and this document names an API key, as `X-API-Key`
+    or `Authorization: Bearer`. Roles: `reader` may GET everything and describe robots;
+    `operator` also identifies, scans and edits camera profiles; `inventory` also edits
+    modules and module types; `admin` may do everything, keys included. A missing, unknown
+    or revoked key is 401, a role that does not allow the request 403, a key past its rate
+    429 with `Retry-After`. Identifications and scans are visible to the key that made them
+    and to `reader` and `admin` keys; to other keys they do not exist (404). With no key made
+    yet and listening on loopback the service runs open (no key needed) until the first is
+    made.
+
     Concurrency: every stored module and module type has a `version`, sent as the `ETag`
     `"<version>"`. Writes that change an existing resource need `If-Match: "<version>"`
     (or, for modules, `version` in the body); a stale one gets 412, a missing one 428.
@@ -19,6 +29,9 @@ info:
     name: MIT OR Apache-2.0
 servers:
   - url: http://127.0.0.1:8080
+security:
+  - ApiKey: []
+  - Bearer: []
 tags:
   - name: health
   - name: module-types
@@ -30,11 +43,14 @@ tags:
   - name: cameras
   - name: scans
   - name: identify
+  - name: keys
+  - name: audit
 paths:
   /healthz:
     get:
       tags: [health]
       operationId: live
+      security: []
       summary: Liveness probe
       responses:
         "200":
@@ -47,6 +63,7 @@ paths:
     get:
       tags: [health]
       operationId: ready
+      security: []
       summary: Readiness probe (the database answers)
       responses:
         "200":
@@ -61,6 +78,7 @@ paths:
     get:
       tags: [health]
       operationId: openapi
+      security: []
       summary: This document
       responses:
         "200":
@@ -75,6 +93,14 @@ paths:
       operationId: listModuleTypes
       summary: List module types with their full geometry
       responses:
+        "401":
+          $ref: "#/components/responses/Problem"
+        "403":
+          $ref: "#/components/responses/Problem"
+        "429":
+          $ref: "#/components/responses/Problem"
+        "503":
+          $ref: "#/components/responses/Problem"
         "200":
           description: Every module type, ordered by code.
           content:
@@ -99,6 +125,14 @@ paths:
             schema:
               $ref: "#/components/schemas/ModuleTypeSpec"
       responses:
+        "401":
+          $ref: "#/components/responses/Problem"
+        "403":
+          $ref: "#/components/responses/Problem"
+        "429":
+          $ref: "#/components/responses/Problem"
+        "503":
+          $ref: "#/components/responses/Problem"
         "201":
           description: Created.
           headers:
@@ -128,6 +162,14 @@ paths:
       operationId: getModuleType
       summary: One module type with its full geometry
       responses:
+        "401":
+          $ref: "#/components/responses/Problem"
+        "403":
+          $ref: "#/components/responses/Problem"
+        "429":
+          $ref: "#/components/responses/Problem"
+        "503":
+          $ref: "#/components/responses/Problem"
         "200":
           description: The module type.
           headers:
@@ -154,6 +196,14 @@ paths:
             schema:
               $ref: "#/components/schemas/ModuleTypeSpec"
       responses:
+        "401":
+          $ref: "#/components/responses/Problem"
+        "403":
+          $ref: "#/components/responses/Problem"
+        "429":
+          $ref: "#/components/responses/Problem"
+        "503":
+          $ref: "#/components/responses/Problem"
         "200":
           description: Replaced.
           headers:
@@ -184,6 +234,14 @@ paths:
       parameters:
         - $ref: "#/components/parameters/IfMatchOptional"
       responses:
+        "401":
+          $ref: "#/components/responses/Problem"
+        "403":
+          $ref: "#/components/responses/Problem"
+        "429":
+          $ref: "#/components/responses/Problem"
+        "503":
+          $ref: "#/components/responses/Problem"
         "204":
           description: Deleted.
         "404":
@@ -220,6 +278,14 @@ paths:
           schema:
             type: string
       responses:
+        "401":
+          $ref: "#/components/responses/Problem"
+        "403":
+          $ref: "#/components/responses/Problem"
+        "429":
+          $ref: "#/components/responses/Problem"
+        "503":
+          $ref: "#/components/responses/Problem"
         "200":
           description: One page.
           content:
@@ -242,6 +308,14 @@ paths:
             schema:
               $ref: "#/components/schemas/NewModule"
       responses:
+        "401":
+          $ref: "#/components/responses/Problem"
+        "403":
+          $ref: "#/components/responses/Problem"
+        "429":
+          $ref: "#/components/responses/Problem"
+        "503":
+          $ref: "#/components/responses/Problem"
         "201":
           description: Created.
           headers:
@@ -271,6 +345,14 @@ paths:
       operationId: getModule
       summary: One module with its tags
       responses:
+        "401":
+          $ref: "#/components/responses/Problem"
+        "403":
+          $ref: "#/components/responses/Problem"
+        "429":
+          $ref: "#/components/responses/Problem"
+        "503":
+          $ref: "#/components/responses/Problem"
         "200":
           description: The module.
           headers:
@@ -299,6 +381,14 @@ paths:
             schema:
               $ref: "#/components/schemas/ModulePatch"
       responses:
+        "401":
+          $ref: "#/components/responses/Problem"
+        "403":
+          $ref: "#/components/responses/Problem"
+        "429":
+          $ref: "#/components/responses/Problem"
+        "503":
+          $ref: "#/components/responses/Problem"
         "200":
           description: Updated.
           headers:
@@ -329,6 +419,14 @@ paths:
       parameters:
         - $ref: "#/components/parameters/IfMatchOptional"
       responses:
+        "401":
+          $ref: "#/components/responses/Problem"
+        "403":
+          $ref: "#/components/responses/Problem"
+        "429":
+          $ref: "#/components/responses/Problem"
+        "503":
+          $ref: "#/components/responses/Problem"
         "204":
           description: Deleted.
         "400":
@@ -347,6 +445,14 @@ paths:
       parameters:
         - $ref: "#/components/parameters/IfMatchOptional"
       responses:
+        "401":
+          $ref: "#/components/responses/Problem"
+        "403":
+          $ref: "#/components/responses/Problem"
+        "429":
+          $ref: "#/components/responses/Problem"
+        "503":
+          $ref: "#/components/responses/Problem"
         "200":
           description: Retired.
           headers:
@@ -374,6 +480,14 @@ paths:
         exactly the slot's size when printed at 100 %, the serial, slot, family and ID beside
         it, and crop marks at its corners.
       responses:
+        "401":
+          $ref: "#/components/responses/Problem"
+        "403":
+          $ref: "#/components/responses/Problem"
+        "429":
+          $ref: "#/components/responses/Problem"
+        "503":
+          $ref: "#/components/responses/Problem"
         "200":
           description: The label sheet.
           content:
@@ -396,6 +510,14 @@ paths:
             type: string
           example: T-001,T-002,I-001
       responses:
+        "401":
+          $ref: "#/components/responses/Problem"
+        "403":
+          $ref: "#/components/responses/Problem"
+        "429":
+          $ref: "#/components/responses/Problem"
+        "503":
+          $ref: "#/components/responses/Problem"
         "200":
           description: The label sheet.
           content:
@@ -425,6 +547,14 @@ paths:
             type: integer
             minimum: 0
       responses:
+        "401":
+          $ref: "#/components/responses/Problem"
+        "403":
+          $ref: "#/components/responses/Problem"
+        "429":
+          $ref: "#/components/responses/Problem"
+        "503":
+          $ref: "#/components/responses/Problem"
         "200":
           description: The tag's module and slot.
           content:
@@ -469,6 +599,14 @@ paths:
             schema:
               $ref: "#/components/schemas/DescribeRequest"
       responses:
+        "401":
+          $ref: "#/components/responses/Problem"
+        "403":
+          $ref: "#/components/responses/Problem"
+        "429":
+          $ref: "#/components/responses/Problem"
+        "503":
+          $ref: "#/components/responses/Problem"
         "200":
           description: The validated model.
           content:
@@ -493,6 +631,14 @@ paths:
       operationId: listCameras
       summary: Stored camera profiles
       responses:
+        "401":
+          $ref: "#/components/responses/Problem"
+        "403":
+          $ref: "#/components/responses/Problem"
+        "429":
+          $ref: "#/components/responses/Problem"
+        "503":
+          $ref: "#/components/responses/Problem"
         "200":
           description: Every profile, by name.
           content:
@@ -520,6 +666,14 @@ paths:
             schema:
               $ref: "#/components/schemas/CameraProfile"
       responses:
+        "401":
+          $ref: "#/components/responses/Problem"
+        "403":
+          $ref: "#/components/responses/Problem"
+        "429":
+          $ref: "#/components/responses/Problem"
+        "503":
+          $ref: "#/components/responses/Problem"
         "201":
           description: Created.
           headers:
@@ -551,6 +705,14 @@ paths:
       operationId: getCamera
       summary: One camera profile
       responses:
+        "401":
+          $ref: "#/components/responses/Problem"
+        "403":
+          $ref: "#/components/responses/Problem"
+        "429":
+          $ref: "#/components/responses/Problem"
+        "503":
+          $ref: "#/components/responses/Problem"
         "200":
           description: The profile.
           headers:
@@ -575,6 +737,14 @@ paths:
             schema:
               $ref: "#/components/schemas/CameraProfile"
       responses:
+        "401":
+          $ref: "#/components/responses/Problem"
+        "403":
+          $ref: "#/components/responses/Problem"
+        "429":
+          $ref: "#/components/responses/Problem"
+        "503":
+          $ref: "#/components/responses/Problem"
         "200":
           description: Replaced.
           headers:
@@ -603,6 +773,14 @@ paths:
       parameters:
         - $ref: "#/components/parameters/IfMatchOptional"
       responses:
+        "401":
+          $ref: "#/components/responses/Problem"
+        "403":
+          $ref: "#/components/responses/Problem"
+        "429":
+          $ref: "#/components/responses/Problem"
+        "503":
+          $ref: "#/components/responses/Problem"
         "204":
           description: Deleted.
         "400":
@@ -723,6 +901,12 @@ paths:
                 options:
                   $ref: "#/components/schemas/DetectionOptions"
       responses:
+        "401":
+          $ref: "#/components/responses/Problem"
+        "403":
+          $ref: "#/components/responses/Problem"
+        "429":
+          $ref: "#/components/responses/Problem"
         "200":
           description: What was found.
           content:
@@ -963,6 +1147,12 @@ paths:
               image:
                 contentType: image/jpeg, image/png
       responses:
+        "401":
+          $ref: "#/components/responses/Problem"
+        "403":
+          $ref: "#/components/responses/Problem"
+        "429":
+          $ref: "#/components/responses/Problem"
         "200":
           description: The robot as the photos show it.
           headers:
@@ -1004,6 +1194,181 @@ paths:
             application/problem+json:
               schema:
                 $ref: "#/components/schemas/Problem"
+  /v1/keys:
+    get:
+      tags: [keys]
+      operationId: listKeys
+      summary: Every API key (names, roles, dates; never the secrets). Admin only.
+      responses:
+        "200":
+          description: The keys, by name.
+          content:
+            application/json:
+              schema:
+                type: object
+                additionalProperties: false
+                required: [items]
+                properties:
+                  items:
+                    type: array
+                    items:
+                      $ref: "#/components/schemas/ApiKey"
+        "401":
+          $ref: "#/components/responses/Problem"
+        "403":
+          $ref: "#/components/responses/Problem"
+        "429":
+          $ref: "#/components/responses/Problem"
+        "503":
+          $ref: "#/components/responses/Problem"
+    post:
+      tags: [keys]
+      operationId: createKey
+      summary: Make an API key; the answer holds its secret, shown this once. Admin only.
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              type: object
+              additionalProperties: false
+              required: [name, role]
+              properties:
+                name:
+                  type: string
+                  pattern: "^[A-Za-z0-9][A-Za-z0-9._-]{0,63}$"
+                role:
+                  $ref: "#/components/schemas/Role"
+      responses:
+        "201":
+          description: The key, with its secret in `key`.
+          content:
+            application/json:
+              schema:
+                type: object
+                additionalProperties: false
+                required: [name, role, created_at, revoked_at, key]
+                properties:
+                  name:
+                    type: string
+                  role:
+                    $ref: "#/components/schemas/Role"
+                  created_at:
+                    type: string
+                  revoked_at:
+                    type: "null"
+                  key:
+                    type: string
+                    description: The secret; send it as `X-API-Key`. Not shown again.
+        "400":
+          $ref: "#/components/responses/Problem"
+        "401":
+          $ref: "#/components/responses/Problem"
+        "403":
+          $ref: "#/components/responses/Problem"
+        "409":
+          $ref: "#/components/responses/Problem"
+        "413":
+          $ref: "#/components/responses/Problem"
+        "415":
+          $ref: "#/components/responses/Problem"
+        "422":
+          $ref: "#/components/responses/Problem"
+        "429":
+          $ref: "#/components/responses/Problem"
+        "503":
+          $ref: "#/components/responses/Problem"
+  /v1/keys/{name}:
+    parameters:
+      - name: name
+        in: path
+        required: true
+        schema:
+          type: string
+    delete:
+      tags: [keys]
+      operationId: revokeKey
+      summary: Revoke a key (it stays listed with `revoked_at`). Admin only.
+      responses:
+        "204":
+          description: Revoked.
+        "400":
+          $ref: "#/components/responses/Problem"
+        "401":
+          $ref: "#/components/responses/Problem"
+        "403":
+          $ref: "#/components/responses/Problem"
+        "404":
+          $ref: "#/components/responses/Problem"
+        "429":
+          $ref: "#/components/responses/Problem"
+        "503":
+          $ref: "#/components/responses/Problem"
+  /v1/audit:
+    get:
+      tags: [audit]
+      operationId: listAudit
+      summary: Who wrote what to the inventory, the camera profiles and the keys, newest first
+      parameters:
+        - name: key
+          in: query
+          description: Writes by this key.
+          schema:
+            type: string
+        - name: resource
+          in: query
+          description: Writes to this resource or below it, e.g. `/v1/modules/T-001`.
+          schema:
+            type: string
+        - name: action
+          in: query
+          description: e.g. `module.create`, `module.update`, `module_type.replace`, `key.revoke`.
+          schema:
+            type: string
+        - name: since
+          in: query
+          schema:
+            type: string
+        - name: until
+          in: query
+          schema:
+            type: string
+        - name: limit
+          in: query
+          schema:
+            type: integer
+            minimum: 1
+            maximum: 500
+        - name: cursor
+          in: query
+          schema:
+            type: string
+      responses:
+        "200":
+          description: One page of the audit trail.
+          content:
+            application/json:
+              schema:
+                type: object
+                additionalProperties: false
+                required: [items, next_cursor]
+                properties:
+                  items:
+                    type: array
+                    items:
+                      $ref: "#/components/schemas/AuditEntry"
+                  next_cursor:
+                    type: [string, "null"]
+        "400":
+          $ref: "#/components/responses/Problem"
+        "401":
+          $ref: "#/components/responses/Problem"
+        "403":
+          $ref: "#/components/responses/Problem"
+        "429":
+          $ref: "#/components/responses/Problem"
+        "503":
+          $ref: "#/components/responses/Problem"
   /v1/identifications:
     get:
       tags: [identify]
@@ -1047,6 +1412,14 @@ paths:
           schema:
             type: string
       responses:
+        "401":
+          $ref: "#/components/responses/Problem"
+        "403":
+          $ref: "#/components/responses/Problem"
+        "429":
+          $ref: "#/components/responses/Problem"
+        "503":
+          $ref: "#/components/responses/Problem"
         "200":
           description: One page.
           content:
@@ -1074,6 +1447,14 @@ paths:
             schema:
               $ref: "#/components/schemas/IdentifyOptions"
       responses:
+        "401":
+          $ref: "#/components/responses/Problem"
+        "403":
+          $ref: "#/components/responses/Problem"
+        "429":
+          $ref: "#/components/responses/Problem"
+        "503":
+          $ref: "#/components/responses/Problem"
         "201":
           description: The new scan, open, without photos.
           headers:
@@ -1097,6 +1478,14 @@ paths:
       operationId: getScan
       summary: A scan, its photo count and its answer for all photos so far
       responses:
+        "401":
+          $ref: "#/components/responses/Problem"
+        "403":
+          $ref: "#/components/responses/Problem"
+        "429":
+          $ref: "#/components/responses/Problem"
+        "503":
+          $ref: "#/components/responses/Problem"
         "200":
           description: The scan.
           content:
@@ -1151,6 +1540,12 @@ paths:
                 options:
                   $ref: "#/components/schemas/IdentifyOptions"
       responses:
+        "401":
+          $ref: "#/components/responses/Problem"
+        "403":
+          $ref: "#/components/responses/Problem"
+        "429":
+          $ref: "#/components/responses/Problem"
         "200":
           description: The scan with its new answer.
           content:
@@ -1183,6 +1578,14 @@ paths:
         `/xacro` and an overlay per photo (`?photo=k`). A scan without photos is a 409
         `/problems/not-ready`; a closed scan a 409 `/problems/conflict`.
       responses:
+        "401":
+          $ref: "#/components/responses/Problem"
+        "403":
+          $ref: "#/components/responses/Problem"
+        "429":
+          $ref: "#/components/responses/Problem"
+        "503":
+          $ref: "#/components/responses/Problem"
         "200":
           description: The closed scan.
           content:
@@ -1201,6 +1604,14 @@ paths:
       operationId: getIdentification
       summary: One identification, its state and, when done, its answer
       responses:
+        "401":
+          $ref: "#/components/responses/Problem"
+        "403":
+          $ref: "#/components/responses/Problem"
+        "429":
+          $ref: "#/components/responses/Problem"
+        "503":
+          $ref: "#/components/responses/Problem"
         "200":
           description: The record.
           content:
@@ -1217,6 +1628,14 @@ paths:
       operationId: getIdentificationUrdf
       summary: The URDF of a finished identification (made whatever the request asked)
       responses:
+        "401":
+          $ref: "#/components/responses/Problem"
+        "403":
+          $ref: "#/components/responses/Problem"
+        "429":
+          $ref: "#/components/responses/Problem"
+        "503":
+          $ref: "#/components/responses/Problem"
         "200":
           description: URDF.
           content:
@@ -1235,6 +1654,14 @@ paths:
       operationId: getIdentificationXacro
       summary: The Xacro of a finished identification
       responses:
+        "401":
+          $ref: "#/components/responses/Problem"
+        "403":
+          $ref: "#/components/responses/Problem"
+        "429":
+          $ref: "#/components/responses/Problem"
+        "503":
+          $ref: "#/components/responses/Problem"
         "200":
           description: Xacro.
           content:
@@ -1268,6 +1695,12 @@ paths:
             minimum: 0
             default: 0
       responses:
+        "401":
+          $ref: "#/components/responses/Problem"
+        "403":
+          $ref: "#/components/responses/Problem"
+        "429":
+          $ref: "#/components/responses/Problem"
         "200":
           description: PNG.
           content:
@@ -1284,6 +1717,14 @@ paths:
         "503":
           $ref: "#/components/responses/Problem"
 components:
+  securitySchemes:
+    ApiKey:
+      type: apiKey
+      in: header
+      name: X-API-Key
+    Bearer:
+      type: http
+      scheme: bearer
   parameters:
     TypeCode:
       name: code
@@ -1345,6 +1786,41 @@ components:
           schema:
             $ref: "#/components/schemas/Problem"
   schemas:
+    Role:
+      type: string
+      enum: [reader, operator, inventory, admin]
+    ApiKey:
+      type: object
+      additionalProperties: false
+      required: [name, role, created_at, revoked_at]
+      properties:
+        name:
+          type: string
+        role:
+          $ref: "#/components/schemas/Role"
+        created_at:
+          type: string
+        revoked_at:
+          type: [string, "null"]
+    AuditEntry:
+      type: object
+      additionalProperties: false
+      required: [seq, at, key, action, resource, detail]
+      properties:
+        seq:
+          type: integer
+        at:
+          type: string
+        key:
+          description: The key that wrote; `null` while the service ran open, or from the CLI.
+          type: [string, "null"]
+        action:
+          type: string
+        resource:
+          type: string
+        detail:
+          description: What changed (the new record, the fields sent, the versions).
+          type: object
     Health:
       type: object
       additionalProperties: false
@@ -1377,6 +1853,10 @@ components:
         - `/problems/photo-does-not-fit` (422): a scan's new photo shares no module link with
           its photos so far, or its shared links do not fit where those put them (another
           robot, or the robot moved); it is not added.
+        - `/problems/unauthorized` (401): no API key, or an unknown or revoked one.
+        - `/problems/forbidden` (403): the key's role does not allow this request.
+        - `/problems/rate-limited` (429): the key is past its request rate; `Retry-After`
+          (and `retry_after`) says when to try again.
         - `/problems/unavailable` (503), `/problems/internal` (500).
       enum:
         - /problems/validation
@@ -1399,6 +1879,9 @@ components:
         - /problems/idempotency-key-reused
         - /problems/not-ready
         - /problems/photo-expired
+        - /problems/unauthorized
+        - /problems/forbidden
+        - /problems/rate-limited
         - /problems/unavailable
         - /problems/internal
     Problem:

@@ -10,6 +10,7 @@ pub mod db;
 pub mod describe;
 pub mod http;
 pub mod identify_command;
+pub mod keys_command;
 pub mod labels;
 pub mod least_squares;
 pub mod model;
@@ -53,11 +54,41 @@ pub async fn prepare(settings: Settings) -> anyhow::Result<http::AppState> {
         settings.queue_depth,
         &settings.tag_families,
     ));
+    let keys_made = db::keys::any(&pool).await?;
+    let loopback = settings.listen.ip().is_loopback();
+    let first_key = format!(
+        "chainsight keys create --database {} --name admin --role admin",
+        settings.database.display()
+    );
+    if !keys_made && loopback {
+        tracing::warn!(
+            "no API key made yet: the service runs open on loopback (every request acts as \
+             admin) until the first key is made: {first_key}"
+        );
+    } else if !keys_made {
+        tracing::warn!(
+            "no API key made yet and listening on {}: every request is refused until one is \
+             made: {first_key}",
+            settings.listen
+        );
+    }
+    let hint = if keys_made {
+        String::new()
+    } else {
+        format!("; this service has no key yet, make the first with `{first_key}`")
+    };
+    let gate = http::auth::Gate::new(
+        !keys_made && loopback,
+        hint,
+        settings.rate_limit_per_s,
+        settings.rate_limit_burst,
+    );
     Ok(http::AppState {
         pool,
         workers,
         settings: Arc::new(settings),
         tasks: tokio_util::task::TaskTracker::new(),
+        gate: Arc::new(gate),
     })
 }
 

@@ -20,6 +20,8 @@ enum Command {
     /// Identify the robot in a photo against the inventory, without the service; prints the
     /// answer as JSON (nothing is stored).
     Identify(chainsight::identify_command::IdentifyArgs),
+    /// Make, list and revoke API keys in the service's database.
+    Keys(chainsight::keys_command::KeysArgs),
 }
 
 async fn shutdown_signal() {
@@ -60,6 +62,10 @@ async fn main() -> anyhow::Result<()> {
         Command::Render(args) => {
             let (image, truth) = chainsight::scenes::run(*args).await?;
             println!("wrote {} and {}", image.display(), truth.display());
+            Ok(())
+        }
+        Command::Keys(args) => {
+            println!("{}", chainsight::keys_command::run(args).await?);
             Ok(())
         }
         Command::Identify(args) => {

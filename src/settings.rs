@@ -99,6 +99,15 @@ pub struct Settings {
     #[arg(long, env = "CHAINSIGHT_SHUTDOWN_GRACE_S", default_value_t = 30)]
     pub shutdown_grace_s: u64,
 
+    /// Requests per second each API key may make, sustained (a token bucket); 0 turns the
+    /// limit off. Past it: 429 with Retry-After.
+    #[arg(long, env = "CHAINSIGHT_RATE_LIMIT_PER_S", default_value_t = 50)]
+    pub rate_limit_per_s: u32,
+
+    /// Requests a key may make at once above the sustained rate (the bucket's size).
+    #[arg(long, env = "CHAINSIGHT_RATE_LIMIT_BURST", default_value_t = 200)]
+    pub rate_limit_burst: u32,
+
     /// Log filter (tracing's EnvFilter syntax).
     #[arg(long, env = "CHAINSIGHT_LOG", default_value = "info,sqlx=warn")]
     pub log: String,

@@ -66,6 +66,8 @@ pub struct NewIdentification<'a> {
     pub request_hash: &'a str,
     /// How long the photo is kept, seconds; 0 keeps none.
     pub photo_retention_s: u64,
+    /// The API key that asked for it (`None` while the service runs open).
+    pub owner: Option<&'a str>,
 }
 
 /// Stores a new identification in the `queued` state (with its photos, if kept). A second
@@ -74,8 +76,9 @@ pub async fn insert(pool: &SqlitePool, new: &NewIdentification<'_>) -> Result<()
     let mut tx = super::begin_write(pool).await?;
     sqlx::query(
         "INSERT INTO identifications (id, state, photo_sha256, photo_bytes, photo_count,
-             photo_format, options, async, service_version, idempotency_key, request_hash)
-         VALUES (?, 'queued', ?, ?, ?, ?, ?, ?, ?, ?, ?)",
+             photo_format, options, async, service_version, idempotency_key, request_hash,
+             key_name)
+         VALUES (?, 'queued', ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
     )
     .bind(new.id)
     .bind(new.photo_sha256)
@@ -87,6 +90,7 @@ pub async fn insert(pool: &SqlitePool, new: &NewIdentification<'_>) -> Result<()
     .bind(new.service_version)
     .bind(new.idempotency_key)
     .bind(new.request_hash)
+    .bind(new.owner)
     .execute(&mut *tx)
     .await
     .map_err(|e| {
@@ -146,6 +150,15 @@ pub async fn release_transient_key(
     .execute(pool)
     .await?;
     Ok(done.rows_affected() > 0)
+}
+
+/// The key that made identification `id` (`None`: made while the service ran open).
+pub async fn owner(pool: &SqlitePool, id: &str) -> Result<Option<String>> {
+    sqlx::query_scalar("SELECT key_name FROM identifications WHERE id = ?")
+        .bind(id)
+        .fetch_optional(pool)
+        .await?
+        .ok_or_else(|| Error::NotFound(format!("identification `{id}`")))
 }
 
 /// The identification stored under an idempotency key: its ID and request hash.
@@ -396,6 +409,8 @@ pub struct ListFilter {
     pub status: Option<String>,
     /// Has this serial among its placed modules.
     pub serial: Option<String>,
+    /// Made by this key only.
+    pub owner: Option<String>,
 }
 
 /// One page of identifications, newest first, before the one with sequence number `before`.
@@ -412,6 +427,7 @@ pub async fn list(
            AND (?3 IS NULL OR i.state = ?3) AND (?4 IS NULL OR i.status = ?4)
            AND (?5 IS NULL OR EXISTS (SELECT 1 FROM json_each(i.serials) WHERE value = ?5))
            AND (?6 IS NULL OR i.seq < ?6)
+           AND (?8 IS NULL OR i.key_name = ?8)
          ORDER BY i.seq DESC LIMIT ?7"
     )))
     .bind(filter.since.as_deref())
@@ -421,6 +437,7 @@ pub async fn list(
     .bind(filter.serial.as_deref())
     .bind(before)
     .bind(i64::from(limit) + 1)
+    .bind(filter.owner.as_deref())
     .fetch_all(pool)
     .await?;
     let mut items = rows

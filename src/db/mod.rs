@@ -1,7 +1,9 @@
 //! SQLite storage of the inventory: connection, migrations, seeding and queries.
 
+pub mod audit;
 pub mod cameras;
 pub mod identifications;
+pub mod keys;
 pub mod module_types;
 pub mod modules;
 pub mod scans;

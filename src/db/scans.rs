@@ -33,10 +33,25 @@ fn json(text: Option<String>) -> Result<Option<Value>> {
         .map_err(|e| Error::Sqlx(sqlx::Error::Decode(e.into())))
 }
 
-pub async fn create(pool: &SqlitePool, id: &str, options: &Value) -> Result<()> {
-    sqlx::query("INSERT INTO scans (id, state, options) VALUES (?, 'open', ?)")
+/// The key that started scan `id` (`None`: started while the service ran open).
+pub async fn owner(pool: &SqlitePool, id: &str) -> Result<Option<String>> {
+    sqlx::query_scalar("SELECT key_name FROM scans WHERE id = ?")
+        .bind(id)
+        .fetch_optional(pool)
+        .await?
+        .ok_or_else(|| Error::NotFound(format!("scan `{id}`")))
+}
+
+pub async fn create(
+    pool: &SqlitePool,
+    id: &str,
+    options: &Value,
+    owner: Option<&str>,
+) -> Result<()> {
+    sqlx::query("INSERT INTO scans (id, state, options, key_name) VALUES (?, 'open', ?, ?)")
         .bind(id)
         .bind(options.to_string())
+        .bind(owner)
         .execute(pool)
         .await?;
     Ok(())

@@ -5,8 +5,11 @@ use axum::extract::State;
 use axum::http::{HeaderMap, StatusCode};
 use axum::response::{IntoResponse, Response};
 use serde::Serialize;
+use serde_json::json;
 
 use super::AppState;
+use super::audit::written;
+use super::auth::Caller;
 use super::error::{ApiError, ApiResult};
 use super::extract::{ApiJson, ApiPath, if_match, versioned};
 use crate::db::cameras::{self, CameraProfile, CameraRecord};
@@ -40,32 +43,53 @@ pub async fn get(
 
 pub async fn create(
     State(state): State<AppState>,
+    caller: Caller,
     ApiJson(body): ApiJson<CameraProfile>,
 ) -> ApiResult<Response> {
-    Ok(respond(
-        StatusCode::CREATED,
-        cameras::create(&state.pool, &body).await?,
-    ))
+    let record = cameras::create(&state.pool, &body).await?;
+    let resource = format!("/v1/cameras/{}", body.name);
+    let detail = json!({"version": record.version, "camera": body});
+    written(&state, &caller, "camera.create", &resource, detail).await;
+    Ok(respond(StatusCode::CREATED, record))
 }
 
 pub async fn replace(
     State(state): State<AppState>,
+    caller: Caller,
     ApiPath(name): ApiPath<String>,
     headers: HeaderMap,
     ApiJson(body): ApiJson<CameraProfile>,
 ) -> ApiResult<Response> {
     let expected = if_match(&headers)?.ok_or(ApiError::PreconditionRequired)?;
-    Ok(respond(
-        StatusCode::OK,
-        cameras::replace(&state.pool, &name, &body, expected).await?,
-    ))
+    let record = cameras::replace(&state.pool, &name, &body, expected).await?;
+    let detail = json!({"from_version": expected, "version": record.version, "camera": body});
+    written(
+        &state,
+        &caller,
+        "camera.replace",
+        &format!("/v1/cameras/{name}"),
+        detail,
+    )
+    .await;
+    Ok(respond(StatusCode::OK, record))
 }
 
 pub async fn delete(
     State(state): State<AppState>,
+    caller: Caller,
     ApiPath(name): ApiPath<String>,
     headers: HeaderMap,
 ) -> ApiResult<StatusCode> {
-    cameras::delete(&state.pool, &name, if_match(&headers)?).await?;
+    let expected = if_match(&headers)?;
+    cameras::delete(&state.pool, &name, expected).await?;
+    let resource = format!("/v1/cameras/{name}");
+    written(
+        &state,
+        &caller,
+        "camera.delete",
+        &resource,
+        json!({"version": expected}),
+    )
+    .await;
     Ok(StatusCode::NO_CONTENT)
 }

@@ -65,6 +65,15 @@ pub enum ApiError {
     /// A problem answered before and stored with its identification, answered again as is.
     #[error("{}", .0["detail"].as_str().unwrap_or("a stored problem"))]
     Recorded(serde_json::Value),
+    /// No API key, or one that is unknown or revoked.
+    #[error("{0}")]
+    Unauthorized(String),
+    /// A key whose role does not allow this request.
+    #[error("{0}")]
+    Forbidden(String),
+    /// The key's request rate is past its limit: try again after `retry_after_s`.
+    #[error("this key is over its rate limit; retry after {retry_after_s} s")]
+    RateLimited { retry_after_s: u64 },
     #[error("internal error")]
     Internal(#[source] anyhow::Error),
 }
@@ -154,6 +163,13 @@ impl ApiError {
                 "photo-does-not-fit",
                 "Photo does not fit the scan",
             ),
+            Unauthorized(_) => (StatusCode::UNAUTHORIZED, "unauthorized", "Unauthorized"),
+            Forbidden(_) => (StatusCode::FORBIDDEN, "forbidden", "Forbidden"),
+            RateLimited { .. } => (
+                StatusCode::TOO_MANY_REQUESTS,
+                "rate-limited",
+                "Too many requests",
+            ),
             // Never used: `problem()` answers a recorded problem with its own status and body.
             Recorded(_) => (
                 StatusCode::INTERNAL_SERVER_ERROR,
@@ -198,7 +214,9 @@ impl ApiError {
             }
             ApiError::Conflict { field, .. } => body["field"] = json!(field),
             ApiError::StaleVersion { current, .. } => body["current_version"] = json!(current),
-            ApiError::Busy { retry_after_s } => body["retry_after"] = json!(retry_after_s),
+            ApiError::Busy { retry_after_s } | ApiError::RateLimited { retry_after_s } => {
+                body["retry_after"] = json!(retry_after_s)
+            }
             _ => {}
         }
         (status, body)
@@ -216,10 +234,16 @@ impl IntoResponse for ApiError {
             header::CONTENT_TYPE,
             HeaderValue::from_static("application/problem+json"),
         );
-        if let ApiError::Busy { retry_after_s } = &self {
+        if let ApiError::Busy { retry_after_s } | ApiError::RateLimited { retry_after_s } = &self {
             response
                 .headers_mut()
                 .insert(header::RETRY_AFTER, HeaderValue::from(*retry_after_s));
+        }
+        if let ApiError::Unauthorized(_) = &self {
+            response.headers_mut().insert(
+                header::WWW_AUTHENTICATE,
+                HeaderValue::from_static("Bearer realm=\"chainsight\""),
+            );
         }
         response
     }

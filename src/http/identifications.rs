@@ -19,6 +19,7 @@ use serde_json::Value;
 use sha2::{Digest, Sha256};
 
 use super::AppState;
+use super::auth::Caller;
 use super::error::{ApiError, ApiResult};
 use super::extract::{ApiPath, ApiQuery};
 use super::paging::{decode_cursor, encode_cursor, page_size};
@@ -97,6 +98,19 @@ pub(super) fn idempotency_key(headers: &HeaderMap) -> ApiResult<Option<String>> 
     Ok(Some(key.to_string()))
 }
 
+/// Identification `id`, if this caller may see it; a 404 as for one that does not exist
+/// otherwise (its existence is not the caller's business either).
+pub(super) async fn check_visible(state: &AppState, caller: &Caller, id: &str) -> ApiResult<()> {
+    let owner = records::owner(&state.pool, id).await?;
+    if caller.sees(owner.as_deref()) {
+        Ok(())
+    } else {
+        Err(ApiError::NotFound(format!(
+            "identification `{id}` not found"
+        )))
+    }
+}
+
 fn with_location(mut response: Response, id: &str) -> Response {
     if let Ok(value) = HeaderValue::from_str(&url(id)) {
         response.headers_mut().insert(header::LOCATION, value);
@@ -138,6 +152,7 @@ async fn replay(state: &AppState, id: &str, respond_async: bool) -> ApiResult<Re
 /// `POST /v1/identify`: the photo is stored as an identification and run on the worker pool.
 pub async fn submit(
     State(state): State<AppState>,
+    caller: Caller,
     headers: HeaderMap,
     request: PhotoRequest,
 ) -> ApiResult<Response> {
@@ -148,7 +163,7 @@ pub async fn submit(
     let photo_sha256 = photos_sha256(&request.images);
     let request_hash = hex(&Sha256::digest(format!("{photo_sha256}\n{options}")));
     if let Some(key) = &key
-        && let Some(response) = repeated(&state, key, &request_hash, respond_async).await?
+        && let Some(response) = repeated(&state, &caller, key, &request_hash, respond_async).await?
     {
         return Ok(response);
     }
@@ -170,12 +185,14 @@ pub async fn submit(
         idempotency_key: key.as_deref(),
         request_hash: &request_hash,
         photo_retention_s: state.settings.photo_retention_s,
+        owner: caller.key.as_deref(),
     };
     records::purge_expired_photos(&state.pool).await?;
     if let Err(err) = records::insert(&state.pool, &new).await {
         // Two requests with one key at once: the loser answers like a repeat.
         if let (Some(key), crate::db::Error::Conflict { .. }) = (&key, &err)
-            && let Some(response) = repeated(&state, key, &request_hash, respond_async).await?
+            && let Some(response) =
+                repeated(&state, &caller, key, &request_hash, respond_async).await?
         {
             return Ok(response);
         }
@@ -205,6 +222,7 @@ pub async fn submit(
 /// identification failed transiently and the request is to run again).
 async fn repeated(
     state: &AppState,
+    caller: &Caller,
     key: &str,
     request_hash: &str,
     respond_async: bool,
@@ -219,7 +237,8 @@ async fn repeated(
     let Some((id, stored_hash)) = records::by_idempotency_key(&state.pool, key).await? else {
         return Ok(None);
     };
-    if stored_hash != request_hash {
+    // Another key's identification under the same Idempotency-Key is not this caller's.
+    if stored_hash != request_hash || check_visible(state, caller, &id).await.is_err() {
         return Err(ApiError::IdempotencyKeyReused(format!(
             "Idempotency-Key `{key}` was used for identification {id} with a different photo \
              or options; use a new key for a new request"
@@ -398,8 +417,10 @@ impl RecordAnswer {
 
 pub async fn get(
     State(state): State<AppState>,
+    caller: Caller,
     ApiPath(id): ApiPath<String>,
 ) -> ApiResult<Json<RecordAnswer>> {
+    check_visible(&state, &caller, &id).await?;
     Ok(Json(RecordAnswer::of(
         records::get(&state.pool, &id).await?,
     )))
@@ -433,7 +454,7 @@ pub struct IdentificationPage {
     next_cursor: Option<String>,
 }
 
-async fn time_bound(
+pub(super) async fn time_bound(
     state: &AppState,
     name: &str,
     text: Option<String>,
@@ -453,6 +474,7 @@ async fn time_bound(
 
 pub async fn list(
     State(state): State<AppState>,
+    caller: Caller,
     ApiQuery(query): ApiQuery<ListQuery>,
 ) -> ApiResult<Json<IdentificationPage>> {
     let limit = page_size(query.limit, state.settings.default_page_size)?;
@@ -467,6 +489,7 @@ pub async fn list(
         state: query.state,
         status: query.status.map(|s| s.as_str().to_string()),
         serial: query.serial,
+        owner: caller.owner_filter().map(str::to_string),
     };
     let (items, next) = records::list(&state.pool, &filter, before, limit).await?;
     Ok(Json(IdentificationPage {
@@ -488,7 +511,13 @@ fn not_done(id: &str, state: JobState) -> ApiError {
     ))
 }
 
-async fn document(state: &AppState, id: &str, which: Document) -> ApiResult<Response> {
+async fn document(
+    state: &AppState,
+    caller: &Caller,
+    id: &str,
+    which: Document,
+) -> ApiResult<Response> {
+    check_visible(state, caller, id).await?;
     let (job_state, text) = records::document(&state.pool, id, which).await?;
     if job_state != JobState::Done {
         return Err(not_done(id, job_state));
@@ -503,16 +532,18 @@ async fn document(state: &AppState, id: &str, which: Document) -> ApiResult<Resp
 
 pub async fn urdf(
     State(state): State<AppState>,
+    caller: Caller,
     ApiPath(id): ApiPath<String>,
 ) -> ApiResult<Response> {
-    document(&state, &id, Document::Urdf).await
+    document(&state, &caller, &id, Document::Urdf).await
 }
 
 pub async fn xacro(
     State(state): State<AppState>,
+    caller: Caller,
     ApiPath(id): ApiPath<String>,
 ) -> ApiResult<Response> {
-    document(&state, &id, Document::Xacro).await
+    document(&state, &caller, &id, Document::Xacro).await
 }
 
 #[derive(Deserialize)]
@@ -526,9 +557,11 @@ pub struct OverlayQuery {
 /// answer and the stored photo; nothing is identified again.
 pub async fn overlay(
     State(state): State<AppState>,
+    caller: Caller,
     ApiPath(id): ApiPath<String>,
     ApiQuery(query): ApiQuery<OverlayQuery>,
 ) -> ApiResult<Response> {
+    check_visible(&state, &caller, &id).await?;
     let record = records::get(&state.pool, &id).await?;
     if record.summary.state != JobState::Done {
         return Err(not_done(&id, record.summary.state));

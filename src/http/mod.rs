@@ -1,11 +1,14 @@
 //! The HTTP layer: a thin shell of handlers over the catalog and the database.
 
+mod audit;
+pub mod auth;
 mod cameras;
 mod detections;
 pub mod error;
 pub mod extract;
 mod health;
 mod identifications;
+mod keys;
 mod labels;
 mod module_types;
 mod modules;
@@ -38,6 +41,8 @@ pub struct AppState {
     pub settings: Arc<Settings>,
     /// Identifications running in the background; shutdown waits for them.
     pub tasks: tokio_util::task::TaskTracker,
+    /// API keys: open or not, and each key's rate.
+    pub gate: Arc<auth::Gate>,
 }
 
 /// A router that remembers what it routes, so tests can hold it against `openapi.yaml`.
@@ -136,6 +141,10 @@ fn api(image_limit: usize) -> Api {
             Some(image_limit),
         )
         .route(M::POST, "/v1/scans/{id}/close", scans::close)
+        .route(M::GET, "/v1/keys", keys::list)
+        .route(M::POST, "/v1/keys", keys::create)
+        .route(M::DELETE, "/v1/keys/{name}", keys::revoke)
+        .route(M::GET, "/v1/audit", audit::list)
         .route(M::GET, "/v1/identifications", identifications::list)
         .route(M::GET, "/v1/identifications/{id}", identifications::get)
         .route(
@@ -164,6 +173,10 @@ pub fn router(state: AppState) -> Router {
     let max_json = state.settings.max_json_bytes;
     api(state.settings.max_image_bytes)
         .router
+        .route_layer(axum::middleware::from_fn_with_state(
+            state.clone(),
+            auth::authorize,
+        ))
         .fallback(no_route)
         .method_not_allowed_fallback(method_not_allowed)
         .layer(DefaultBodyLimit::max(max_json))

@@ -5,8 +5,11 @@ use axum::extract::State;
 use axum::http::{HeaderMap, StatusCode};
 use axum::response::{IntoResponse, Response};
 use serde::Serialize;
+use serde_json::json;
 
 use super::AppState;
+use super::audit::written;
+use super::auth::Caller;
 use super::error::{ApiError, ApiResult};
 use super::extract::{ApiJson, ApiPath, if_match, versioned};
 use crate::catalog::ModuleTypeSpec;
@@ -37,28 +40,47 @@ pub async fn get(
 
 pub async fn create(
     State(state): State<AppState>,
+    caller: Caller,
     ApiJson(spec): ApiJson<ModuleTypeSpec>,
 ) -> ApiResult<Response> {
     let record = module_types::create(&state.pool, &spec).await?;
+    let resource = format!("/v1/module-types/{}", spec.code);
+    let detail = json!({"version": record.version, "type": spec});
+    written(&state, &caller, "module_type.create", &resource, detail).await;
     Ok(with_etag(StatusCode::CREATED, record))
 }
 
 pub async fn replace(
     State(state): State<AppState>,
+    caller: Caller,
     ApiPath(code): ApiPath<String>,
     headers: HeaderMap,
     ApiJson(spec): ApiJson<ModuleTypeSpec>,
 ) -> ApiResult<Response> {
     let expected = if_match(&headers)?.ok_or(ApiError::PreconditionRequired)?;
     let record = module_types::replace(&state.pool, &code, &spec, expected).await?;
+    let detail = json!({"from_version": expected, "version": record.version, "type": spec});
+    let resource = format!("/v1/module-types/{code}");
+    written(&state, &caller, "module_type.replace", &resource, detail).await;
     Ok(with_etag(StatusCode::OK, record))
 }
 
 pub async fn delete(
     State(state): State<AppState>,
+    caller: Caller,
     ApiPath(code): ApiPath<String>,
     headers: HeaderMap,
 ) -> ApiResult<StatusCode> {
-    module_types::delete(&state.pool, &code, if_match(&headers)?).await?;
+    let expected = if_match(&headers)?;
+    module_types::delete(&state.pool, &code, expected).await?;
+    let resource = format!("/v1/module-types/{code}");
+    written(
+        &state,
+        &caller,
+        "module_type.delete",
+        &resource,
+        json!({"version": expected}),
+    )
+    .await;
     Ok(StatusCode::NO_CONTENT)
 }

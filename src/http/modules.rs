@@ -5,8 +5,11 @@ use axum::extract::State;
 use axum::http::{HeaderMap, StatusCode};
 use axum::response::{IntoResponse, Response};
 use serde::{Deserialize, Deserializer, Serialize};
+use serde_json::json;
 
 use super::AppState;
+use super::audit::written;
+use super::auth::Caller;
 use super::error::{ApiError, ApiResult};
 use super::extract::{ApiJson, ApiPath, ApiQuery, if_match, versioned};
 use super::paging::{decode_cursor, encode_cursor, page_size};
@@ -37,6 +40,7 @@ pub struct CreateModule {
 
 pub async fn create(
     State(state): State<AppState>,
+    caller: Caller,
     ApiJson(body): ApiJson<CreateModule>,
 ) -> ApiResult<Response> {
     let new = NewModule {
@@ -49,6 +53,9 @@ pub async fn create(
         tags: body.tags,
     };
     let module = modules::create(&state.pool, &new).await?;
+    let resource = format!("/v1/modules/{}", module.serial);
+    let detail = serde_json::to_value(&module).unwrap_or_default();
+    written(&state, &caller, "module.create", &resource, detail).await;
     Ok(module_response(StatusCode::CREATED, module))
 }
 
@@ -125,6 +132,7 @@ pub struct UpdateModule {
 
 pub async fn update(
     State(state): State<AppState>,
+    caller: Caller,
     ApiPath(serial): ApiPath<String>,
     headers: HeaderMap,
     ApiJson(body): ApiJson<UpdateModule>,
@@ -144,23 +152,63 @@ pub async fn update(
         notes: body.notes,
     };
     let module = modules::update(&state.pool, &serial, &patch, expected).await?;
+    let mut changes = serde_json::Map::new();
+    if let Some(bus_id) = patch.bus_id {
+        changes.insert("bus_id".into(), json!(bus_id));
+    }
+    if let Some(status) = patch.status {
+        changes.insert("status".into(), json!(status.as_str()));
+    }
+    if let Some(notes) = &patch.notes {
+        changes.insert("notes".into(), json!(notes));
+    }
+    let detail = json!({"from_version": expected, "version": module.version, "changes": changes});
+    written(
+        &state,
+        &caller,
+        "module.update",
+        &format!("/v1/modules/{serial}"),
+        detail,
+    )
+    .await;
     Ok(module_response(StatusCode::OK, module))
 }
 
 pub async fn retire(
     State(state): State<AppState>,
+    caller: Caller,
     ApiPath(serial): ApiPath<String>,
     headers: HeaderMap,
 ) -> ApiResult<Response> {
     let module = modules::retire(&state.pool, &serial, if_match(&headers)?).await?;
+    let detail = json!({"version": module.version, "changes": {"status": "retired"}});
+    written(
+        &state,
+        &caller,
+        "module.retire",
+        &format!("/v1/modules/{serial}"),
+        detail,
+    )
+    .await;
     Ok(module_response(StatusCode::OK, module))
 }
 
 pub async fn delete(
     State(state): State<AppState>,
+    caller: Caller,
     ApiPath(serial): ApiPath<String>,
     headers: HeaderMap,
 ) -> ApiResult<StatusCode> {
-    modules::delete(&state.pool, &serial, if_match(&headers)?).await?;
+    let expected = if_match(&headers)?;
+    modules::delete(&state.pool, &serial, expected).await?;
+    let detail = json!({"version": expected});
+    written(
+        &state,
+        &caller,
+        "module.delete",
+        &format!("/v1/modules/{serial}"),
+        detail,
+    )
+    .await;
     Ok(StatusCode::NO_CONTENT)
 }

@@ -20,6 +20,7 @@ use serde_json::Value;
 use sha2::{Digest, Sha256};
 
 use super::AppState;
+use super::auth::Caller;
 use super::error::{ApiError, ApiResult};
 use super::extract::{ApiJson, ApiPath};
 use super::identifications::{
@@ -105,6 +106,7 @@ fn scan_options(value: &Value) -> ApiResult<PhotoOptions> {
 /// `POST /v1/scans`.
 pub async fn create(
     State(state): State<AppState>,
+    caller: Caller,
     ApiJson(options): ApiJson<PhotoOptions>,
 ) -> ApiResult<Response> {
     options.validate().map_err(ApiError::BadQuery)?;
@@ -115,7 +117,8 @@ pub async fn create(
         ));
     }
     let id = uuid::Uuid::now_v7().to_string();
-    scans::create(&state.pool, &id, &stored_options(&options)).await?;
+    let owner = caller.key.as_deref();
+    scans::create(&state.pool, &id, &stored_options(&options), owner).await?;
     let Json(body) = answer(&state, &id).await?;
     let mut response = (StatusCode::CREATED, Json(body)).into_response();
     if let Ok(value) = HeaderValue::from_str(&url(&id)) {
@@ -124,11 +127,23 @@ pub async fn create(
     Ok(response)
 }
 
+/// Scan `id`'s owner, if this caller may see the scan; a 404 as for none otherwise.
+async fn visible_owner(state: &AppState, caller: &Caller, id: &str) -> ApiResult<Option<String>> {
+    let owner = scans::owner(&state.pool, id).await?;
+    if caller.sees(owner.as_deref()) {
+        Ok(owner)
+    } else {
+        Err(ApiError::NotFound(format!("scan `{id}` not found")))
+    }
+}
+
 /// `GET /v1/scans/{id}`.
 pub async fn get(
     State(state): State<AppState>,
+    caller: Caller,
     ApiPath(id): ApiPath<String>,
 ) -> ApiResult<Json<ScanAnswer>> {
+    visible_owner(&state, &caller, &id).await?;
     answer(&state, &id).await
 }
 
@@ -140,10 +155,12 @@ const PHOTO_OPTIONS: [&str; 10] = [
 /// `POST /v1/scans/{id}/photos`.
 pub async fn add_photo(
     State(state): State<AppState>,
+    caller: Caller,
     ApiPath(id): ApiPath<String>,
     headers: HeaderMap,
     request: PhotoRequest,
 ) -> ApiResult<Json<ScanAnswer>> {
+    visible_owner(&state, &caller, &id).await?;
     let key = idempotency_key(&headers)?;
     let (image, own) = request.single("a scan photo upload")?;
     let own_options = stored_options(&own);
@@ -249,8 +266,10 @@ pub async fn add_photo(
 /// `POST /v1/scans/{id}/close`: the scan's photos and last answer become an identification.
 pub async fn close(
     State(state): State<AppState>,
+    caller: Caller,
     ApiPath(id): ApiPath<String>,
 ) -> ApiResult<Json<ScanAnswer>> {
+    let owner = visible_owner(&state, &caller, &id).await?;
     let scan = scans::get(&state.pool, &id).await?;
     if !scan.closed && scan.photo_count == 0 {
         return Err(ApiError::NotReady(format!(
@@ -284,6 +303,7 @@ pub async fn close(
             idempotency_key: None,
             request_hash: &request_hash,
             photo_retention_s: state.settings.photo_retention_s,
+            owner: owner.as_deref(),
         },
     )
     .await?;

@@ -5,6 +5,7 @@ mod helpers;
 mod identifications;
 mod identify;
 
+mod auth;
 mod detection;
 mod detections;
 mod errors;

@@ -1,0 +1,91 @@
+//! `chainsight keys`: make, list and revoke API keys on the service's database file, from the
+//! machine it runs on (the way to make the first admin key).
+
+use std::path::PathBuf;
+
+use crate::db::{self, keys::Role};
+
+#[derive(Debug, clap::Args)]
+pub struct KeysArgs {
+    /// The service's SQLite database file.
+    #[arg(
+        long,
+        env = "CHAINSIGHT_DATABASE",
+        default_value = "./chainsight.db",
+        global = true
+    )]
+    pub database: PathBuf,
+
+    #[command(subcommand)]
+    pub action: KeysAction,
+}
+
+#[derive(Debug, clap::Subcommand)]
+pub enum KeysAction {
+    /// Make a key; its secret is printed once and never again.
+    Create {
+        #[arg(long)]
+        name: String,
+        /// reader (GET), operator (identify, scans, cameras), inventory (modules, module
+        /// types), admin (everything, keys included).
+        #[arg(long, value_parser = ["reader", "operator", "inventory", "admin"])]
+        role: String,
+    },
+    /// List the keys (names, roles, when made and revoked; never their secrets).
+    List,
+    /// Revoke a key: it no longer authenticates.
+    Revoke {
+        #[arg(long)]
+        name: String,
+    },
+}
+
+/// Runs the command; returns what to print.
+pub async fn run(args: KeysArgs) -> anyhow::Result<String> {
+    let pool = db::connect(&args.database).await?;
+    let out = match args.action {
+        KeysAction::Create { name, role } => {
+            let role = Role::parse(&role).ok_or_else(|| anyhow::anyhow!("unknown role {role}"))?;
+            let (record, secret) = db::keys::create(&pool, &name, role)
+                .await
+                .map_err(|e| anyhow::anyhow!("{e:?}"))?;
+            db::audit::record(
+                &pool,
+                None,
+                "key.create",
+                &format!("/v1/keys/{name}"),
+                &serde_json::json!({"role": record.role, "by": "chainsight keys"}),
+            )
+            .await
+            .map_err(|e| anyhow::anyhow!("{e:?}"))?;
+            format!(
+                "made {} key `{}`; send it as `X-API-Key: {secret}` (it is not shown again)\n{secret}",
+                record.role.as_str(),
+                record.name
+            )
+        }
+        KeysAction::List => {
+            let keys = db::keys::list(&pool)
+                .await
+                .map_err(|e| anyhow::anyhow!("{e:?}"))?;
+            serde_json::to_string_pretty(&keys)?
+        }
+        KeysAction::Revoke { name } => {
+            let record = db::keys::revoke(&pool, &name)
+                .await
+                .map_err(|e| anyhow::anyhow!("{e:?}"))?;
+            db::audit::record(
+                &pool,
+                None,
+                "key.revoke",
+                &format!("/v1/keys/{name}"),
+                &serde_json::json!({"by": "chainsight keys"}),
+            )
+            .await
+            .map_err(|e| anyhow::anyhow!("{e:?}"))?;
+            format!("revoked key `{}`", record.name)
+        }
+    };
+    pool.close().await;
+    Ok(out)
+}
