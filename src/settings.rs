@@ -108,6 +108,16 @@ pub struct Settings {
     #[arg(long, env = "CHAINSIGHT_RATE_LIMIT_BURST", default_value_t = 200)]
     pub rate_limit_burst: u32,
 
+    /// Origins a browser page may call the API from (CORS), comma-separated, e.g.
+    /// `https://lab.example`; none by default (no CORS headers).
+    #[arg(long, env = "CHAINSIGHT_CORS_ORIGINS", value_delimiter = ',')]
+    pub cors_origins: Vec<String>,
+
+    /// Host names the service answers for, comma-separated; by default any, except that a
+    /// service on loopback answers loopback names only (against DNS rebinding).
+    #[arg(long, env = "CHAINSIGHT_ALLOWED_HOSTS", value_delimiter = ',')]
+    pub allowed_hosts: Vec<String>,
+
     /// Log filter (tracing's EnvFilter syntax).
     #[arg(long, env = "CHAINSIGHT_LOG", default_value = "info,sqlx=warn")]
     pub log: String,

@@ -2,6 +2,7 @@
 
 mod audit;
 pub mod auth;
+mod browser;
 mod cameras;
 mod detections;
 pub mod error;
@@ -29,6 +30,7 @@ use axum::response::{IntoResponse, Response};
 use axum::routing::{MethodFilter, on};
 use sqlx::SqlitePool;
 use tower_http::catch_panic::CatchPanicLayer;
+use tower_http::set_header::SetResponseHeaderLayer;
 use tower_http::trace::TraceLayer;
 
 use crate::settings::Settings;
@@ -171,7 +173,7 @@ pub fn route_table() -> Vec<(Method, &'static str)> {
 
 pub fn router(state: AppState) -> Router {
     let max_json = state.settings.max_json_bytes;
-    api(state.settings.max_image_bytes)
+    let mut router = api(state.settings.max_image_bytes)
         .router
         .route_layer(axum::middleware::from_fn_with_state(
             state.clone(),
@@ -182,7 +184,18 @@ pub fn router(state: AppState) -> Router {
         .layer(DefaultBodyLimit::max(max_json))
         .layer(CatchPanicLayer::custom(|_| {
             ApiError::Internal(anyhow::anyhow!("a handler panicked")).into_response()
-        }))
+        }));
+    for (name, value) in browser::safety_headers() {
+        router = router.layer(SetResponseHeaderLayer::if_not_present(name, value));
+    }
+    if let Some(cors) = browser::cors(&state.settings.cors_origins) {
+        router = router.layer(cors);
+    }
+    router
+        .layer(axum::middleware::from_fn_with_state(
+            state.clone(),
+            browser::check_host,
+        ))
         .layer(TraceLayer::new_for_http())
         .with_state(state)
 }

@@ -423,3 +423,64 @@ async fn a_client_that_trickles_headers_is_cut_off_and_cannot_hold_up_shutdown()
     );
     drop(holding);
 }
+
+#[tokio::test]
+async fn browsers_get_safe_headers_cors_only_where_configured_and_no_rebinding() {
+    let app = spawn_app().await;
+    let sheet = app
+        .client()
+        .get(format!("{}/v1/labels.svg?serials=T-001", app.base))
+        .send()
+        .await
+        .unwrap();
+    let headers = sheet.headers();
+    assert_eq!(headers["x-content-type-options"], "nosniff");
+    assert!(
+        headers["content-security-policy"]
+            .to_str()
+            .unwrap()
+            .contains("default-src 'none'")
+    );
+    assert!(
+        headers["cache-control"]
+            .to_str()
+            .unwrap()
+            .contains("no-store")
+    );
+
+    let preflight = |app: &TestApp, origin: &'static str| {
+        app.client()
+            .request(reqwest::Method::OPTIONS, format!("{}/v1/modules", app.base))
+            .header("origin", origin)
+            .header("access-control-request-method", "POST")
+            .send()
+    };
+    let closed = preflight(&app, "https://lab.example").await.unwrap();
+    assert!(
+        closed
+            .headers()
+            .get("access-control-allow-origin")
+            .is_none(),
+        "CORS is off by default"
+    );
+
+    // A page under another name that resolves to 127.0.0.1 (DNS rebinding) is refused.
+    let rebound = app
+        .send(
+            reqwest::Method::GET,
+            "/v1/modules",
+            None,
+            &[("host", "evil.example")],
+        )
+        .await;
+    assert_eq!(rebound.status, 400, "{}", rebound.body);
+
+    let open = spawn_app_with(|s| s.cors_origins = vec!["https://lab.example".into()]).await;
+    let allowed = preflight(&open, "https://lab.example").await.unwrap();
+    assert_eq!(
+        allowed.headers()["access-control-allow-origin"],
+        "https://lab.example"
+    );
+    let other = preflight(&open, "https://elsewhere.example").await.unwrap();
+    assert!(other.headers().get("access-control-allow-origin").is_none());
+}
