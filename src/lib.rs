@@ -83,13 +83,38 @@ pub async fn prepare(settings: Settings) -> anyhow::Result<http::AppState> {
         settings.rate_limit_per_s,
         settings.rate_limit_burst,
     );
-    Ok(http::AppState {
+    http::metrics::handle();
+    let metrics_listener = match settings.metrics_listen {
+        Some(addr) => Some(TcpListener::bind(addr).await?),
+        None => None,
+    };
+    let metrics_addr = metrics_listener
+        .as_ref()
+        .map(TcpListener::local_addr)
+        .transpose()?;
+    let state = http::AppState {
         pool,
         workers,
         settings: Arc::new(settings),
         tasks: tokio_util::task::TaskTracker::new(),
         gate: Arc::new(gate),
-    })
+        metrics_addr,
+        stopped: tokio_util::sync::CancellationToken::new(),
+    };
+    if let Some(listener) = metrics_listener {
+        tracing::info!(address = ?metrics_addr, "metrics at /metrics");
+        let stopped = state.stopped.clone();
+        let router = http::metrics::router(state.clone());
+        tokio::spawn(async move {
+            let served = axum::serve(listener, router)
+                .with_graceful_shutdown(stopped.cancelled_owned())
+                .await;
+            if let Err(e) = served {
+                tracing::error!(error = %e, "the metrics listener failed");
+            }
+        });
+    }
+    Ok(state)
 }
 
 /// Serves the API on `listener` until `shutdown` completes, then finishes in-flight requests
@@ -108,6 +133,7 @@ pub async fn serve(
     let pool = state.pool.clone();
     let workers = state.workers.clone();
     let tasks = state.tasks.clone();
+    let stopped = state.stopped.clone();
     let header_timeout = std::time::Duration::from_secs(state.settings.header_read_timeout_s);
     let grace = std::time::Duration::from_secs(state.settings.shutdown_grace_s);
     let app = http::router(state);
@@ -151,6 +177,7 @@ pub async fn serve(
     tasks.close();
     tasks.wait().await;
     tokio::task::spawn_blocking(move || workers.shutdown()).await?;
+    stopped.cancel();
     pool.close().await;
     Ok(())
 }

@@ -14,7 +14,7 @@ struct Cli {
 #[derive(Subcommand)]
 enum Command {
     /// Start the HTTP service.
-    Serve(Settings),
+    Serve(Box<Settings>),
     /// Render a synthetic scene of a robot with its ground truth.
     Render(Box<chainsight::scenes::RenderArgs>),
     /// Identify the robot in a photo against the inventory, without the service; prints the
@@ -51,12 +51,19 @@ async fn main() -> anyhow::Result<()> {
     let cli = Cli::parse();
     match cli.command {
         Command::Serve(settings) => {
-            tracing_subscriber::fmt()
-                .with_env_filter(EnvFilter::try_new(&settings.log)?)
-                .init();
+            let filter = EnvFilter::try_new(&settings.log)?;
+            if settings.log_format == "json" {
+                tracing_subscriber::fmt()
+                    .json()
+                    .with_current_span(true)
+                    .with_env_filter(filter)
+                    .init();
+            } else {
+                tracing_subscriber::fmt().with_env_filter(filter).init();
+            }
             let listener = tokio::net::TcpListener::bind(settings.listen).await?;
             tracing::info!(address = %listener.local_addr()?, "listening");
-            let state = chainsight::prepare(settings).await?;
+            let state = chainsight::prepare(*settings).await?;
             chainsight::serve(listener, state, shutdown_signal()).await
         }
         Command::Render(args) => {

@@ -118,6 +118,16 @@ pub struct Settings {
     #[arg(long, env = "CHAINSIGHT_ALLOWED_HOSTS", value_delimiter = ',')]
     pub allowed_hosts: Vec<String>,
 
+    /// Address for Prometheus metrics (`GET /metrics`), a listener of its own; none by
+    /// default.
+    #[arg(long, env = "CHAINSIGHT_METRICS_LISTEN")]
+    pub metrics_listen: Option<SocketAddr>,
+
+    /// Log format: `text` for people, `json` (one object per line, with the request ID) for
+    /// log collectors.
+    #[arg(long, env = "CHAINSIGHT_LOG_FORMAT", default_value = "text", value_parser = ["text", "json"])]
+    pub log_format: String,
+
     /// Log filter (tracing's EnvFilter syntax).
     #[arg(long, env = "CHAINSIGHT_LOG", default_value = "info,sqlx=warn")]
     pub log: String,

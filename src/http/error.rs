@@ -270,6 +270,9 @@ impl From<db::Error> for ApiError {
 impl From<crate::workers::PoolError> for ApiError {
     fn from(err: crate::workers::PoolError) -> Self {
         use crate::workers::PoolError;
+        if let PoolError::Busy { .. } = &err {
+            super::metrics::busy_rejection();
+        }
         match err {
             PoolError::Busy { retry_after_s } => ApiError::Busy { retry_after_s },
             PoolError::Deadline(_) => ApiError::DeadlineExceeded(err.to_string()),

@@ -279,6 +279,8 @@ async fn run_in_background(
         Ok((_, _, Err(err))) => failed(err.into()),
         Err(err) => failed(err.into()),
     };
+    super::metrics::stages(&outcome.timings);
+    super::metrics::identification(outcome.state.as_str(), outcome.status);
     if let Err(e) = records::finish(&state.pool, &id, &outcome).await {
         tracing::error!(error = %e, id, "could not store the identification's outcome");
     }

@@ -11,6 +11,7 @@ mod health;
 mod identifications;
 mod keys;
 mod labels;
+pub mod metrics;
 mod module_types;
 mod modules;
 mod paging;
@@ -30,6 +31,7 @@ use axum::response::{IntoResponse, Response};
 use axum::routing::{MethodFilter, on};
 use sqlx::SqlitePool;
 use tower_http::catch_panic::CatchPanicLayer;
+use tower_http::request_id::{MakeRequestUuid, PropagateRequestIdLayer, SetRequestIdLayer};
 use tower_http::set_header::SetResponseHeaderLayer;
 use tower_http::trace::TraceLayer;
 
@@ -45,6 +47,10 @@ pub struct AppState {
     pub tasks: tokio_util::task::TaskTracker,
     /// API keys: open or not, and each key's rate.
     pub gate: Arc<auth::Gate>,
+    /// Where the metrics listener listens, when there is one.
+    pub metrics_addr: Option<std::net::SocketAddr>,
+    /// Cancelled when the service has shut down (ends the metrics listener).
+    pub stopped: tokio_util::sync::CancellationToken,
 }
 
 /// A router that remembers what it routes, so tests can hold it against `openapi.yaml`.
@@ -196,8 +202,22 @@ pub fn router(state: AppState) -> Router {
             state.clone(),
             browser::check_host,
         ))
-        .layer(TraceLayer::new_for_http())
+        .layer(axum::middleware::from_fn(metrics::track))
+        .layer(TraceLayer::new_for_http().make_span_with(request_span))
+        .layer(PropagateRequestIdLayer::x_request_id())
+        .layer(SetRequestIdLayer::x_request_id(MakeRequestUuid))
         .with_state(state)
+}
+
+/// The log span of a request: method, path and the request ID (`x-request-id`, made when the
+/// client sends none, and sent back).
+fn request_span(request: &axum::http::Request<axum::body::Body>) -> tracing::Span {
+    let id = request
+        .headers()
+        .get("x-request-id")
+        .and_then(|v| v.to_str().ok())
+        .unwrap_or("");
+    tracing::info_span!("request", method = %request.method(), path = %request.uri().path(), request_id = %id)
 }
 
 async fn no_route(uri: Uri) -> ApiError {

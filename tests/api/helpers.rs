@@ -15,6 +15,8 @@ use tokio::task::JoinHandle;
 
 pub struct TestApp {
     pub base: String,
+    /// The metrics listener's base URL, when the settings ask for one.
+    pub metrics: Option<String>,
     pub db_path: PathBuf,
     client: reqwest::Client,
     dir: Option<TempDir>,
@@ -79,12 +81,14 @@ async fn start(db_path: PathBuf, configure: impl FnOnce(&mut Settings)) -> TestA
     let state = chainsight::prepare(settings)
         .await
         .expect("the service starts");
+    let metrics = state.metrics_addr.map(|a| format!("http://{a}"));
     let (tx, rx) = oneshot::channel::<()>();
     let server = tokio::spawn(chainsight::serve(listener, state, async {
         let _ = rx.await;
     }));
     TestApp {
         base: format!("http://{addr}"),
+        metrics,
         db_path,
         client: reqwest::Client::new(),
         dir: None,

@@ -484,3 +484,42 @@ async fn browsers_get_safe_headers_cors_only_where_configured_and_no_rebinding()
     let other = preflight(&open, "https://elsewhere.example").await.unwrap();
     assert!(other.headers().get("access-control-allow-origin").is_none());
 }
+
+#[tokio::test]
+async fn metrics_count_requests_by_route_and_time_each_stage() {
+    let app = spawn_app_with(|s| s.metrics_listen = Some("127.0.0.1:0".parse().unwrap())).await;
+    let listed = app.get("/v1/modules").await;
+    assert!(
+        listed.header("x-request-id").is_some(),
+        "every answer names its request"
+    );
+    let photo = std::fs::read("examples/fig8a-manipulator.jpg").unwrap();
+    let identified = app
+        .send_raw(
+            reqwest::Method::POST,
+            "/v1/identify?fx=3000",
+            "image/jpeg",
+            photo,
+        )
+        .await;
+    assert_eq!(identified.status, 200);
+    let text = app
+        .client()
+        .get(format!("{}/metrics", app.metrics.as_ref().unwrap()))
+        .send()
+        .await
+        .unwrap()
+        .text()
+        .await
+        .unwrap();
+    for expected in [
+        r#"chainsight_http_requests_total{route="/v1/modules",method="GET",status="200"}"#,
+        r#"chainsight_http_request_duration_seconds_bucket{route="/v1/identify",method="POST",status="200""#,
+        r#"chainsight_stage_seconds_bucket{stage="detect""#,
+        r#"chainsight_identifications_total{state="done""#,
+        "chainsight_jobs_in_flight",
+    ] {
+        assert!(text.contains(expected), "{expected} in\n{text}");
+    }
+    assert!(!text.contains("T-001"), "no raw paths as labels");
+}
