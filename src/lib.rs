@@ -22,6 +22,9 @@ pub mod settings;
 pub mod tagfamily;
 pub mod workers;
 
+#[cfg(test)]
+mod fuzz;
+
 use std::future::Future;
 use std::sync::Arc;
 

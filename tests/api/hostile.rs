@@ -523,3 +523,88 @@ async fn metrics_count_requests_by_route_and_time_each_stage() {
     }
     assert!(!text.contains("T-001"), "no raw paths as labels");
 }
+
+/// Peak resident memory of this process so far, bytes (Linux).
+fn peak_rss() -> u64 {
+    let status = std::fs::read_to_string("/proc/self/status").unwrap_or_default();
+    status
+        .lines()
+        .find(|l| l.starts_with("VmHWM:"))
+        .and_then(|l| l.split_whitespace().nth(1)?.parse::<u64>().ok())
+        .map_or(0, |kib| kib * 1024)
+}
+
+#[tokio::test]
+async fn eight_of_every_hostile_request_at_once_leave_the_service_up_and_its_data_intact() {
+    let app = spawn_app().await;
+    let jpeg = std::fs::read("examples/fig8a-manipulator.jpg").unwrap();
+    let deep = json!({"chain": format!("I{}", "[T0".repeat(7000))});
+    let mut tasks = Vec::new();
+    for i in 0..8 {
+        let photo = jpeg.clone();
+        let deep = deep.clone();
+        let app = &app;
+        tasks.push(async move {
+            let mut statuses = Vec::new();
+            let identify = |query: String, bytes: Vec<u8>| async move {
+                app.send_raw(reqwest::Method::POST, &query, "image/jpeg", bytes)
+                    .await
+                    .status
+            };
+            statuses.push(
+                identify(
+                    "/v1/identify?family=tagStandard52h13&max_hamming=3".into(),
+                    photo.clone(),
+                )
+                .await,
+            );
+            statuses.push(identify("/v1/identify?max_hamming=3".into(), photo.clone()).await);
+            statuses.push(identify("/v1/identify?fx=1e308".into(), photo.clone()).await);
+            statuses.push(identify("/v1/identify".into(), photo[..photo.len() / 3].to_vec()).await);
+            statuses.push(identify("/v1/identify".into(), b"<svg/>".to_vec()).await);
+            statuses.push(app.post("/v1/robots/describe", deep).await.status);
+            for body in [
+                json!({"serial": "..", "type": "T"}),
+                json!({"serial": format!("H-{i}"), "type": "T", "notes": "n".repeat(100_000)}),
+                json!({"serial": format!("H-{i}"), "type": "T", "bus_id": 500 + i}),
+                json!({"serial": "H-same", "type": "T"}),
+            ] {
+                statuses.push(app.post("/v1/modules", body).await.status);
+            }
+            statuses
+        });
+    }
+    let statuses: Vec<_> = join_all(tasks).await.into_iter().flatten().collect();
+    assert!(
+        statuses
+            .iter()
+            .all(|s| s.as_u16() < 500 || s.as_u16() == 503),
+        "no 5xx but a busy 503: {statuses:?}"
+    );
+    assert!(!statuses.iter().any(|s| s.as_u16() == 500));
+    assert_eq!(app.get("/healthz").await.status, 200);
+    let modules = app.get("/v1/modules?limit=500").await.body["items"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|m| m["serial"].as_str().unwrap().starts_with("H-"))
+        .count();
+    assert_eq!(
+        modules, 9,
+        "eight distinct serials and one of the shared one"
+    );
+
+    let pool = sqlx::SqlitePool::connect(&format!("sqlite://{}", app.db_path.display()))
+        .await
+        .unwrap();
+    let integrity: String = sqlx::query_scalar("PRAGMA integrity_check")
+        .fetch_one(&pool)
+        .await
+        .unwrap();
+    assert_eq!(integrity, "ok");
+    pool.close().await;
+    // The documented budget is about 0.5 GiB per busy worker at the worst admitted image; the
+    // whole test process (every test at once) stays far below what one max_hamming=3 request
+    // used to take per worker.
+    assert!(peak_rss() < 4 << 30, "peak RSS {} MiB", peak_rss() >> 20);
+}
