@@ -328,3 +328,53 @@ async fn a_service_on_another_address_is_never_open_and_keys_have_a_rate() {
     assert_eq!(over.problem_type(), "/problems/rate-limited");
     assert!(over.header("retry-after").is_some());
 }
+
+/// Every routed write, with its path parameters filled in.
+fn writes() -> Vec<(Method, String)> {
+    chainsight::http::route_table()
+        .into_iter()
+        .filter(|(method, _)| *method != Method::GET)
+        .map(|(method, template)| {
+            let mut path = String::new();
+            let mut in_param = false;
+            for c in template.chars() {
+                match c {
+                    '{' => in_param = true,
+                    '}' => {
+                        in_param = false;
+                        path.push('x');
+                    }
+                    _ if in_param => {}
+                    _ => path.push(c),
+                }
+            }
+            (method, path)
+        })
+        .collect()
+}
+
+#[tokio::test]
+async fn every_write_needs_a_key_and_a_reader_key_may_make_none() {
+    let app = spawn_app().await;
+    let admin = make_key(&app, None, "admin", "admin").await;
+    let reader = make_key(&app, Some(&admin), "dashboard", "reader").await;
+    let routes = writes();
+    assert!(routes.len() > 15, "{routes:?}");
+    for (method, path) in routes {
+        let anonymous = app.send(method.clone(), &path, Some(json!({})), &[]).await;
+        assert_eq!(anonymous.status, 401, "{method} {path}");
+        let as_reader = app
+            .send(
+                method.clone(),
+                &path,
+                Some(json!({})),
+                &[("x-api-key", &reader)],
+            )
+            .await;
+        if path == "/v1/robots/describe" {
+            assert_ne!(as_reader.status, 403, "describing is reading");
+        } else {
+            assert_eq!(as_reader.status, 403, "{method} {path}");
+        }
+    }
+}

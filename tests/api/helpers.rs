@@ -512,13 +512,19 @@ pub async fn render(app: &TestApp, args: &chainsight::scenes::RenderArgs) -> (Ve
     )
 }
 
+/// A stored module type as a client writes one: its document without the bookkeeping fields.
+pub async fn type_spec(app: &TestApp, code: &str) -> Value {
+    let mut spec = app.get(&format!("/v1/module-types/{code}")).await.body;
+    for key in ["version", "created_at", "updated_at"] {
+        spec.as_object_mut().unwrap().remove(key);
+    }
+    spec
+}
+
 /// Adds `Hub`, a module type with two large outputs (for trees), made from `L` through the
 /// API: a type added to the database is all the service needs to identify it.
 pub async fn add_hub(app: &TestApp) {
-    let mut hub = app.get("/v1/module-types/L").await.body;
-    for key in ["version", "created_at", "updated_at"] {
-        hub.as_object_mut().unwrap().remove(key);
-    }
+    let mut hub = type_spec(app, "L").await;
     hub["code"] = json!("Hub");
     hub["name"] = json!("Two-way hub");
     let out = hub["outputs"][0].clone();

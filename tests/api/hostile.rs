@@ -4,7 +4,7 @@
 use futures_util::future::join_all;
 use serde_json::{Value, json};
 
-use crate::helpers::{Reply, TestApp, broken_png, spawn_app, spawn_app_with};
+use crate::helpers::{Reply, TestApp, broken_png, spawn_app, spawn_app_with, type_spec};
 
 async fn all_at_once(app: &TestApp, path: &str, bodies: Vec<Value>) -> Vec<Reply> {
     join_all(bodies.into_iter().map(|body| app.post(path, body))).await
@@ -33,10 +33,7 @@ async fn concurrent_inventory_writes_never_fail_with_a_500() {
         assert_eq!(reply.body["field"], "serial");
     }
 
-    let mut spec = app.get("/v1/module-types/T").await.body;
-    for key in ["version", "created_at", "updated_at"] {
-        spec.as_object_mut().unwrap().remove(key);
-    }
+    let spec = type_spec(&app, "T").await;
     let types = (0..20)
         .map(|i| {
             let mut t = spec.clone();
@@ -131,10 +128,7 @@ async fn names_a_url_cannot_reach_and_unbounded_text_are_refused() {
     assert_eq!(patched.pointers(), ["/notes"]);
     assert_eq!(app.get("/v1/modules/T-1").await.body["version"], 1);
 
-    let mut spec = app.get("/v1/module-types/T").await.body;
-    for key in ["version", "created_at", "updated_at"] {
-        spec.as_object_mut().unwrap().remove(key);
-    }
+    let mut spec = type_spec(&app, "T").await;
     spec["code"] = json!("Wordy");
     spec["description"] = json!("d".repeat(2001));
     let reply = app.post("/v1/module-types", spec).await;
@@ -181,10 +175,7 @@ async fn intrinsics_no_lens_could_have_are_refused() {
 #[tokio::test]
 async fn module_type_names_with_comment_dashes_give_well_formed_urdf_and_xacro() {
     let app = spawn_app().await;
-    let mut spec = app.get("/v1/module-types/T").await.body;
-    for key in ["version", "created_at", "updated_at"] {
-        spec.as_object_mut().unwrap().remove(key);
-    }
+    let mut spec = type_spec(&app, "T").await;
     spec["code"] = json!("Dash");
     spec["name"] = json!("Elbow --> <!-- --- -");
     let created = app.post("/v1/module-types", spec).await;

@@ -1,7 +1,7 @@
 use reqwest::Method;
 use serde_json::{Value, json};
 
-use crate::helpers::spawn_app;
+use crate::helpers::{spawn_app, type_spec};
 
 #[tokio::test]
 async fn lists_the_eleven_default_types_with_full_geometry() {
@@ -56,11 +56,8 @@ async fn lists_the_eleven_default_types_with_full_geometry() {
 
 /// A custom joint module: a copy of `T` under another code.
 async fn custom_type(app: &crate::helpers::TestApp, code: &str) -> Value {
-    let mut t = app.get("/v1/module-types/T").await.body;
+    let mut t = type_spec(app, "T").await;
     let obj = t.as_object_mut().unwrap();
-    for key in ["version", "created_at", "updated_at"] {
-        obj.remove(key);
-    }
     obj.insert("code".into(), json!(code));
     obj.insert("name".into(), json!("Custom elbow"));
     t
@@ -151,10 +148,7 @@ async fn invalid_geometry_is_rejected_naming_each_field_and_nothing_is_stored() 
 #[tokio::test]
 async fn kinds_constrain_the_geometry() {
     let app = spawn_app().await;
-    let mut tool = app.get("/v1/module-types/G").await.body;
-    for key in ["version", "created_at", "updated_at"] {
-        tool.as_object_mut().unwrap().remove(key);
-    }
+    let mut tool = type_spec(&app, "G").await;
     tool["code"] = json!("Claw");
     tool["outputs"] = json!([{"name": "output", "link": "body", "origin": {"xyz": [0, 0, 0], "rpy": [0, 0, 0]}, "size": "large"}]);
     tool["joint"] = json!({"parent": "body", "child": "body", "axis": [1, 0, 0], "lower": -1, "upper": 1, "velocity": 1, "effort": 1});
