@@ -60,6 +60,8 @@ pub struct WorkerPool {
     capacity: usize,
     /// Mean job time, microseconds (exponential average), for `Retry-After`.
     mean_us: Arc<AtomicU64>,
+    /// Jobs a worker is running now.
+    running: Arc<AtomicUsize>,
 }
 
 impl WorkerPool {
@@ -92,6 +94,7 @@ impl WorkerPool {
             workers,
             capacity: workers + queue,
             mean_us: Arc::new(AtomicU64::new(500_000)),
+            running: Arc::new(AtomicUsize::new(0)),
         }
     }
 
@@ -102,6 +105,11 @@ impl WorkerPool {
     /// Jobs admitted and not yet answered.
     pub fn in_flight(&self) -> usize {
         self.admitted.load(Ordering::Acquire)
+    }
+
+    /// Jobs a worker is running now (the rest of those in flight wait in the queue).
+    pub fn running(&self) -> usize {
+        self.running.load(Ordering::Acquire)
     }
 
     fn admit(&self) -> Result<Slot, PoolError> {
@@ -150,6 +158,7 @@ impl WorkerPool {
             slot,
             sender,
             mean_us: self.mean_us.clone(),
+            running: self.running.clone(),
         })
     }
     /// Closes the queue and waits for the threads to finish every job already in it.
@@ -172,6 +181,7 @@ pub struct Reservation {
     slot: Slot,
     sender: crossbeam_channel::Sender<Job>,
     mean_us: Arc<AtomicU64>,
+    running: Arc<AtomicUsize>,
 }
 
 impl Reservation {
@@ -186,6 +196,7 @@ impl Reservation {
             slot,
             sender,
             mean_us,
+            running,
         } = self;
         let cancel = Cancel::default();
         let guard = CancelOnDrop(cancel.clone());
@@ -196,7 +207,9 @@ impl Reservation {
                 return;
             }
             let start = Instant::now();
+            running.fetch_add(1, Ordering::AcqRel);
             let outcome = std::panic::catch_unwind(AssertUnwindSafe(|| job(worker, &cancel)));
+            running.fetch_sub(1, Ordering::AcqRel);
             if outcome.is_err() {
                 // Whatever the detector held may be broken: start again with a fresh one.
                 worker.detectors = worker.detectors.fresh();

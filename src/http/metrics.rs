@@ -76,7 +76,11 @@ pub fn busy_rejection() {
 
 /// `GET /metrics` on the metrics listener.
 pub async fn render(State(state): State<AppState>) -> String {
-    metrics::gauge!("chainsight_jobs_in_flight").set(state.workers.in_flight() as f64);
+    let (in_flight, running) = (state.workers.in_flight(), state.workers.running());
+    metrics::gauge!("chainsight_jobs_in_flight").set(in_flight as f64);
+    metrics::gauge!("chainsight_jobs_running").set(running as f64);
+    // The queue's depth: admitted jobs no worker has taken yet.
+    metrics::gauge!("chainsight_jobs_queued").set(in_flight.saturating_sub(running) as f64);
     metrics::gauge!("chainsight_workers").set(state.workers.workers() as f64);
     let handle = handle();
     handle.run_upkeep();

@@ -509,6 +509,7 @@ async fn metrics_count_requests_by_route_and_time_each_stage() {
         r#"chainsight_stage_seconds_bucket{stage="detect""#,
         r#"chainsight_identifications_total{state="done""#,
         "chainsight_jobs_in_flight",
+        "chainsight_jobs_queued",
     ] {
         assert!(text.contains(expected), "{expected} in\n{text}");
     }
