@@ -40,24 +40,38 @@ pub enum KeysAction {
     },
 }
 
+/// A storage error in words (an invalid name says which rule it broke).
+fn said(err: db::Error) -> anyhow::Error {
+    match err {
+        db::Error::Invalid(errors) => anyhow::anyhow!(
+            "{}",
+            errors
+                .iter()
+                .map(|e| e.detail.clone())
+                .collect::<Vec<_>>()
+                .join("; ")
+        ),
+        other => anyhow::anyhow!(other),
+    }
+}
+
 /// Runs the command; returns what to print.
 pub async fn run(args: KeysArgs) -> anyhow::Result<String> {
     let pool = db::connect(&args.database).await?;
+    // The CLI writes as no key: the audit says so.
+    let audit = |action: &'static str, name: String, detail: serde_json::Value| {
+        let pool = pool.clone();
+        async move {
+            let resource = format!("/v1/keys/{name}");
+            db::audit::record(&pool, None, action, &resource, &detail).await
+        }
+    };
     let out = match args.action {
         KeysAction::Create { name, role } => {
             let role = Role::parse(&role).ok_or_else(|| anyhow::anyhow!("unknown role {role}"))?;
-            let (record, secret) = db::keys::create(&pool, &name, role)
-                .await
-                .map_err(|e| anyhow::anyhow!("{e:?}"))?;
-            db::audit::record(
-                &pool,
-                None,
-                "key.create",
-                &format!("/v1/keys/{name}"),
-                &serde_json::json!({"role": record.role, "by": "chainsight keys"}),
-            )
-            .await
-            .map_err(|e| anyhow::anyhow!("{e:?}"))?;
+            let (record, secret) = db::keys::create(&pool, &name, role).await.map_err(said)?;
+            let detail = serde_json::json!({"role": record.role, "by": "chainsight keys"});
+            audit("key.create", name, detail).await.map_err(said)?;
             format!(
                 "made {} key `{}`; send it as `X-API-Key: {secret}` (it is not shown again)\n{secret}",
                 record.role.as_str(),
@@ -65,24 +79,12 @@ pub async fn run(args: KeysArgs) -> anyhow::Result<String> {
             )
         }
         KeysAction::List => {
-            let keys = db::keys::list(&pool)
-                .await
-                .map_err(|e| anyhow::anyhow!("{e:?}"))?;
-            serde_json::to_string_pretty(&keys)?
+            serde_json::to_string_pretty(&db::keys::list(&pool).await.map_err(said)?)?
         }
         KeysAction::Revoke { name } => {
-            let record = db::keys::revoke(&pool, &name)
-                .await
-                .map_err(|e| anyhow::anyhow!("{e:?}"))?;
-            db::audit::record(
-                &pool,
-                None,
-                "key.revoke",
-                &format!("/v1/keys/{name}"),
-                &serde_json::json!({"by": "chainsight keys"}),
-            )
-            .await
-            .map_err(|e| anyhow::anyhow!("{e:?}"))?;
+            let record = db::keys::revoke(&pool, &name).await.map_err(said)?;
+            let detail = serde_json::json!({"by": "chainsight keys"});
+            audit("key.revoke", name, detail).await.map_err(said)?;
             format!("revoked key `{}`", record.name)
         }
     };

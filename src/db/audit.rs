@@ -81,11 +81,5 @@ pub async fn list(
             detail: serde_json::from_str(&detail).unwrap_or(Value::Null),
         });
     }
-    let next = if entries.len() > limit as usize {
-        entries.truncate(limit as usize);
-        entries.last().map(|e| e.seq)
-    } else {
-        None
-    };
-    Ok((entries, next))
+    Ok(super::split_page(entries, limit, |e| e.seq))
 }

@@ -28,16 +28,10 @@ pub struct CameraRecord {
 fn validate(p: &CameraProfile) -> Result<()> {
     let mut errors = Vec::new();
     let c = &p.camera;
-    if !p.name.starts_with(|ch: char| ch.is_ascii_alphanumeric())
-        || p.name.len() > 64
-        || !p
-            .name
-            .chars()
-            .all(|ch| ch.is_ascii_alphanumeric() || "._-".contains(ch))
-    {
+    if !super::is_plain_name(&p.name) {
         errors.push(FieldError::new(
             "/name",
-            "a camera name is 1–64 letters, digits, `.`, `_` or `-`, starting with a letter or digit",
+            format!("a camera name is {}", super::PLAIN_NAME),
         ));
     }
     for (field, why) in c.implausible() {

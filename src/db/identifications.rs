@@ -440,15 +440,9 @@ pub async fn list(
     .bind(filter.owner.as_deref())
     .fetch_all(pool)
     .await?;
-    let mut items = rows
+    let items = rows
         .iter()
         .map(summary_from_row)
         .collect::<Result<Vec<_>>>()?;
-    let next = if items.len() > limit as usize {
-        items.truncate(limit as usize);
-        items.last().map(|s| s.seq)
-    } else {
-        None
-    };
-    Ok((items, next))
+    Ok(super::split_page(items, limit, |s| s.seq))
 }

@@ -72,14 +72,6 @@ fn digest(secret: &str) -> String {
         .collect()
 }
 
-fn is_valid_name(name: &str) -> bool {
-    name.len() <= 64
-        && name.starts_with(|c: char| c.is_ascii_alphanumeric())
-        && name
-            .chars()
-            .all(|c| c.is_ascii_alphanumeric() || matches!(c, '-' | '_' | '.'))
-}
-
 fn from_row(row: &sqlx::sqlite::SqliteRow) -> Result<KeyRecord> {
     let role: String = row.try_get("role")?;
     Ok(KeyRecord {
@@ -94,10 +86,10 @@ fn from_row(row: &sqlx::sqlite::SqliteRow) -> Result<KeyRecord> {
 
 /// Makes a key; the secret is returned here and never again.
 pub async fn create(pool: &SqlitePool, name: &str, role: Role) -> Result<(KeyRecord, String)> {
-    if !is_valid_name(name) {
+    if !super::is_plain_name(name) {
         return Err(Error::Invalid(vec![FieldError::new(
             "/name",
-            "a key name is 1–64 letters, digits, `.`, `_` or `-`, starting with a letter or digit",
+            format!("a key name is {}", super::PLAIN_NAME),
         )]));
     }
     let secret = new_secret();

@@ -131,6 +131,36 @@ pub async fn interface_sizes(tx: &mut Transaction<'_, Sqlite>) -> Result<Vec<Str
     )
 }
 
+/// Names that stand in URL paths and on labels (serials, camera profiles, API keys): 1–64
+/// letters, digits, `.`, `_` or `-`, starting with a letter or digit (so never `.` or `..`).
+pub(crate) fn is_plain_name(name: &str) -> bool {
+    name.len() <= 64
+        && name.starts_with(|c: char| c.is_ascii_alphanumeric())
+        && name
+            .chars()
+            .all(|c| c.is_ascii_alphanumeric() || matches!(c, '-' | '_' | '.'))
+}
+
+/// What a plain name is, for the errors that refuse one.
+pub(crate) const PLAIN_NAME: &str =
+    "1–64 letters, digits, `.`, `_` or `-`, starting with a letter or digit";
+
+/// A page of a list query that fetched `limit + 1` rows: the first `limit`, and the key of
+/// the last of them when more follow (where the next page starts).
+pub(crate) fn split_page<T>(
+    mut rows: Vec<T>,
+    limit: u32,
+    key: impl Fn(&T) -> i64,
+) -> (Vec<T>, Option<i64>) {
+    if rows.len() > limit as usize {
+        rows.truncate(limit as usize);
+        let next = rows.last().map(key);
+        (rows, next)
+    } else {
+        (rows, None)
+    }
+}
+
 /// Whether SQLite gave up waiting for a lock (SQLITE_BUSY or SQLITE_LOCKED, any extended code).
 pub fn is_busy(err: &sqlx::Error) -> bool {
     err.as_database_error()

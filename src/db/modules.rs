@@ -70,16 +70,6 @@ pub struct ModulePatch {
 
 pub const DEFAULT_FAMILY: &str = "tag36h11";
 
-/// Serials appear in URLs and labels: keep them to a plain alphabet, starting with a letter
-/// or digit (so never `.` or `..`, which a URL path cannot name).
-fn is_valid_serial(serial: &str) -> bool {
-    serial.len() <= 64
-        && serial.starts_with(|c: char| c.is_ascii_alphanumeric())
-        && serial
-            .chars()
-            .all(|c| c.is_ascii_alphanumeric() || matches!(c, '-' | '_' | '.'))
-}
-
 /// Longest `notes` of a module, in characters.
 pub const MAX_NOTES_CHARS: usize = 2000;
 
@@ -117,10 +107,11 @@ fn module_conflict(err: sqlx::Error, new: &NewModule) -> Error {
 /// Inserts a module and its tags inside the caller's transaction.
 pub async fn insert(tx: &mut Transaction<'_, Sqlite>, new: &NewModule) -> Result<i64> {
     let mut invalid = Vec::new();
-    if !is_valid_serial(&new.serial) {
+    // Serials appear in URLs and on labels.
+    if !super::is_plain_name(&new.serial) {
         invalid.push(FieldError::new(
             "/serial",
-            "a serial is 1–64 letters, digits, `-`, `_` or `.`, starting with a letter or digit",
+            format!("a serial is {}", super::PLAIN_NAME),
         ));
     }
     check_notes(&new.notes, &mut invalid);
@@ -351,13 +342,8 @@ pub async fn list(
     .bind(i64::from(limit) + 1)
     .fetch_all(pool)
     .await?;
-    let mut modules = rows.iter().map(from_row).collect::<Result<Vec<_>>>()?;
-    let next = if modules.len() > limit as usize {
-        modules.truncate(limit as usize);
-        modules.last().map(|m| m.id)
-    } else {
-        None
-    };
+    let modules = rows.iter().map(from_row).collect::<Result<Vec<_>>>()?;
+    let (mut modules, next) = super::split_page(modules, limit, |m| m.id);
     attach_tags(pool, &mut modules).await?;
     Ok((modules, next))
 }

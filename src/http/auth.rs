@@ -43,6 +43,16 @@ impl Caller {
     pub fn sees(&self, owner: Option<&str>) -> bool {
         self.owner_filter().is_none_or(|me| owner == Some(me))
     }
+
+    /// A record made by `owner`, if visible; a 404 as for one that does not exist otherwise
+    /// (its existence is not this caller's business either). `what` names it: "scan `…`".
+    pub fn require_sees(&self, owner: Option<&str>, what: &str) -> Result<(), ApiError> {
+        if self.sees(owner) {
+            Ok(())
+        } else {
+            Err(ApiError::NotFound(format!("{what} not found")))
+        }
+    }
 }
 
 impl<S: Send + Sync> FromRequestParts<S> for Caller {

@@ -127,14 +127,11 @@ pub async fn create(
     Ok(response)
 }
 
-/// Scan `id`'s owner, if this caller may see the scan; a 404 as for none otherwise.
+/// Scan `id`'s owner, if this caller may see the scan (else a 404).
 async fn visible_owner(state: &AppState, caller: &Caller, id: &str) -> ApiResult<Option<String>> {
     let owner = scans::owner(&state.pool, id).await?;
-    if caller.sees(owner.as_deref()) {
-        Ok(owner)
-    } else {
-        Err(ApiError::NotFound(format!("scan `{id}` not found")))
-    }
+    caller.require_sees(owner.as_deref(), &format!("scan `{id}`"))?;
+    Ok(owner)
 }
 
 /// `GET /v1/scans/{id}`.

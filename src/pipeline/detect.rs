@@ -342,17 +342,17 @@ impl Detectors {
     /// configuration is an error (and builds nothing).
     pub fn get(&mut self, config: &DetectorConfig) -> Result<&mut AprilTagDetector, DetectorError> {
         config.validate()?;
-        let limit = self.limits.check(config)?.clone();
+        let table_hamming = self.limits.check(config)?.max_hamming;
         let index = self
             .limits
             .families()
             .iter()
-            .position(|l| *l == limit)
-            .expect("checked");
+            .position(|l| l.family == config.family)
+            .expect("checked: the family is configured");
         let slot = &mut self.built[index];
         if slot.is_none() {
             *slot = Some(AprilTagDetector::new(DetectorConfig {
-                max_hamming: limit.max_hamming,
+                max_hamming: table_hamming,
                 ..config.clone()
             })?);
         }

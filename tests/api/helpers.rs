@@ -269,21 +269,31 @@ impl TestApp {
         reply
     }
 
-    /// Row counts straight from the SQLite file, to check that a failed write changed nothing.
-    pub async fn row_counts(&self) -> Value {
-        let pool = sqlx::SqlitePool::connect(&format!("sqlite://{}", self.db_path.display()))
+    /// A connection pool on the service's SQLite file, beside the service's own.
+    pub async fn database(&self) -> sqlx::SqlitePool {
+        sqlx::SqlitePool::connect(&format!("sqlite://{}", self.db_path.display()))
             .await
-            .expect("open the database file");
+            .expect("open the database file")
+    }
+
+    /// Rows of `table`, straight from the SQLite file.
+    pub async fn rows(&self, table: &str) -> i64 {
+        let pool = self.database().await;
+        let sql = format!("SELECT count(*) FROM {table}");
+        let n = sqlx::query_scalar(sqlx::AssertSqlSafe(sql))
+            .fetch_one(&pool)
+            .await
+            .unwrap();
+        pool.close().await;
+        n
+    }
+
+    /// Row counts of the inventory tables, to check that a failed write changed nothing.
+    pub async fn row_counts(&self) -> Value {
         let mut counts = serde_json::Map::new();
         for table in ["module_types", "tag_slots", "modules", "tags"] {
-            let sql = format!("SELECT count(*) FROM {table}");
-            let n: i64 = sqlx::query_scalar(sqlx::AssertSqlSafe(sql))
-                .fetch_one(&pool)
-                .await
-                .unwrap();
-            counts.insert(table.into(), json!(n));
+            counts.insert(table.into(), json!(self.rows(table).await));
         }
-        pool.close().await;
         Value::Object(counts)
     }
 }
@@ -497,9 +507,7 @@ pub fn render_args(
 
 /// Renders a scene from the app's own inventory; gives the image bytes and the truth.
 pub async fn render(app: &TestApp, args: &chainsight::scenes::RenderArgs) -> (Vec<u8>, Value) {
-    let pool = sqlx::SqlitePool::connect(&format!("sqlite://{}", app.db_path.display()))
-        .await
-        .unwrap();
+    let pool = app.database().await;
     let mut args = args.clone();
     args.database = app.db_path.clone();
     let (image, json) = chainsight::scenes::render_to_files(&pool, &args)

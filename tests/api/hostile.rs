@@ -267,20 +267,6 @@ async fn a_configuration_whose_decode_tables_exceed_the_budget_does_not_start() 
     );
 }
 
-/// Rows of a table in the service's SQLite file.
-async fn rows(app: &TestApp, table: &str) -> i64 {
-    let pool = sqlx::SqlitePool::connect(&format!("sqlite://{}", app.db_path.display()))
-        .await
-        .unwrap();
-    let sql = format!("SELECT count(*) FROM {table}");
-    let n = sqlx::query_scalar(sqlx::AssertSqlSafe(sql))
-        .fetch_one(&pool)
-        .await
-        .unwrap();
-    pool.close().await;
-    n
-}
-
 #[tokio::test]
 async fn refused_uploads_store_nothing_and_failed_ones_keep_no_photo() {
     let app = spawn_app().await;
@@ -310,8 +296,8 @@ async fn refused_uploads_store_nothing_and_failed_ones_keep_no_photo() {
             assert_eq!(reply.status, status, "{path}: {}", reply.body);
         }
     }
-    assert_eq!(rows(&app, "identifications").await, 0, "nothing stored");
-    assert_eq!(rows(&app, "identification_photos").await, 0);
+    assert_eq!(app.rows("identifications").await, 0, "nothing stored");
+    assert_eq!(app.rows("identification_photos").await, 0);
 
     // A PNG whose header is fine and whose pixel data is not fails on the worker: the
     // record stays (its problem is the answer) and the photo goes.
@@ -320,8 +306,8 @@ async fn refused_uploads_store_nothing_and_failed_ones_keep_no_photo() {
         .send_raw(reqwest::Method::POST, "/v1/identify", "image/png", png)
         .await;
     assert_eq!(reply.status, 422, "{}", reply.body);
-    assert_eq!(rows(&app, "identifications").await, 1);
-    assert_eq!(rows(&app, "identification_photos").await, 0);
+    assert_eq!(app.rows("identifications").await, 1);
+    assert_eq!(app.rows("identification_photos").await, 0);
     let listed = app.get("/v1/identifications").await;
     assert_eq!(
         listed.body["items"][0]["state"], "failed",
@@ -586,9 +572,7 @@ async fn eight_of_every_hostile_request_at_once_leave_the_service_up_and_its_dat
         "eight distinct serials and one of the shared one"
     );
 
-    let pool = sqlx::SqlitePool::connect(&format!("sqlite://{}", app.db_path.display()))
-        .await
-        .unwrap();
+    let pool = app.database().await;
     let integrity: String = sqlx::query_scalar("PRAGMA integrity_check")
         .fetch_one(&pool)
         .await
