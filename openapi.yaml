@@ -87,6 +87,42 @@ paths:
             application/yaml:
               schema:
                 type: string
+  /v1/access:
+    get:
+      tags: [keys]
+      operationId: access
+      security: []
+      summary: Whether a key is needed, and which key this request names
+      description: |
+        Public and never a 401: `keys_required` is false only while the service runs open
+        (no key made yet, listening on loopback); `key` is the key the request sends
+        (`X-API-Key` or `Authorization: Bearer`), or null when it sends none or one the
+        service does not know (or has revoked). The web app asks here before anything else.
+      responses:
+        "200":
+          description: Access.
+          content:
+            application/json:
+              schema:
+                type: object
+                additionalProperties: false
+                required: [keys_required, key]
+                properties:
+                  keys_required:
+                    type: boolean
+                  key:
+                    oneOf:
+                      - type: "null"
+                      - type: object
+                        additionalProperties: false
+                        required: [name, role]
+                        properties:
+                          name:
+                            type: string
+                          role:
+                            $ref: "#/components/schemas/Role"
+        "503":
+          $ref: "#/components/responses/Problem"
   /v1/module-types:
     get:
       tags: [module-types]
@@ -1595,6 +1631,46 @@ paths:
         "404":
           $ref: "#/components/responses/Problem"
         "409":
+          $ref: "#/components/responses/Problem"
+  /v1/scans/{id}/overlay.png:
+    parameters:
+      - $ref: "#/components/parameters/ScanId"
+    get:
+      tags: [scans]
+      operationId: getScanOverlay
+      summary: A photo of an open scan with the scan's current answer drawn on it
+      description: |
+        As an identification's overlay (`photo` picks one, from 0), drawn from the scan's
+        latest answer. A photo the scan does not have is a 404; a closed scan's photos belong
+        to its identification: 410, whose detail names its overlay.
+      parameters:
+        - name: photo
+          in: query
+          schema:
+            type: integer
+            minimum: 0
+            default: 0
+      responses:
+        "401":
+          $ref: "#/components/responses/Problem"
+        "403":
+          $ref: "#/components/responses/Problem"
+        "429":
+          $ref: "#/components/responses/Problem"
+        "200":
+          description: PNG.
+          content:
+            image/png:
+              schema:
+                type: string
+                format: binary
+        "400":
+          $ref: "#/components/responses/Problem"
+        "404":
+          $ref: "#/components/responses/Problem"
+        "410":
+          $ref: "#/components/responses/Problem"
+        "503":
           $ref: "#/components/responses/Problem"
   /v1/identifications/{id}:
     parameters:

@@ -101,6 +101,17 @@ pub async fn photos(pool: &SqlitePool, id: &str) -> Result<Vec<ScanPhoto>> {
         .collect()
 }
 
+/// The bytes of photo `index` (from 0) of a scan, if it has one.
+pub async fn photo(pool: &SqlitePool, id: &str, index: u32) -> Result<Option<Vec<u8>>> {
+    Ok(
+        sqlx::query_scalar("SELECT bytes FROM scan_photos WHERE scan_id = ? AND photo = ?")
+            .bind(id)
+            .bind(i64::from(index))
+            .fetch_optional(pool)
+            .await?,
+    )
+}
+
 /// What adding a photo stores: the photo and the answer for all photos with it.
 pub struct Added<'a> {
     pub photo: &'a ScanPhoto,

@@ -69,7 +69,10 @@ impl<S: Send + Sync> FromRequestParts<S> for Caller {
 
 /// The role a route needs; `None` for the public ones.
 pub fn needed_role(method: &Method, route: &str) -> Option<Role> {
-    if matches!(route, "/healthz" | "/readyz" | "/openapi.yaml") {
+    if matches!(
+        route,
+        "/healthz" | "/readyz" | "/openapi.yaml" | "/v1/access"
+    ) {
         return None;
     }
     Some(if route.starts_with("/v1/keys") {
@@ -178,6 +181,24 @@ async fn caller(state: &AppState, headers: &HeaderMap) -> Result<Caller, ApiErro
             gate.first_key_hint
         ))),
     }
+}
+
+/// `GET /v1/access`: whether this service needs a key, and which key (if any) the request
+/// names. Public, and never a 401: a client (the web app) asks here before it calls anything
+/// else, and checks a key a person typed in, without a failed request.
+pub async fn access(
+    State(state): State<AppState>,
+    headers: HeaderMap,
+) -> Result<axum::Json<serde_json::Value>, ApiError> {
+    let key = match presented_key(&headers) {
+        Ok(Some(secret)) => keys::authenticate(&state.pool, secret).await?,
+        _ => None,
+    };
+    let open = state.gate.is_open(&state.pool).await?;
+    Ok(axum::Json(serde_json::json!({
+        "keys_required": !open,
+        "key": key.map(|k| serde_json::json!({ "name": k.name, "role": k.role.as_str() })),
+    })))
 }
 
 /// The middleware: authenticate, authorise by route, limit the rate, and hand the caller on.

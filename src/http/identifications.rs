@@ -552,7 +552,7 @@ pub async fn xacro(
 #[serde(deny_unknown_fields)]
 pub struct OverlayQuery {
     /// Which photo, from 0 (default 0).
-    photo: Option<u32>,
+    pub photo: Option<u32>,
 }
 
 /// `GET /v1/identifications/{id}/overlay.png[?photo=k]`: drawn on a worker from the stored
@@ -593,7 +593,7 @@ pub async fn overlay(
     Ok(([(header::CONTENT_TYPE, "image/png")], png).into_response())
 }
 
-fn draw_overlay(photo: &[u8], result: &Value, index: usize) -> ApiResult<Vec<u8>> {
+pub(super) fn draw_overlay(photo: &[u8], result: &Value, index: usize) -> ApiResult<Vec<u8>> {
     let overlay = crate::overlay::Overlay::from_answer(result, index)
         .map_err(|e| ApiError::Internal(anyhow::anyhow!("stored answer: {e}")))?;
     let decoded = image::load_from_memory(photo)

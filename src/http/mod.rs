@@ -1,5 +1,6 @@
 //! The HTTP layer: a thin shell of handlers over the catalog and the database.
 
+mod app;
 mod audit;
 pub mod auth;
 mod browser;
@@ -104,6 +105,7 @@ fn api(image_limit: usize) -> Api {
         .route(M::GET, "/healthz", health::live)
         .route(M::GET, "/readyz", health::ready)
         .route(M::GET, "/openapi.yaml", openapi)
+        .route(M::GET, "/v1/access", auth::access)
         .route(M::GET, "/v1/module-types", module_types::list)
         .route(M::POST, "/v1/module-types", module_types::create)
         .route(M::GET, "/v1/module-types/{code}", module_types::get)
@@ -149,6 +151,7 @@ fn api(image_limit: usize) -> Api {
             Some(image_limit),
         )
         .route(M::POST, "/v1/scans/{id}/close", scans::close)
+        .route(M::GET, "/v1/scans/{id}/overlay.png", scans::overlay)
         .route(M::GET, "/v1/keys", keys::list)
         .route(M::POST, "/v1/keys", keys::create)
         .route(M::DELETE, "/v1/keys/{name}", keys::revoke)
@@ -185,6 +188,9 @@ pub fn router(state: AppState) -> Router {
             state.clone(),
             auth::authorize,
         ))
+        // The web app's files hold no data: no key (the page asks for one for its API calls).
+        .route("/", axum::routing::get(app::index))
+        .route("/app/{file}", axum::routing::get(app::file))
         .fallback(no_route)
         .method_not_allowed_fallback(method_not_allowed)
         .layer(DefaultBodyLimit::max(max_json))

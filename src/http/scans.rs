@@ -8,7 +8,7 @@
 //!   own camera) → the scan with the new answer. A photo that does not fit the others (it
 //!   shares no link with them, or they do not agree: another robot, or the robot moved) is a
 //!   422 and is not added. `Idempotency-Key` makes a retried upload add nothing.
-//! - `GET /v1/scans/{id}`, `POST /v1/scans/{id}/close`.
+//! - `GET /v1/scans/{id}`, `POST /v1/scans/{id}/close`, `GET /v1/scans/{id}/overlay.png`.
 
 use axum::Json;
 use axum::body::Bytes;
@@ -22,9 +22,10 @@ use sha2::{Digest, Sha256};
 use super::AppState;
 use super::auth::Caller;
 use super::error::{ApiError, ApiResult};
-use super::extract::{ApiJson, ApiPath};
+use super::extract::{ApiJson, ApiPath, ApiQuery};
 use super::identifications::{
-    SERVICE_VERSION, hex, idempotency_key, photos_sha256, stored_options,
+    OverlayQuery, SERVICE_VERSION, draw_overlay, hex, idempotency_key, photos_sha256,
+    stored_options,
 };
 use super::photo_job::{PhotoJob, deadline};
 use super::photo_request::PhotoRequest;
@@ -325,4 +326,40 @@ pub async fn close(
     records::finish(&state.pool, &identification, &outcome).await?;
     scans::link_identification(&state.pool, &id, &identification).await?;
     answer(&state, &id).await
+}
+
+/// `GET /v1/scans/{id}/overlay.png[?photo=k]`: photo k of an open scan with the scan's
+/// current answer drawn on it, as an identification's overlay. A closed scan's photos belong
+/// to its identification (410 names it).
+pub async fn overlay(
+    State(state): State<AppState>,
+    caller: Caller,
+    ApiPath(id): ApiPath<String>,
+    ApiQuery(query): ApiQuery<OverlayQuery>,
+) -> ApiResult<Response> {
+    visible_owner(&state, &caller, &id).await?;
+    let scan = scans::get(&state.pool, &id).await?;
+    let index = query.photo.unwrap_or(0);
+    if let Some(identification) = scan.identification_id.as_deref() {
+        return Err(ApiError::PhotoExpired(format!(
+            "scan {id} is closed: its photos are under {}/overlay.png",
+            super::identifications::url(identification)
+        )));
+    }
+    let Some(result) = scan.result.filter(|_| i64::from(index) < scan.photo_count) else {
+        return Err(ApiError::NotFound(format!(
+            "scan {id} has {} photos; there is no photo {index}",
+            scan.photo_count
+        )));
+    };
+    let photo = scans::photo(&state.pool, &id, index)
+        .await?
+        .ok_or_else(|| ApiError::NotFound(format!("scan {id} has no photo {index}")))?;
+    let png = state
+        .workers
+        .run(deadline(&state), move |_, _| {
+            draw_overlay(&photo, &result, index as usize)
+        })
+        .await??;
+    Ok(([(header::CONTENT_TYPE, "image/png")], png).into_response())
 }

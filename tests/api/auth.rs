@@ -40,7 +40,29 @@ async fn identify(app: &TestApp, key: &str) -> crate::helpers::Reply {
 async fn the_first_key_ends_the_open_demo_and_roles_decide_what_a_key_may_do() {
     let app = spawn_app().await;
     assert_eq!(app.get("/v1/modules").await.status, 200, "open on loopback");
+    let open = app.get("/v1/access").await;
+    assert_eq!(open.body, json!({"keys_required": false, "key": null}));
     let admin = make_key(&app, None, "admin", "admin").await;
+
+    // `/v1/access` tells a client (the web app) whether a key is needed and whose it holds,
+    // never with a 401: an unknown key is simply no key.
+    let closed = app.get("/v1/access").await;
+    assert_eq!(closed.status, 200);
+    assert_eq!(closed.body, json!({"keys_required": true, "key": null}));
+    let known = app
+        .send(Method::GET, "/v1/access", None, &[("x-api-key", &admin)])
+        .await;
+    assert_eq!(known.body["key"], json!({"name": "admin", "role": "admin"}));
+    let unknown = app
+        .send(
+            Method::GET,
+            "/v1/access",
+            None,
+            &[("x-api-key", "csk_not-a-key")],
+        )
+        .await;
+    assert_eq!(unknown.status, 200);
+    assert_eq!(unknown.body["key"], Value::Null);
 
     // Without a key now: every request but the probes is a 401.
     let anonymous = app.get("/v1/modules").await;

@@ -579,3 +579,24 @@ pub fn hide_modules(png: &[u8], truth: &Value, modules: &[usize]) -> Vec<u8> {
     image.write_to(&mut out, image::ImageFormat::Png).unwrap();
     out.into_inner()
 }
+
+pub fn tool(name: &str) -> Option<std::path::PathBuf> {
+    let path = std::env::var_os("PATH")?;
+    std::env::split_paths(&path)
+        .map(|d| d.join(name))
+        .find(|p| p.is_file())
+}
+
+/// CI installs the external tools and sets CHAINSIGHT_REQUIRE_TOOLS=1, so there a missing tool
+/// fails the test instead of skipping its check.
+pub fn require(name: &str) -> Option<std::path::PathBuf> {
+    let found = tool(name);
+    if found.is_none() {
+        assert!(
+            std::env::var_os("CHAINSIGHT_REQUIRE_TOOLS").is_none(),
+            "{name} is required but not installed"
+        );
+        eprintln!("{name} is not installed: its check is not run here");
+    }
+    found
+}

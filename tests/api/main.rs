@@ -6,6 +6,7 @@ mod identifications;
 mod identify;
 
 mod auth;
+mod browser;
 mod detection;
 mod detections;
 mod errors;

@@ -8,7 +8,7 @@ use nalgebra::{Isometry3, Translation3, Unit, UnitQuaternion, Vector3};
 use reqwest::Method;
 use serde_json::{Value, json};
 
-use crate::helpers::{TestApp, add_hub, spawn_app};
+use crate::helpers::{TestApp, add_hub, require, spawn_app};
 
 const PAPER_CHAINS: [&str; 5] = [
     "I-T0-T0-A-i0-t180-g90",
@@ -343,27 +343,6 @@ async fn invalid_robots_are_rejected_saying_where() {
     assert_eq!(reply.pointers(), ["/modules/1"]);
     let reply = describe(&app, json!({"chain": "I-T0"}), "pdf").await;
     assert_eq!(reply.status, 400);
-}
-
-fn tool(name: &str) -> Option<std::path::PathBuf> {
-    let path = std::env::var_os("PATH")?;
-    std::env::split_paths(&path)
-        .map(|d| d.join(name))
-        .find(|p| p.is_file())
-}
-
-/// CI installs the external tools and sets CHAINSIGHT_REQUIRE_TOOLS=1, so there a missing tool
-/// fails the test instead of skipping its check.
-fn require(name: &str) -> Option<std::path::PathBuf> {
-    let found = tool(name);
-    if found.is_none() {
-        assert!(
-            std::env::var_os("CHAINSIGHT_REQUIRE_TOOLS").is_none(),
-            "{name} is required but not installed"
-        );
-        eprintln!("{name} is not installed: its check is not run here");
-    }
-    found
 }
 
 #[tokio::test]

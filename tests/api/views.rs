@@ -406,8 +406,34 @@ async fn a_scan_answers_after_every_photo_and_closes_into_an_identification() {
     let over = upload(photos[1].clone(), "photo-4").await;
     assert_eq!(over.status, 413, "{}", over.body);
 
+    // An open scan's photos with its current answer drawn on them.
+    let (status, kind, png) = app
+        .get_bytes(&format!("/v1/scans/{id}/overlay.png?photo=3"))
+        .await;
+    assert_eq!((status.as_u16(), kind.as_str()), (200, "image/png"));
+    let overlay = image::load_from_memory(&png).unwrap();
+    let photo = image::load_from_memory(&photos[0]).unwrap();
+    assert_eq!(
+        (overlay.width(), overlay.height()),
+        (photo.width(), photo.height())
+    );
+    let missing = app
+        .get(&format!("/v1/scans/{id}/overlay.png?photo=4"))
+        .await;
+    assert_eq!(missing.status, 404, "{}", missing.body);
+
     let closed = app.post(&format!("/v1/scans/{id}/close"), json!({})).await;
     assert_eq!(closed.status, 200, "{}", closed.body);
+    let gone = app.get(&format!("/v1/scans/{id}/overlay.png")).await;
+    assert_eq!(gone.status, 410, "{}", gone.body);
+    assert!(
+        gone.body["detail"]
+            .as_str()
+            .unwrap()
+            .contains("/v1/identifications/"),
+        "{}",
+        gone.body
+    );
     assert_eq!(closed.body["state"], "closed");
     let record_url = closed.body["links"]["identification"]
         .as_str()
