@@ -407,6 +407,33 @@ async fn the_web_app_identifies_a_photo_shows_it_in_3d_and_keeps_the_inventory()
         .await;
     assert_eq!(stored.status, 200, "{}", stored.body);
     assert_eq!(stored.body["notes"], "registered from the browser test");
+
+    // A refused request is shown in words, and the form keeps what was typed.
+    assert_eq!(console_errors(&browser).await, Vec::<String>::new());
+    type_into(&browser, "#module-serial", "WEB-001").await;
+    type_into(&browser, "#module-notes", "typed twice").await;
+    click(&browser, "#module-save").await;
+    until(&browser, "!document.getElementById('problem').hidden", wait).await;
+    let problem = text(&browser, "#problem").await;
+    assert!(
+        problem.contains("serial"),
+        "the problem names the field: {problem}"
+    );
+    let kept = browser
+        .execute(
+            "return document.getElementById('module-notes').value",
+            vec![],
+        )
+        .await
+        .unwrap();
+    assert_eq!(kept, "typed twice");
+    // The browser logs the refused request itself; that one error is expected.
+    let logged = console_errors(&browser).await;
+    assert!(
+        logged.len() == 1 && logged[0].contains("409"),
+        "only the refused request: {logged:#?}"
+    );
+    click(&browser, "#problem-close").await;
     click(&browser, "#modules-table tr[data-serial=\"WEB-001\"] .pick").await;
     click(&browser, "#labels-button").await;
     until(
