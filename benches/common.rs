@@ -6,7 +6,10 @@
 
 use chainsight::camera::Camera;
 use chainsight::catalog::DefaultCatalog;
+use std::collections::HashMap;
+
 use chainsight::model::{Catalog, Robot, parse};
+use chainsight::pipeline::lookup::{ModuleStatus, Resolved};
 use chainsight::render::{self, Nuisances, Scene, SceneTag, View};
 
 pub struct BenchScene {
@@ -18,7 +21,19 @@ pub struct BenchScene {
 
 pub fn scene(chain: &str, width: u32, height: u32, distance: Option<f64>, seed: u64) -> BenchScene {
     let catalog: Catalog = DefaultCatalog::load().unwrap().into();
-    let robot = Robot::from_assembly(&parse(chain).unwrap().assembly, &catalog).unwrap();
+    scene_in(&catalog, chain, width, height, distance, seed)
+}
+
+/// A scene of `chain` built from `catalog`.
+pub fn scene_in(
+    catalog: &Catalog,
+    chain: &str,
+    width: u32,
+    height: u32,
+    distance: Option<f64>,
+    seed: u64,
+) -> BenchScene {
+    let robot = Robot::from_assembly(&parse(chain).unwrap().assembly, catalog).unwrap();
     let tags = numbered_tags(&robot);
     let angles: Vec<f64> = (0..robot.modules.len())
         .map(|i| 0.35 * ((i as f64 + seed as f64) * 1.3).sin())
@@ -65,4 +80,26 @@ pub fn numbered_tags(robot: &Robot) -> Vec<SceneTag> {
         }
     }
     tags
+}
+
+/// The inventory of those tags, as the lookup stage sees it: each module under its serial (or
+/// `<code>-<index>` where the robot names none), active, its index as bus ID.
+pub fn inventory(robot: &Robot, tags: &[SceneTag]) -> HashMap<u32, Resolved> {
+    tags.iter()
+        .filter_map(|t| {
+            let m = &robot.modules[t.module];
+            let slot = m.spec.tag_slots.iter().find(|s| s.name == t.slot)?;
+            let resolved = Resolved {
+                serial: m
+                    .serial
+                    .clone()
+                    .unwrap_or_else(|| format!("{}-{}", m.code(), t.module)),
+                type_code: m.code().to_string(),
+                status: ModuleStatus::Active,
+                bus_id: Some(t.module as i64),
+                slot: slot.clone(),
+            };
+            Some((t.id, resolved))
+        })
+        .collect()
 }

@@ -6,7 +6,7 @@ use std::time::Instant;
 
 use chainsight::camera::Camera;
 use chainsight::model::{Catalog, Robot, random::random_assembly};
-use chainsight::pipeline::lookup::{ModuleStatus, Resolved};
+use chainsight::pipeline::lookup::Resolved;
 use chainsight::render::{self, Nuisances, Scene, SceneTag, View};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -101,21 +101,7 @@ fn build_robot(catalog: &Catalog, rng: &mut ChaCha8Rng) -> Built {
     }
     let robot = Robot::from_assembly(&assembly, catalog).expect("a random assembly is valid");
     let tags = common::numbered_tags(&robot);
-    let inventory = tags
-        .iter()
-        .filter_map(|t| {
-            let m = &robot.modules[t.module];
-            let slot = m.spec.tag_slots.iter().find(|s| s.name == t.slot)?;
-            let resolved = Resolved {
-                serial: m.serial.clone().unwrap_or_default(),
-                type_code: m.code().to_string(),
-                status: ModuleStatus::Active,
-                bus_id: Some(t.module as i64),
-                slot: slot.clone(),
-            };
-            Some((t.id, resolved))
-        })
-        .collect();
+    let inventory = common::inventory(&robot, &tags);
     // Two thirds of each joint's range, as `chainsight render` draws them.
     let mut angles = vec![0.0; robot.modules.len()];
     for index in robot.joint_modules() {

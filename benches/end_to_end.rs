@@ -1,0 +1,357 @@
+//! End to end on one thread: the bytes of a JPEG to the answer, per stage, beside a baseline
+//! measured in the same run on the same image (the C detector alone at decimate 1 and 2 on
+//! the fully decoded image), so every figure is also a ratio that holds on a noisy machine.
+//! Beside the times: tag recall and corner error against the renderer's exact corners (or,
+//! for the real photos, the C library's own expected detections), and how the chain stage
+//! grows with the number of modules.
+//!
+//! `cargo bench --bench end_to_end` (medians of 7 runs; `-- --runs N` for another count).
+
+mod common;
+
+use std::collections::HashMap;
+use std::path::Path;
+use std::time::Instant;
+
+use chainsight::catalog::{DefaultCatalog, ModuleTypeSpec};
+use chainsight::model::Catalog;
+use chainsight::pipeline::detect::{
+    AprilTagDetector, DetectorConfig, Detectors, FamilyLimits, TagDetector,
+};
+use chainsight::pipeline::intake::{Limits, intake};
+use chainsight::pipeline::lookup::{Resolved, TagInventory};
+use chainsight::pipeline::{self, Cancel, Context, PhotoOptions, View};
+use serde_json::{Value, json};
+
+const LIMITS: Limits = Limits {
+    max_bytes: 1 << 28,
+    max_pixels: 1 << 28,
+};
+
+/// Corners a detection is held against: the renderer's exact ones (tags visible and at least
+/// 30 px across), or the C library's own detections at decimate 1 for the real photos.
+struct Expected {
+    corners: Vec<[[f64; 2]; 4]>,
+}
+
+struct Case {
+    label: String,
+    jpeg: Vec<u8>,
+    options: PhotoOptions,
+    inventory: HashMap<u32, Resolved>,
+    expected: Expected,
+}
+
+fn median(mut values: Vec<f64>) -> f64 {
+    values.sort_by(f64::total_cmp);
+    values[values.len() / 2]
+}
+
+fn options_for(camera: &chainsight::camera::Camera) -> PhotoOptions {
+    PhotoOptions {
+        fx: Some(camera.fx),
+        fy: Some(camera.fy),
+        cx: Some(camera.cx),
+        cy: Some(camera.cy),
+        ..PhotoOptions::default()
+    }
+}
+
+fn rendered(label: &str, chain: &str, size: (u32, u32), distance: Option<f64>, seed: u64) -> Case {
+    let scene = common::scene(chain, size.0, size.1, distance, seed);
+    let tags = common::numbered_tags(&scene.robot);
+    let corners = scene
+        .truth
+        .tags
+        .iter()
+        .filter(|t| t.visible && t.pixels >= 30.0)
+        .map(|t| t.corners)
+        .collect();
+    Case {
+        label: label.into(),
+        options: options_for(&scene.camera),
+        inventory: common::inventory(&scene.robot, &tags),
+        jpeg: scene.jpeg,
+        expected: Expected { corners },
+    }
+}
+
+/// The real photos of the tests, as they are and scaled up to 12 MP (real texture and real
+/// tags at a phone's pixel count; no real 12 MP photo of tags is in the repository).
+fn real(path: &Path, scale: f64) -> Case {
+    let bytes = std::fs::read(path).expect("a test photo");
+    let expected: Vec<[[f64; 2]; 4]> = std::fs::read_to_string(path.with_extension("txt"))
+        .expect("its detections")
+        .lines()
+        .map(|line| {
+            let numbers: Vec<f64> = line
+                .split(|c: char| !(c.is_ascii_digit() || c == '.'))
+                .filter(|s| !s.is_empty())
+                .skip(1)
+                .map(|s| s.parse().unwrap())
+                .collect();
+            std::array::from_fn(|k| [numbers[2 * k] * scale, numbers[2 * k + 1] * scale])
+        })
+        .collect();
+    let jpeg = if scale == 1.0 {
+        bytes
+    } else {
+        let image = image::load_from_memory(&bytes).unwrap().to_rgb8();
+        let (w, h) = (
+            (image.width() as f64 * scale).round() as u32,
+            (image.height() as f64 * scale).round() as u32,
+        );
+        let big = image::imageops::resize(&image, w, h, image::imageops::FilterType::CatmullRom);
+        let mut out = Vec::new();
+        jpeg_encoder::Encoder::new(&mut out, 92)
+            .encode(&big, w as u16, h as u16, jpeg_encoder::ColorType::Rgb)
+            .unwrap();
+        out
+    };
+    let name = path.file_stem().unwrap().to_string_lossy();
+    Case {
+        label: format!("real {} ×{scale}", &name[..8]),
+        jpeg,
+        options: PhotoOptions::default(),
+        inventory: HashMap::new(),
+        expected: Expected { corners: expected },
+    }
+}
+
+/// Tags found among those expected (nearest centre within a quarter of the tag's side) and the
+/// corner error of those found: (recall, mean px, max px).
+fn score(found: &[[[f64; 2]; 4]], expected: &Expected) -> (f64, f64, f64) {
+    let centre = |c: &[[f64; 2]; 4]| {
+        [
+            c.iter().map(|p| p[0]).sum::<f64>() / 4.0,
+            c.iter().map(|p| p[1]).sum::<f64>() / 4.0,
+        ]
+    };
+    let distance =
+        |a: [f64; 2], b: [f64; 2]| ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2)).sqrt();
+    let mut errors = Vec::new();
+    let mut hits = 0;
+    for truth in &expected.corners {
+        let side = distance(truth[0], truth[2]) / 2f64.sqrt();
+        let best = found
+            .iter()
+            .min_by(|a, b| {
+                distance(centre(a), centre(truth)).total_cmp(&distance(centre(b), centre(truth)))
+            })
+            .filter(|f| distance(centre(f), centre(truth)) < side / 4.0);
+        if let Some(f) = best {
+            hits += 1;
+            errors.extend((0..4).map(|k| distance(f[k], truth[k])));
+        }
+    }
+    let n = expected.corners.len().max(1) as f64;
+    let mean = errors.iter().sum::<f64>() / errors.len().max(1) as f64;
+    (
+        hits as f64 / n,
+        mean,
+        errors.iter().copied().fold(0.0, f64::max),
+    )
+}
+
+/// Milliseconds of `f`, median of `runs`.
+fn time(runs: usize, mut f: impl FnMut()) -> f64 {
+    median(
+        (0..runs)
+            .map(|_| {
+                let start = Instant::now();
+                f();
+                start.elapsed().as_secs_f64() * 1e3
+            })
+            .collect(),
+    )
+}
+
+fn run_case(case: &Case, catalog: &Catalog, runs: usize) {
+    let gray = intake(&case.jpeg, LIMITS).unwrap().gray;
+    let baseline = |decimate: f32| {
+        let mut detector = AprilTagDetector::new(DetectorConfig {
+            decimate,
+            ..DetectorConfig::default()
+        })
+        .unwrap();
+        let found: Vec<_> = detector.detect(&gray).iter().map(|d| d.corners).collect();
+        (time(runs, || drop(detector.detect(&gray))), found)
+    };
+    let (c1, found1) = baseline(1.0);
+    let (c2, _) = baseline(2.0);
+
+    let mut detectors = Detectors::new(FamilyLimits::only("tag36h11", 2));
+    let cancel = Cancel::default();
+    let inventory: &dyn TagInventory = &case.inventory;
+    let mut stages: HashMap<&'static str, Vec<f64>> = HashMap::new();
+    let mut totals = Vec::new();
+    let mut found = Vec::new();
+    let mut status = String::new();
+    for _ in 0..runs {
+        let mut context = Context {
+            catalog,
+            inventory,
+            limits: LIMITS,
+            detectors: &mut detectors,
+            cancel: &cancel,
+        };
+        let view = View::new(&case.jpeg, &case.options, None);
+        let start = Instant::now();
+        let done = pipeline::identify(&[view], &case.options, &mut context).expect("identify");
+        totals.push(start.elapsed().as_secs_f64() * 1e3);
+        let answer = serde_json::to_value(&done.answer).unwrap();
+        for (stage, t) in answer["timings_ms"].as_object().unwrap() {
+            let stage: &'static str = Box::leak(stage.clone().into_boxed_str());
+            stages.entry(stage).or_default().push(t.as_f64().unwrap());
+        }
+        found = done.photos[0]
+            .located
+            .iter()
+            .map(|t| t.detection.corners)
+            .chain(done.photos[0].rejected.iter().map(|r| r.corners))
+            .collect();
+        status = format!(
+            "{} {}",
+            answer["status"].as_str().unwrap_or("-"),
+            answer["chain"].as_str().unwrap_or("")
+        );
+    }
+    let stage = |name: &str| stages.get(name).map_or(0.0, |v| median(v.clone()));
+    let total = median(totals);
+    let (recall, mean, max) = score(&found, &case.expected);
+    let (recall1, ..) = score(&found1, &case.expected);
+    println!(
+        "| {} | {:.1} | {:.1} | {:.1} | {:.1} | **{:.1}** | {:.1} | {:.1} | {:.2} | {:.0} % ({:.0} %) | {:.3} / {:.2} | {} |",
+        case.label,
+        stage("decode"),
+        stage("detect"),
+        stage("pose"),
+        stage("chain"),
+        total,
+        c1,
+        c2,
+        total / c2,
+        recall * 100.0,
+        recall1 * 100.0,
+        mean,
+        max,
+        status.trim()
+    );
+}
+
+/// The default catalog with a two-way hub (an L link with a second output on its side), for
+/// trees.
+fn catalog_with_hub() -> Catalog {
+    let mut catalog = DefaultCatalog::load().unwrap();
+    let link = catalog.module_types.iter().find(|t| t.code == "L").unwrap();
+    let mut hub: Value = serde_json::to_value(link).unwrap();
+    hub["code"] = json!("Hub");
+    hub["name"] = json!("Two-way hub");
+    let mut side = hub["outputs"][0].clone();
+    side["name"] = json!("side");
+    side["origin"] =
+        json!({"xyz": [0.04, 0.0, 0.0], "rpy": [0.0, std::f64::consts::FRAC_PI_2, 0.0]});
+    hub["outputs"].as_array_mut().unwrap().push(side);
+    let hub: ModuleTypeSpec = serde_json::from_value(hub).unwrap();
+    catalog.module_types.push(hub);
+    catalog.into()
+}
+
+fn main() {
+    let runs = std::env::args()
+        .skip_while(|a| a != "--runs")
+        .nth(1)
+        .and_then(|n| n.parse().ok())
+        .unwrap_or(7);
+    let catalog: Catalog = DefaultCatalog::load().unwrap().into();
+    let arm = "I-T'0-T'0-A0-t0-i0-g0";
+    let biped = "G'-I0-T'0-L0-T'0-T0-I'0-G0";
+    let photos = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/apriltag-photos");
+    let mut real_photos: Vec<_> = std::fs::read_dir(&photos)
+        .unwrap()
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.extension().is_some_and(|x| x == "jpg"))
+        .collect();
+    real_photos.sort();
+
+    println!(
+        "one thread, medians of {runs} runs, milliseconds; C dec 1 / dec 2: the C detector alone on the decoded image, same run"
+    );
+    println!(
+        "recall: of the expected tags, found by the answer's path (in brackets: by the C detector at decimate 1)"
+    );
+    println!();
+    println!(
+        "| scene | decode | detect | pose | chain | total | C dec 1 | C dec 2 | total / C dec 2 | recall | corner error mean / max px | answer |"
+    );
+    println!("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |");
+    let mut cases = vec![
+        rendered("12 MP arm, near", arm, (4000, 3000), Some(0.45), 0),
+        rendered("12 MP arm, far", arm, (4000, 3000), Some(2.0), 1),
+        rendered("12 MP biped, near", biped, (4000, 3000), Some(0.8), 2),
+        rendered("12 MP biped, far", biped, (4000, 3000), Some(2.5), 3),
+        rendered("1 MP arm", arm, (1152, 864), None, 4),
+        rendered("1 MP biped", biped, (1152, 864), None, 5),
+    ];
+    for path in &real_photos {
+        cases.push(real(path, 1.0));
+        cases.push(real(path, 5.0));
+    }
+    for case in &cases {
+        run_case(case, &catalog, runs);
+    }
+
+    println!();
+    println!("chain stage (search + refinement) against robot size, 3 MP renders, decimate 1:");
+    println!();
+    println!("| robot | modules | modules seen | chain ms | answer |");
+    println!("| --- | --- | --- | --- | --- |");
+    let with_hub = catalog_with_hub();
+    for (chain, modules) in [
+        ("I-T0-G0", 3),
+        ("I-T0-A0-t0-g0", 5),
+        (arm, 7),
+        ("I-T0-T0-L0-T0-A0-t0-i0-g0", 9),
+        ("I-T0-Hub0[T0-T0-G0][T0-A0-g0]", 9),
+        ("I-T0-T0-Hub0[T0-T0-L0-T0-G0][T0-T0-A0-t0-g0]", 14),
+        ("I-T0-T0-Hub0[T0-T0-L0-T0-G0][T0-T0-A0-t0-i0-g0]", 15),
+    ] {
+        let scene = common::scene_in(&with_hub, chain, 2000, 1500, None, 7);
+        let tags = common::numbered_tags(&scene.robot);
+        let inventory = common::inventory(&scene.robot, &tags);
+        let options = PhotoOptions {
+            decimate: Some(1.0),
+            ..options_for(&scene.camera)
+        };
+        let mut detectors = Detectors::new(FamilyLimits::only("tag36h11", 2));
+        let cancel = Cancel::default();
+        let mut chain_ms = Vec::new();
+        let mut seen = 0;
+        let mut status = String::new();
+        for _ in 0..runs {
+            let mut context = Context {
+                catalog: &with_hub,
+                inventory: &inventory,
+                limits: LIMITS,
+                detectors: &mut detectors,
+                cancel: &cancel,
+            };
+            let view = View::new(&scene.jpeg, &options, None);
+            let done = pipeline::identify(&[view], &options, &mut context).expect("identify");
+            let answer = serde_json::to_value(&done.answer).unwrap();
+            chain_ms.push(answer["timings_ms"]["chain"].as_f64().unwrap_or(0.0));
+            seen = answer["modules"].as_array().map_or(0, Vec::len)
+                + answer["unattached"].as_array().map_or(0, Vec::len);
+            status = format!(
+                "{} {}",
+                answer["status"].as_str().unwrap_or("-"),
+                answer["chain"].as_str().unwrap_or("")
+            );
+        }
+        println!(
+            "| `{chain}` | {modules} | {seen} | {:.1} | {} |",
+            median(chain_ms),
+            status.trim()
+        );
+    }
+}
