@@ -216,18 +216,32 @@ fn run_case(case: &Case, catalog: &Catalog, runs: usize) {
             answer["chain"].as_str().unwrap_or("")
         );
     }
+    // The same with the detector on two threads, as a worker runs it when the other is idle.
+    detectors.set_threads(2);
+    let lent = time(runs, || {
+        let mut context = Context {
+            catalog,
+            inventory,
+            limits: LIMITS,
+            detectors: &mut detectors,
+            cancel: &cancel,
+        };
+        let view = View::new(&case.jpeg, &case.options, None);
+        drop(pipeline::identify(&[view], &case.options, &mut context).expect("identify"));
+    });
     let stage = |name: &str| stages.get(name).map_or(0.0, |v| median(v.clone()));
     let total = median(totals);
     let (recall, mean, max) = score(&found, &case.expected);
     let (recall1, ..) = score(&found1, &case.expected);
     println!(
-        "| {} | {:.1} | {:.1} | {:.1} | {:.1} | **{:.1}** | {:.1} | {:.1} | {:.2} | {:.0} % ({:.0} %) | {:.3} / {:.2} | {} |",
+        "| {} | {:.1} | {:.1} | {:.1} | {:.1} | **{:.1}** | {:.1} | {:.1} | {:.1} | {:.2} | {:.0} % ({:.0} %) | {:.3} / {:.2} | {} |",
         case.label,
         stage("decode"),
         stage("detect"),
         stage("pose"),
         stage("chain"),
         total,
+        lent,
         c1,
         c2,
         total / c2,
@@ -282,9 +296,9 @@ fn main() {
     );
     println!();
     println!(
-        "| scene | decode | detect | pose | chain | total | C dec 1 | C dec 2 | total / C dec 2 | recall | corner error mean / max px | answer |"
+        "| scene | decode | detect | pose | chain | total | total, detector on 2 threads | C dec 1 | C dec 2 | total / C dec 2 | recall | corner error mean / max px | answer |"
     );
-    println!("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |");
+    println!("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |");
     let mut cases = vec![
         rendered("12 MP arm, near", arm, (4000, 3000), Some(0.45), 0),
         rendered("12 MP arm, far", arm, (4000, 3000), Some(2.0), 1),

@@ -248,6 +248,7 @@ pub trait TagDetector {
 pub struct AprilTagDetector {
     detector: apriltag::Detector,
     config: DetectorConfig,
+    threads: u8,
 }
 
 impl AprilTagDetector {
@@ -268,6 +269,7 @@ impl AprilTagDetector {
         let mut built = AprilTagDetector {
             detector,
             config: config.clone(),
+            threads: 1,
         };
         built.configure(&config);
         Ok(built)
@@ -286,6 +288,16 @@ impl AprilTagDetector {
     pub fn config(&self) -> &DetectorConfig {
         &self.config
     }
+
+    /// Threads for the next detections (the C library's own pool, rebuilt only when the
+    /// number changes).
+    pub fn set_threads(&mut self, threads: u8) {
+        let threads = threads.max(1);
+        if threads != self.threads {
+            self.detector.set_thread_number(threads);
+            self.threads = threads;
+        }
+    }
 }
 
 impl TagDetector for AprilTagDetector {
@@ -303,7 +315,8 @@ impl TagDetector for AprilTagDetector {
         for (row, pixels) in gray.as_raw().chunks_exact(w.max(1)).enumerate() {
             buffer[row * stride..row * stride + w].copy_from_slice(pixels);
         }
-        self.detector
+        let mut found: Vec<Detection> = self
+            .detector
             .detect(&image)
             .into_iter()
             .filter(|d| d.hamming() as u32 <= self.config.max_hamming)
@@ -315,7 +328,14 @@ impl TagDetector for AprilTagDetector {
                 corners: d.corners(),
                 center: d.center(),
             })
-            .collect()
+            .collect();
+        // One order whatever the number of threads the C library split the image over.
+        found.sort_by(|a, b| {
+            (a.id, a.center[1], a.center[0])
+                .partial_cmp(&(b.id, b.center[1], b.center[0]))
+                .unwrap_or(std::cmp::Ordering::Equal)
+        });
+        found
     }
 }
 
@@ -325,12 +345,28 @@ impl TagDetector for AprilTagDetector {
 pub struct Detectors {
     limits: FamilyLimits,
     built: Vec<Option<AprilTagDetector>>,
+    /// Threads the next detection may use (1 unless the pool has idle workers).
+    threads: u8,
 }
 
 impl Detectors {
     pub fn new(limits: FamilyLimits) -> Self {
         let built = limits.families().iter().map(|_| None).collect();
-        Detectors { limits, built }
+        Detectors {
+            limits,
+            built,
+            threads: 1,
+        }
+    }
+
+    /// Lends the next detections `threads` threads: a worker sets this from the idle workers
+    /// when its job starts, so a lone photo is not held to one core while others sit idle.
+    pub fn set_threads(&mut self, threads: usize) {
+        self.threads = threads.clamp(1, u8::MAX as usize) as u8;
+    }
+
+    pub fn threads(&self) -> usize {
+        usize::from(self.threads)
     }
 
     /// The same configuration with nothing built yet (after a panic left a detector suspect).
@@ -358,6 +394,7 @@ impl Detectors {
         }
         let detector = slot.as_mut().expect("just built");
         detector.configure(config);
+        detector.set_threads(self.threads);
         Ok(detector)
     }
 }
@@ -371,6 +408,46 @@ impl Default for Detectors {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn detection_split_over_threads_finds_the_same_tags_at_the_same_corners() {
+        let dir =
+            std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/apriltag-photos");
+        let mut one = Detectors::default();
+        let mut three = Detectors::default();
+        three.set_threads(3);
+        let config = DetectorConfig {
+            decimate: 1.0,
+            ..DetectorConfig::default()
+        };
+        let mut photos = 0;
+        for entry in std::fs::read_dir(dir).unwrap() {
+            let path = entry.unwrap().path();
+            if path.extension().is_none_or(|e| e != "jpg") {
+                continue;
+            }
+            photos += 1;
+            let gray = image::open(&path).unwrap().to_luma8();
+            let a = one.get(&config).unwrap().detect(&gray);
+            let b = three.get(&config).unwrap().detect(&gray);
+            assert!(a.len() >= 10, "{}: {} tags", path.display(), a.len());
+            assert_eq!(a.len(), b.len(), "{}", path.display());
+            for (x, y) in a.iter().zip(&b) {
+                assert_eq!(x.id, y.id);
+                for k in 0..4 {
+                    let d = (x.corners[k][0] - y.corners[k][0])
+                        .hypot(x.corners[k][1] - y.corners[k][1]);
+                    assert!(
+                        d < 0.1,
+                        "{}: corner {k} of tag {} moved {d} px",
+                        path.display(),
+                        x.id
+                    );
+                }
+            }
+        }
+        assert_eq!(photos, 3);
+    }
 
     #[test]
     fn decode_tables_are_sized_as_the_c_library_sizes_them() {
