@@ -1650,6 +1650,13 @@ paths:
             type: integer
             minimum: 0
             default: 0
+        - name: max_side
+          in: query
+          description: Scale the drawing down so its longer side is at most this many pixels (never up).
+          schema:
+            type: integer
+            minimum: 16
+            maximum: 65535
       responses:
         "401":
           $ref: "#/components/responses/Problem"
@@ -1770,6 +1777,13 @@ paths:
             type: integer
             minimum: 0
             default: 0
+        - name: max_side
+          in: query
+          description: Scale the drawing down so its longer side is at most this many pixels (never up).
+          schema:
+            type: integer
+            minimum: 16
+            maximum: 65535
       responses:
         "401":
           $ref: "#/components/responses/Problem"

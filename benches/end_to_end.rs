@@ -5,7 +5,8 @@
 //! for the real photos, the C library's own expected detections), and how the chain stage
 //! grows with the number of modules.
 //!
-//! `cargo bench --bench end_to_end` (medians of 7 runs; `-- --runs N` for another count).
+//! `cargo bench --bench end_to_end` (medians of 7 runs; `-- --runs N` for another count;
+//! `-- --chain-only` for the growth table alone).
 
 mod common;
 
@@ -299,20 +300,23 @@ fn main() {
         "| scene | decode | detect | pose | chain | total | total, detector on 2 threads | C dec 1 | C dec 2 | total / C dec 2 | recall | corner error mean / max px | answer |"
     );
     println!("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |");
-    let mut cases = vec![
-        rendered("12 MP arm, near", arm, (4000, 3000), Some(0.45), 0),
-        rendered("12 MP arm, far", arm, (4000, 3000), Some(2.0), 1),
-        rendered("12 MP biped, near", biped, (4000, 3000), Some(0.8), 2),
-        rendered("12 MP biped, far", biped, (4000, 3000), Some(2.5), 3),
-        rendered("1 MP arm", arm, (1152, 864), None, 4),
-        rendered("1 MP biped", biped, (1152, 864), None, 5),
-    ];
-    for path in &real_photos {
-        cases.push(real(path, 1.0));
-        cases.push(real(path, 5.0));
-    }
-    for case in &cases {
-        run_case(case, &catalog, runs);
+    // `--chain-only`: just the growth table below (for profiling the chain stage).
+    if !std::env::args().any(|a| a == "--chain-only") {
+        let mut cases = vec![
+            rendered("12 MP arm, near", arm, (4000, 3000), Some(0.45), 0),
+            rendered("12 MP arm, far", arm, (4000, 3000), Some(2.0), 1),
+            rendered("12 MP biped, near", biped, (4000, 3000), Some(0.8), 2),
+            rendered("12 MP biped, far", biped, (4000, 3000), Some(2.5), 3),
+            rendered("1 MP arm", arm, (1152, 864), None, 4),
+            rendered("1 MP biped", biped, (1152, 864), None, 5),
+        ];
+        for path in &real_photos {
+            cases.push(real(path, 1.0));
+            cases.push(real(path, 5.0));
+        }
+        for case in &cases {
+            run_case(case, &catalog, runs);
+        }
     }
 
     println!();

@@ -553,6 +553,21 @@ pub async fn xacro(
 pub struct OverlayQuery {
     /// Which photo, from 0 (default 0).
     pub photo: Option<u32>,
+    /// Scale the drawing down so that its longer side is at most this many pixels (a phone
+    /// need not fetch a 12 MP PNG); never scaled up.
+    pub max_side: Option<u32>,
+}
+
+impl OverlayQuery {
+    /// The longer side asked for, if it is a plausible one.
+    pub fn max_side(&self) -> ApiResult<Option<u32>> {
+        match self.max_side {
+            Some(side) if !(16..=65_535).contains(&side) => Err(ApiError::BadQuery(format!(
+                "max_side must be 16 to 65535 pixels, got {side}"
+            ))),
+            side => Ok(side),
+        }
+    }
 }
 
 /// `GET /v1/identifications/{id}/overlay.png[?photo=k]`: drawn on a worker from the stored
@@ -569,6 +584,7 @@ pub async fn overlay(
         return Err(not_done(&id, record.summary.state));
     }
     let index = query.photo.unwrap_or(0);
+    let max_side = query.max_side()?;
     if i64::from(index) >= record.photo_count {
         return Err(ApiError::NotFound(format!(
             "identification {id} has {} photos; there is no photo {index}",
@@ -587,13 +603,18 @@ pub async fn overlay(
     let png = state
         .workers
         .run(deadline(&state), move |_, _| {
-            draw_overlay(&photo, &result, index as usize)
+            draw_overlay(&photo, &result, index as usize, max_side)
         })
         .await??;
     Ok(([(header::CONTENT_TYPE, "image/png")], png).into_response())
 }
 
-pub(super) fn draw_overlay(photo: &[u8], result: &Value, index: usize) -> ApiResult<Vec<u8>> {
+pub(super) fn draw_overlay(
+    photo: &[u8],
+    result: &Value,
+    index: usize,
+    max_side: Option<u32>,
+) -> ApiResult<Vec<u8>> {
     let overlay = crate::overlay::Overlay::from_answer(result, index)
         .map_err(|e| ApiError::Internal(anyhow::anyhow!("stored answer: {e}")))?;
     let decoded = image::load_from_memory(photo)
@@ -607,6 +628,15 @@ pub(super) fn draw_overlay(photo: &[u8], result: &Value, index: usize) -> ApiRes
     let exif = image["orientation"].as_u64().unwrap_or(1) as u16;
     let mut upright = crate::pipeline::intake::Orientation::from_exif(exif).apply(&decoded);
     crate::overlay::draw(&mut upright, &overlay);
+    let longer = upright.width().max(upright.height());
+    if let Some(side) = max_side.filter(|&side| side < longer) {
+        let scale = f64::from(side) / f64::from(longer);
+        let (w, h) = (
+            ((f64::from(upright.width()) * scale).round() as u32).max(1),
+            ((f64::from(upright.height()) * scale).round() as u32).max(1),
+        );
+        upright = image::imageops::resize(&upright, w, h, image::imageops::FilterType::Triangle);
+    }
     let mut png = Vec::new();
     image::DynamicImage::ImageRgb8(upright)
         .write_to(&mut std::io::Cursor::new(&mut png), image::ImageFormat::Png)

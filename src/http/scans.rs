@@ -340,6 +340,7 @@ pub async fn overlay(
     visible_owner(&state, &caller, &id).await?;
     let scan = scans::get(&state.pool, &id).await?;
     let index = query.photo.unwrap_or(0);
+    let max_side = query.max_side()?;
     if let Some(identification) = scan.identification_id.as_deref() {
         return Err(ApiError::PhotoExpired(format!(
             "scan {id} is closed: its photos are under {}/overlay.png",
@@ -358,7 +359,7 @@ pub async fn overlay(
     let png = state
         .workers
         .run(deadline(&state), move |_, _| {
-            draw_overlay(&photo, &result, index as usize)
+            draw_overlay(&photo, &result, index as usize, max_side)
         })
         .await??;
     Ok(([(header::CONTENT_TYPE, "image/png")], png).into_response())

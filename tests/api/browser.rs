@@ -434,6 +434,44 @@ async fn the_web_app_identifies_a_photo_shows_it_in_3d_and_keeps_the_inventory()
         "only the refused request: {logged:#?}"
     );
     click(&browser, "#problem-close").await;
+
+    // Edit it: the version read is sent with the change.
+    click(
+        &browser,
+        "#modules-table tr[data-serial=\"WEB-001\"] td.actions button",
+    )
+    .await;
+    until(
+        &browser,
+        "document.getElementById('module-tags').textContent.includes('tag36h11')",
+        wait,
+    )
+    .await;
+    type_into(&browser, "#module-bus", "99").await;
+    click(&browser, "#module-save").await;
+    until(
+        &browser,
+        "!document.getElementById('module-serial').disabled",
+        wait,
+    )
+    .await;
+    let edited = app
+        .send(
+            reqwest::Method::GET,
+            "/v1/modules/WEB-001",
+            None,
+            &[("x-api-key", &secret)],
+        )
+        .await;
+    assert_eq!(
+        (
+            edited.body["bus_id"].clone(),
+            edited.body["version"].clone()
+        ),
+        (json!(99), json!(2)),
+        "{}",
+        edited.body
+    );
     click(&browser, "#modules-table tr[data-serial=\"WEB-001\"] .pick").await;
     click(&browser, "#labels-button").await;
     until(

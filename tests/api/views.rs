@@ -417,6 +417,20 @@ async fn a_scan_answers_after_every_photo_and_closes_into_an_identification() {
         (overlay.width(), overlay.height()),
         (photo.width(), photo.height())
     );
+    let (status, _, small) = app
+        .get_bytes(&format!("/v1/scans/{id}/overlay.png?photo=3&max_side=200"))
+        .await;
+    assert_eq!(status, 200);
+    let small = image::load_from_memory(&small).unwrap();
+    assert_eq!(
+        small.width().max(small.height()),
+        200,
+        "scaled to the longer side"
+    );
+    let bad = app
+        .get(&format!("/v1/scans/{id}/overlay.png?max_side=0"))
+        .await;
+    assert_eq!(bad.status, 400, "{}", bad.body);
     let missing = app
         .get(&format!("/v1/scans/{id}/overlay.png?photo=4"))
         .await;

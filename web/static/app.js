@@ -5,6 +5,8 @@ import { RobotViewer } from './viewer.js';
 
 const $ = (id) => document.getElementById(id);
 const KEY_STORE = 'chainsight-api-key';
+// Overlays are fetched at most this large: a phone need not load a 12 MP PNG.
+const OVERLAY_SIDE = 1600;
 
 // ---- the API ---------------------------------------------------------------------------
 
@@ -280,7 +282,7 @@ async function showIdentifyAnswer(answer) {
   $('progress-list').append(el('li', {}, el('span', { class: 'badge', 'data-status': answer.status }, answer.status), ' ', answer.chain || '(nothing placed)', ` — ${answer.modules?.length || 0} modules`));
   const last = identify.scan.photo_count - 1;
   $('overlay-caption').textContent = `Photo ${last + 1} of ${identify.scan.photo_count}, with what the service read in it`;
-  setImage($('overlay'), await api(`/v1/scans/${identify.scan.id}/overlay.png?photo=${last}`, { as: 'blob' }));
+  setImage($('overlay'), await api(`/v1/scans/${identify.scan.id}/overlay.png?photo=${last}&max_side=${OVERLAY_SIDE}`, { as: 'blob' }));
   showModel(identify, 'viewer', 'joint-sliders', answer);
   const downloads = [];
   if (answer.urdf) downloads.push(downloadLink(answer.urdf, 'robot.urdf', 'Download URDF'));
@@ -380,7 +382,7 @@ async function openIdentification(id) {
     }
     describeAnswer(answer, 'detail');
     const count = record.photo?.count || 1;
-    const showPhoto = async (k) => attempt(async () => setImage($('detail-overlay'), await api(`/v1/identifications/${id}/overlay.png?photo=${k}`, { as: 'blob' })));
+    const showPhoto = async (k) => attempt(async () => setImage($('detail-overlay'), await api(`/v1/identifications/${id}/overlay.png?photo=${k}&max_side=${OVERLAY_SIDE}`, { as: 'blob' })));
     $('detail-photos').replaceChildren(...(count > 1 ? Array.from({ length: count }, (_, k) => el('button', { type: 'button', class: 'quiet', on: { click: () => showPhoto(k) } }, `Photo ${k + 1}`)) : []));
     await showPhoto(0);
     const urdf = answer.modules?.length ? await api(`/v1/identifications/${id}/urdf`, { as: 'text' }) : null;
@@ -444,6 +446,8 @@ async function loadModules(more = false) {
 function editModule(m) {
   inventory.editing = m;
   $('module-form-title').textContent = `Edit ${m.serial} (version ${m.version})`;
+  $('module-tags').textContent = `Tags: ${m.tags.map((t) => `${t.family} ${t.tag_id} (${t.slot})`).join(', ')}`;
+  $('module-tags').hidden = false;
   $('module-serial').value = m.serial;
   $('module-serial').disabled = true;
   $('module-type').value = m.type;
@@ -460,6 +464,7 @@ function stopEditing() {
   inventory.editing = null;
   $('module-form').reset();
   $('module-form-title').textContent = 'Register a module';
+  $('module-tags').hidden = true;
   $('module-serial').disabled = false;
   $('module-type').disabled = false;
   $('module-save').textContent = 'Register';
