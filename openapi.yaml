@@ -3030,6 +3030,10 @@ components:
         id:
           type: string
         state:
+          description: |
+            `open` takes photos. `closed`: closed by `/close` (`identification_id` names the
+            record made), or left without a new photo for `CHAINSIGHT_SCAN_IDLE_S` seconds
+            (its last answer stays, its photos are deleted, `identification_id` is null).
           type: string
           enum: [open, closed]
         photo_count:

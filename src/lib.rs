@@ -52,6 +52,7 @@ pub async fn prepare(settings: Settings) -> anyhow::Result<http::AppState> {
         );
     }
     db::identifications::purge_expired_photos(&pool).await?;
+    db::scans::close_idle(&pool, settings.scan_idle_s).await?;
     let workers = Arc::new(workers::WorkerPool::new(
         settings.worker_count(),
         settings.queue_depth,

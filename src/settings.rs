@@ -89,6 +89,11 @@ pub struct Settings {
     )]
     pub photo_retention_s: u64,
 
+    /// An open scan to which no photo was added for this long, seconds, is closed as it
+    /// stands and its photos are deleted (a phone that walked away leaves nothing behind).
+    #[arg(long, env = "CHAINSIGHT_SCAN_IDLE_S", default_value_t = 24 * 3600)]
+    pub scan_idle_s: u64,
+
     /// How long a client may take to send a request's headers, seconds; past it the
     /// connection is closed (a client that trickles headers cannot hold a connection).
     #[arg(long, env = "CHAINSIGHT_HEADER_READ_TIMEOUT_S", default_value_t = 10)]

@@ -234,3 +234,28 @@ pub async fn link_identification(
     tx.commit().await?;
     Ok(())
 }
+
+/// Closes every open scan not changed for `idle_s` seconds and deletes its photos; the number
+/// closed. Such a scan keeps its last answer but makes no identification.
+pub async fn close_idle(pool: &SqlitePool, idle_s: u64) -> Result<u64> {
+    let mut tx = super::begin_write(pool).await?;
+    let closed = sqlx::query(
+        "UPDATE scans SET state = 'closed',
+             closed_at = strftime('%Y-%m-%dT%H:%M:%fZ', 'now'),
+             updated_at = strftime('%Y-%m-%dT%H:%M:%fZ', 'now')
+         WHERE state = 'open'
+           AND updated_at <= strftime('%Y-%m-%dT%H:%M:%fZ', 'now', ?)",
+    )
+    .bind(format!("-{idle_s} seconds"))
+    .execute(&mut *tx)
+    .await?
+    .rows_affected();
+    sqlx::query(
+        "DELETE FROM scan_photos
+         WHERE scan_id IN (SELECT id FROM scans WHERE state = 'closed')",
+    )
+    .execute(&mut *tx)
+    .await?;
+    tx.commit().await?;
+    Ok(closed)
+}

@@ -117,6 +117,11 @@ pub async fn create(
             "`async` is an option of /v1/identify; a scan answers each photo as it comes".into(),
         ));
     }
+    // Scans left idle are closed as each new one starts (and at start-up).
+    let idle = scans::close_idle(&state.pool, state.settings.scan_idle_s).await?;
+    if idle > 0 {
+        tracing::info!(closed = idle, "idle scans closed and their photos deleted");
+    }
     let id = uuid::Uuid::now_v7().to_string();
     let owner = caller.key.as_deref();
     scans::create(&state.pool, &id, &stored_options(&options), owner).await?;
@@ -345,6 +350,12 @@ pub async fn overlay(
         return Err(ApiError::PhotoExpired(format!(
             "scan {id} is closed: its photos are under {}/overlay.png",
             super::identifications::url(identification)
+        )));
+    }
+    if scan.closed {
+        return Err(ApiError::PhotoExpired(format!(
+            "scan {id} was closed after {} s without a new photo; its photos are deleted",
+            state.settings.scan_idle_s
         )));
     }
     let Some(result) = scan.result.filter(|_| i64::from(index) < scan.photo_count) else {

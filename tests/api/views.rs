@@ -475,3 +475,47 @@ async fn a_scan_answers_after_every_photo_and_closes_into_an_identification() {
     );
     assert_eq!(upload(photos[2].clone(), "late").await.status, 409);
 }
+
+#[tokio::test]
+async fn a_scan_left_idle_is_closed_and_its_photos_deleted() {
+    let app = crate::helpers::spawn_app_with(|s| s.scan_idle_s = 1).await;
+    let photo = std::fs::read("examples/fig8a-manipulator.jpg").unwrap();
+    let options = json!({ "fx": 1171.5121418959693 });
+    let idle = app.post("/v1/scans", options.clone()).await;
+    let id = idle.body["id"].as_str().unwrap().to_string();
+    let added = app
+        .send_raw(
+            reqwest::Method::POST,
+            &format!("/v1/scans/{id}/photos"),
+            "image/jpeg",
+            photo.clone(),
+        )
+        .await;
+    assert_eq!(added.status, 200, "{}", added.body);
+    assert_eq!(app.rows("scan_photos").await, 1);
+
+    tokio::time::sleep(std::time::Duration::from_millis(2100)).await;
+    // The next scan started closes the idle one.
+    let next = app.post("/v1/scans", options).await;
+    assert_eq!(next.status, 201);
+    let closed = app.get(&format!("/v1/scans/{id}")).await;
+    assert_eq!(closed.body["state"], "closed", "{}", closed.body);
+    assert!(closed.body["closed_at"].is_string());
+    assert!(closed.body["identification_id"].is_null());
+    assert_eq!(
+        closed.body["result"]["status"], "complete",
+        "its last answer stays"
+    );
+    assert_eq!(app.rows("scan_photos").await, 0, "its photos are gone");
+    let overlay = app.get(&format!("/v1/scans/{id}/overlay.png")).await;
+    assert_eq!(overlay.status, 410, "{}", overlay.body);
+    let late = app
+        .send_raw(
+            reqwest::Method::POST,
+            &format!("/v1/scans/{id}/photos"),
+            "image/jpeg",
+            photo,
+        )
+        .await;
+    assert_eq!(late.status, 409, "{}", late.body);
+}
