@@ -296,12 +296,12 @@ fn main() {
         "recall: of the expected tags, found by the answer's path (in brackets: by the C detector at decimate 1)"
     );
     println!();
-    println!(
-        "| scene | decode | detect | pose | chain | total | total, detector on 2 threads | C dec 1 | C dec 2 | total / C dec 2 | recall | corner error mean / max px | answer |"
-    );
-    println!("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |");
     // `--chain-only`: just the growth table below (for profiling the chain stage).
     if !std::env::args().any(|a| a == "--chain-only") {
+        println!(
+            "| scene | decode | detect | pose | chain | total | total, detector on 2 threads | C dec 1 | C dec 2 | total / C dec 2 | recall | corner error mean / max px | answer |"
+        );
+        println!("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |");
         let mut cases = vec![
             rendered("12 MP arm, near", arm, (4000, 3000), Some(0.45), 0),
             rendered("12 MP arm, far", arm, (4000, 3000), Some(2.0), 1),

@@ -20,6 +20,18 @@ pub trait Problem {
     fn moved(&self, at: &Self::Point, step: &[f64]) -> Self::Point;
     /// The forward-difference step for parameter `k` at `at`.
     fn difference_step(&self, at: &Self::Point, k: usize) -> f64;
+    /// The residuals at `moved`, which is `at` moved along parameter `k` alone; `r` are those
+    /// at `at`. A problem that knows which residuals such a step cannot change may copy them
+    /// from `r` (they must come out exactly as `residuals(moved)` would give them).
+    fn residuals_moved_along(
+        &self,
+        _at: &Self::Point,
+        moved: &Self::Point,
+        _k: usize,
+        _r: &DVector<f64>,
+    ) -> Vec<f64> {
+        self.residuals(moved)
+    }
 }
 
 /// When the solver stops.
@@ -60,7 +72,7 @@ pub fn jacobian<P: Problem>(problem: &P, at: &P::Point, r: &DVector<f64>) -> DMa
     for c in 0..dim {
         let h = problem.difference_step(at, c);
         step[c] = h;
-        let moved = problem.residuals(&problem.moved(at, &step));
+        let moved = problem.residuals_moved_along(at, &problem.moved(at, &step), c, r);
         step[c] = 0.0;
         for (i, (m, r)) in moved.iter().zip(r.iter()).enumerate() {
             jacobian[(i, c)] = (m - r) / h;

@@ -86,19 +86,29 @@ pub fn weighted_residuals(
     pose: &Isometry3<f64>,
     tags: &[&TagObservation],
 ) -> Vec<f64> {
-    let mut out = residuals(camera, pose, tags);
-    for (t, tag) in tags.iter().enumerate() {
-        let trust = compactness(&tag.corners).powi(2);
-        for k in 0..4 {
-            let (i, j) = (t * 8 + 2 * k, t * 8 + 2 * k + 1);
-            let e2 = out[i] * out[i] + out[j] * out[j];
-            // Scaling a residual by sqrt(w) makes its square the Cauchy cost's local weight.
-            let w = (trust / (1.0 + e2)).sqrt();
-            out[i] *= w;
-            out[j] *= w;
-        }
+    let mut out = Vec::with_capacity(tags.len() * 8);
+    for tag in tags {
+        let from = out.len();
+        push_residuals(&mut out, camera, pose, tag);
+        weigh(&mut out[from..], trust(tag));
     }
     out
+}
+
+/// How far a tag's corners are trusted (squared compactness: thin, edge-on quads less).
+pub fn trust(tag: &TagObservation) -> f64 {
+    compactness(&tag.corners).powi(2)
+}
+
+/// Scales one tag's eight residuals by sqrt(w), w = trust / (1 + e²) per corner, which makes
+/// a residual's square the Cauchy cost's local weight.
+pub fn weigh(residuals: &mut [f64], trust: f64) {
+    for corner in residuals.chunks_exact_mut(2) {
+        let e2 = corner[0] * corner[0] + corner[1] * corner[1];
+        let w = (trust / (1.0 + e2)).sqrt();
+        corner[0] *= w;
+        corner[1] *= w;
+    }
 }
 
 /// Residuals of every corner of `tags` under `pose` (T_camera_link); far ones for points
@@ -106,21 +116,32 @@ pub fn weighted_residuals(
 pub fn residuals(camera: &Camera, pose: &Isometry3<f64>, tags: &[&TagObservation]) -> Vec<f64> {
     let mut out = Vec::with_capacity(tags.len() * 8);
     for tag in tags {
-        let model = square_corners(tag.size);
-        for (k, corner) in model.iter().enumerate() {
-            match project(camera, &(pose * tag.slot), corner) {
-                Some(p) => {
-                    out.push(p.x - tag.corners[k][0]);
-                    out.push(p.y - tag.corners[k][1]);
-                }
-                None => {
-                    out.push(1e4);
-                    out.push(1e4);
-                }
+        push_residuals(&mut out, camera, pose, tag);
+    }
+    out
+}
+
+/// One tag's eight corner residuals under `pose`, appended to `out`.
+pub fn push_residuals(
+    out: &mut Vec<f64>,
+    camera: &Camera,
+    pose: &Isometry3<f64>,
+    tag: &TagObservation,
+) {
+    let model = square_corners(tag.size);
+    let slot = pose * tag.slot;
+    for (k, corner) in model.iter().enumerate() {
+        match project(camera, &slot, corner) {
+            Some(p) => {
+                out.push(p.x - tag.corners[k][0]);
+                out.push(p.y - tag.corners[k][1]);
+            }
+            None => {
+                out.push(1e4);
+                out.push(1e4);
             }
         }
     }
-    out
 }
 
 /// RMS over corners of an (x, y) residual list, pixels.

@@ -17,7 +17,7 @@
 
 use std::collections::HashMap;
 
-use nalgebra::{Isometry3, Translation3, Unit, UnitQuaternion, Vector3};
+use nalgebra::{Isometry3, Matrix3, Translation3, Unit, UnitQuaternion, Vector3};
 use serde::Serialize;
 
 use super::{ChainParams, ObservedLink, ObservedModule};
@@ -215,51 +215,92 @@ fn view(
 
 /// Eq. 3 between two frames, with rotation and position tolerances.
 pub fn mismatch(x: &Isometry3<f64>, y: &Isometry3<f64>, sigma_r: f64, sigma_t: f64) -> f64 {
-    let rotation = (x.rotation.to_rotation_matrix().matrix()
-        - y.rotation.to_rotation_matrix().matrix())
-    .norm_squared();
-    let offset = (x.translation.vector - y.translation.vector).norm_squared();
-    rotation / (2.0 * sigma_r * sigma_r) + offset / (sigma_t * sigma_t)
+    Frame::of(x).mismatch(&Frame::of(y), sigma_r, sigma_t)
 }
 
-/// Minimises `f` over a box of at most two angles: a grid, then a pattern search from the
-/// best grid point. Hand-written because it is twenty lines and the cost is a smooth, cheap,
-/// low-dimensional trigonometric function with several minima, where a grid start matters
-/// more than the local method.
-fn minimize(f: impl Fn(&[f64]) -> f64, bounds: &[(f64, f64)]) -> (Vec<f64>, f64) {
-    if bounds.is_empty() {
-        return (Vec::new(), f(&[]));
+/// A frame as Eq. 3 reads it: rotation matrix and translation.
+struct Frame {
+    rotation: Matrix3<f64>,
+    translation: Vector3<f64>,
+}
+
+impl Frame {
+    fn of(pose: &Isometry3<f64>) -> Self {
+        Frame {
+            rotation: pose.rotation.to_rotation_matrix().into_inner(),
+            translation: pose.translation.vector,
+        }
     }
-    let step = if bounds.len() == 1 {
+
+    fn mismatch(&self, other: &Frame, sigma_r: f64, sigma_t: f64) -> f64 {
+        let rotation = (self.rotation - other.rotation).norm_squared();
+        let offset = (self.translation - other.translation).norm_squared();
+        rotation / (2.0 * sigma_r * sigma_r) + offset / (sigma_t * sigma_t)
+    }
+}
+
+/// The grid spacing for one free angle, or for two.
+fn grid_step(dimensions: usize) -> f64 {
+    if dimensions == 1 {
         1f64.to_radians()
     } else {
         4f64.to_radians()
+    }
+}
+
+/// Evenly spaced angles over `(lo, hi)`, ends included, at most `step` apart.
+fn axis_points((lo, hi): (f64, f64), step: f64) -> Vec<f64> {
+    let n = ((hi - lo) / step).ceil().max(1.0) as usize;
+    (0..=n)
+        .map(|k| lo + (hi - lo) * k as f64 / n as f64)
+        .collect()
+}
+
+/// The cheapest reading of a connection of `va` to `vb` at `rz` over the free joint angles
+/// (`bounds`: `va`'s, then `vb`'s): a grid, then a pattern search from the best grid point.
+/// Hand-written because it is a few lines and the cost is a smooth, cheap, low-dimensional
+/// trigonometric function with several minima, where a grid start matters more than the
+/// local method. The grid separates: each of its frames depends on one side's angle alone, so
+/// each is computed once per grid value and the grid compares them.
+fn cheapest_reading(
+    va: &FlangeView,
+    vb: &FlangeView,
+    rz: &Isometry3<f64>,
+    bounds: &[(f64, f64)],
+    sigma_r: f64,
+    sigma_t: f64,
+) -> (Vec<f64>, f64) {
+    let split = |t: &[f64]| {
+        let mut it = t.iter().copied();
+        let ta = va.joint.as_ref().map(|_| it.next().unwrap_or(0.0));
+        let tb = vb.joint.as_ref().map(|_| it.next().unwrap_or(0.0));
+        (ta.unwrap_or(0.0), tb.unwrap_or(0.0))
     };
-    let axis_points = |(lo, hi): (f64, f64)| -> Vec<f64> {
-        let n = ((hi - lo) / step).ceil().max(1.0) as usize;
-        (0..=n)
-            .map(|k| lo + (hi - lo) * k as f64 / n as f64)
-            .collect()
+    let cost_at = |t: &[f64]| {
+        let (ta, tb) = split(t);
+        mismatch(&(va.at(ta) * rz), &vb.at(tb), sigma_r, sigma_t)
     };
-    let grids: Vec<Vec<f64>> = bounds.iter().map(|b| axis_points(*b)).collect();
+    if bounds.is_empty() {
+        return (Vec::new(), cost_at(&[]));
+    }
+    let step = grid_step(bounds.len());
+    let grid = |view: &FlangeView| {
+        view.bounds()
+            .map_or_else(|| vec![0.0], |b| axis_points(b, step))
+    };
+    let (grid_a, grid_b) = (grid(va), grid(vb));
+    let frames_a: Vec<Frame> = grid_a
+        .iter()
+        .map(|&t| Frame::of(&(va.at(t) * rz)))
+        .collect();
+    let frames_b: Vec<Frame> = grid_b.iter().map(|&t| Frame::of(&vb.at(t))).collect();
     let mut best = (vec![0.0; bounds.len()], f64::INFINITY);
-    let mut point = vec![0.0; bounds.len()];
-    let mut visit = |point: &[f64]| {
-        let v = f(point);
-        if v < best.1 {
-            best = (point.to_vec(), v);
-        }
-    };
-    if grids.len() == 1 {
-        for &x in &grids[0] {
-            visit(&[x]);
-        }
-    } else {
-        for &x in &grids[0] {
-            for &y in &grids[1] {
-                point[0] = x;
-                point[1] = y;
-                visit(&point);
+    for (x, frame_a) in grid_a.iter().zip(&frames_a) {
+        for (y, frame_b) in grid_b.iter().zip(&frames_b) {
+            let v = frame_a.mismatch(frame_b, sigma_r, sigma_t);
+            if v < best.1 {
+                let point = [va.joint.as_ref().map(|_| *x), vb.joint.as_ref().map(|_| *y)];
+                best = (point.into_iter().flatten().collect(), v);
             }
         }
     }
@@ -271,7 +312,7 @@ fn minimize(f: impl Fn(&[f64]) -> f64, bounds: &[(f64, f64)]) -> (Vec<f64>, f64)
             for sign in [-1.0, 1.0] {
                 let mut trial = x.clone();
                 trial[d] = (trial[d] + sign * h).clamp(bounds[d].0, bounds[d].1);
-                let v = f(&trial);
+                let v = cost_at(&trial);
                 if v < value {
                     x = trial;
                     value = v;
@@ -348,13 +389,14 @@ pub fn candidates(
                                     .map(move |vb| (va, vb))
                             })
                             .map(|(va, vb)| {
-                                let cost_at = |t: &[f64]| {
-                                    let (ta, tb) = split(t);
-                                    let x = va.at(ta.unwrap_or(0.0)) * rz;
-                                    let y = vb.at(tb.unwrap_or(0.0));
-                                    mismatch(&x, &y, params.rotation_tolerance, sigma_t)
-                                };
-                                minimize(cost_at, &bounds)
+                                cheapest_reading(
+                                    va,
+                                    vb,
+                                    &rz,
+                                    &bounds,
+                                    params.rotation_tolerance,
+                                    sigma_t,
+                                )
                             })
                             .min_by(|x, y| x.1.total_cmp(&y.1))
                             .expect("one view each at least");

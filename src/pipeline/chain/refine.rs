@@ -8,9 +8,8 @@ use nalgebra::{Isometry3, UnitQuaternion, Vector3};
 use super::{LinkTag, ObservedModule, ViewCamera};
 use crate::least_squares::{self, Solution};
 use crate::model::Robot;
-use crate::pipeline::pose::{
-    TagObservation, perturb, pose_difference_step, residuals, rms, weighted_residuals,
-};
+use crate::model::kinematics::Kinematics;
+use crate::pipeline::pose::{self, TagObservation, perturb, pose_difference_step, rms};
 
 /// Pixels: the floor on the corner noise used for the joint angles' σ.
 const MIN_CORNER_SIGMA: f64 = 0.1;
@@ -98,6 +97,8 @@ struct Placed<'a> {
     id: u32,
     view: usize,
     tag: &'a TagObservation,
+    /// `pose::trust` of the tag, computed once.
+    trust: f64,
 }
 
 /// The link with the most tags: its observed pose gives the base pose to start from, and the
@@ -139,17 +140,51 @@ impl ChainProblem<'_> {
         let k = self.robot.forward(&state.angles);
         let mut out = Vec::with_capacity(self.placed.len() * 8);
         for p in &self.placed {
-            let camera = &self.views[p.view].camera;
-            let link = state.views[p.view]
-                * state.base
-                * k.link(p.module, p.link).unwrap_or_else(Isometry3::identity);
-            if weighted {
-                out.extend(weighted_residuals(camera, &link, &[p.tag]));
+            self.push_tag(&mut out, state, k.link(p.module, p.link), p, weighted);
+        }
+        out
+    }
+
+    /// The weighted residuals at `state` (links at `kinematics`), copying from `earlier` the
+    /// eight of every tag whose link is where it was there: `earlier` are the weighted
+    /// residuals at links `then`, with the same base and views as `state`. A link whose pose
+    /// comes out bit for bit the same has the same residuals, so this equals
+    /// `corner_residuals(state, true)` exactly; it only skips recomputing them.
+    fn residuals_reusing(
+        &self,
+        state: &ChainState,
+        kinematics: &Kinematics,
+        then: &Kinematics,
+        earlier: &[f64],
+    ) -> Vec<f64> {
+        let mut out = Vec::with_capacity(self.placed.len() * 8);
+        for (t, p) in self.placed.iter().enumerate() {
+            let link = kinematics.link(p.module, p.link);
+            if link == then.link(p.module, p.link) {
+                out.extend_from_slice(&earlier[t * 8..t * 8 + 8]);
             } else {
-                out.extend(residuals(camera, &link, &[p.tag]));
+                self.push_tag(&mut out, state, link, p, true);
             }
         }
         out
+    }
+
+    /// One placed tag's eight residuals at `state`, its link at `link` in the base frame.
+    fn push_tag(
+        &self,
+        out: &mut Vec<f64>,
+        state: &ChainState,
+        link: Option<Isometry3<f64>>,
+        p: &Placed,
+        weighted: bool,
+    ) {
+        let camera = &self.views[p.view].camera;
+        let link = state.views[p.view] * state.base * link.unwrap_or_else(Isometry3::identity);
+        let from = out.len();
+        pose::push_residuals(out, camera, &link, p.tag);
+        if weighted {
+            pose::weigh(&mut out[from..], p.trust);
+        }
     }
 
     /// Index of the first joint parameter.
@@ -198,6 +233,24 @@ impl least_squares::Problem for ChainProblem<'_> {
             views,
             angles,
         }
+    }
+
+    /// A joint's step moves only the links after it: every other tag's residuals are copied.
+    fn residuals_moved_along(
+        &self,
+        at: &ChainState,
+        moved: &ChainState,
+        k: usize,
+        r: &nalgebra::DVector<f64>,
+    ) -> Vec<f64> {
+        if k < self.joints_from() || moved.base != at.base || moved.views != at.views {
+            return self.residuals(moved);
+        }
+        let (then, now) = (
+            self.robot.forward(&at.angles),
+            self.robot.forward(&moved.angles),
+        );
+        self.residuals_reusing(moved, &now, &then, r.as_slice())
     }
 
     fn difference_step(&self, at: &ChainState, k: usize) -> f64 {
@@ -313,6 +366,7 @@ fn place_tags<'a>(observed: &'a [ObservedModule], of: &[usize]) -> Vec<Placed<'a
                     id: t.id,
                     view: t.view,
                     tag: &t.observation,
+                    trust: pose::trust(&t.observation),
                 })
             })
         })
@@ -443,33 +497,42 @@ fn scan_joint(
 ) -> Vec<(ChainState, f64)> {
     let robot = problem.robot;
     let current = robot.forward(&here.angles);
+    let at_here = problem.corner_residuals(here, true);
+    let sum_of_squares = |r: Vec<f64>| r.iter().map(|v| v * v).sum::<f64>();
     let samples: Vec<(ChainState, f64)> = (0..SCAN_SAMPLES)
         .map(|k| joint.lower + (joint.upper - joint.lower) * k as f64 / (SCAN_SAMPLES - 1) as f64)
         .map(|theta| {
             let mut angles = here.angles.clone();
             angles[j] = theta;
-            let mut bases = vec![here.base];
+            let kinematics = robot.forward(&angles);
+            // The base held: the links before the joint keep their residuals.
+            let held = ChainState {
+                base: here.base,
+                views: here.views.clone(),
+                angles: angles.clone(),
+            };
+            let cost =
+                sum_of_squares(problem.residuals_reusing(&held, &kinematics, &current, &at_here));
+            let mut best = (held, cost);
+            // Or the anchor link held, where turning the joint moves it (and the base with it).
             if let Some(anchor) = anchor
                 && let (Some(now), Some(then)) = (
                     current.link(anchor.module, anchor.link),
-                    robot.forward(&angles).link(anchor.module, anchor.link),
+                    kinematics.link(anchor.module, anchor.link),
                 )
+                && now != then
             {
-                bases.push(here.base * now * then.inverse());
+                let state = ChainState {
+                    base: here.base * now * then.inverse(),
+                    views: here.views.clone(),
+                    angles,
+                };
+                let c = problem.cost(&state);
+                if c < best.1 {
+                    best = (state, c);
+                }
             }
-            bases
-                .into_iter()
-                .map(|base| {
-                    let state = ChainState {
-                        base,
-                        views: here.views.clone(),
-                        angles: angles.clone(),
-                    };
-                    let c = problem.cost(&state);
-                    (state, c)
-                })
-                .min_by(|x, y| x.1.total_cmp(&y.1))
-                .expect("at least the held base")
+            best
         })
         .collect();
     let mut valleys: Vec<(ChainState, f64)> = (0..samples.len())
