@@ -167,6 +167,24 @@ fn time(runs: usize, mut f: impl FnMut()) -> f64 {
     )
 }
 
+/// The pipeline's entry on the case's photo, as a worker runs it.
+fn identify_once(
+    case: &Case,
+    catalog: &Catalog,
+    detectors: &mut Detectors,
+) -> pipeline::Identification {
+    let inventory: &dyn TagInventory = &case.inventory;
+    let mut context = Context {
+        catalog,
+        inventory,
+        limits: LIMITS,
+        detectors,
+        cancel: &Cancel::default(),
+    };
+    let view = View::new(&case.jpeg, &case.options, None);
+    pipeline::identify(&[view], &case.options, &mut context).expect("identify")
+}
+
 fn run_case(case: &Case, catalog: &Catalog, runs: usize) {
     let gray = intake(&case.jpeg, LIMITS).unwrap().gray;
     let baseline = |decimate: f32| {
@@ -182,28 +200,22 @@ fn run_case(case: &Case, catalog: &Catalog, runs: usize) {
     let (c2, _) = baseline(2.0);
 
     let mut detectors = Detectors::new(FamilyLimits::only("tag36h11", 2));
-    let cancel = Cancel::default();
-    let inventory: &dyn TagInventory = &case.inventory;
-    let mut stages: HashMap<&'static str, Vec<f64>> = HashMap::new();
+    // Not timed: the first use builds the detector's decode table, as a worker does once.
+    drop(identify_once(case, catalog, &mut detectors));
+    let mut stages: HashMap<String, Vec<f64>> = HashMap::new();
     let mut totals = Vec::new();
     let mut found = Vec::new();
     let mut status = String::new();
     for _ in 0..runs {
-        let mut context = Context {
-            catalog,
-            inventory,
-            limits: LIMITS,
-            detectors: &mut detectors,
-            cancel: &cancel,
-        };
-        let view = View::new(&case.jpeg, &case.options, None);
         let start = Instant::now();
-        let done = pipeline::identify(&[view], &case.options, &mut context).expect("identify");
+        let done = identify_once(case, catalog, &mut detectors);
         totals.push(start.elapsed().as_secs_f64() * 1e3);
         let answer = serde_json::to_value(&done.answer).unwrap();
         for (stage, t) in answer["timings_ms"].as_object().unwrap() {
-            let stage: &'static str = Box::leak(stage.clone().into_boxed_str());
-            stages.entry(stage).or_default().push(t.as_f64().unwrap());
+            stages
+                .entry(stage.clone())
+                .or_default()
+                .push(t.as_f64().unwrap());
         }
         found = done.photos[0]
             .located
@@ -219,17 +231,7 @@ fn run_case(case: &Case, catalog: &Catalog, runs: usize) {
     }
     // The same with the detector on two threads, as a worker runs it when the other is idle.
     detectors.set_threads(2);
-    let lent = time(runs, || {
-        let mut context = Context {
-            catalog,
-            inventory,
-            limits: LIMITS,
-            detectors: &mut detectors,
-            cancel: &cancel,
-        };
-        let view = View::new(&case.jpeg, &case.options, None);
-        drop(pipeline::identify(&[view], &case.options, &mut context).expect("identify"));
-    });
+    let lent = time(runs, || drop(identify_once(case, catalog, &mut detectors)));
     let stage = |name: &str| stages.get(name).map_or(0.0, |v| median(v.clone()));
     let total = median(totals);
     let (recall, mean, max) = score(&found, &case.expected);

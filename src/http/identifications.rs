@@ -600,16 +600,27 @@ pub async fn overlay(
                 state.settings.photo_retention_s
             ))
         })?;
+    overlay_png(&state, photo, result, index, max_side).await
+}
+
+/// Photo `index` with `result` drawn on it, as a PNG answer, drawn on a worker.
+pub(super) async fn overlay_png(
+    state: &AppState,
+    photo: Vec<u8>,
+    result: Value,
+    index: u32,
+    max_side: Option<u32>,
+) -> ApiResult<Response> {
     let png = state
         .workers
-        .run(deadline(&state), move |_, _| {
+        .run(deadline(state), move |_, _| {
             draw_overlay(&photo, &result, index as usize, max_side)
         })
         .await??;
     Ok(([(header::CONTENT_TYPE, "image/png")], png).into_response())
 }
 
-pub(super) fn draw_overlay(
+fn draw_overlay(
     photo: &[u8],
     result: &Value,
     index: usize,

@@ -24,8 +24,7 @@ use super::auth::Caller;
 use super::error::{ApiError, ApiResult};
 use super::extract::{ApiJson, ApiPath, ApiQuery};
 use super::identifications::{
-    OverlayQuery, SERVICE_VERSION, draw_overlay, hex, idempotency_key, photos_sha256,
-    stored_options,
+    OverlayQuery, SERVICE_VERSION, hex, idempotency_key, overlay_png, photos_sha256, stored_options,
 };
 use super::photo_job::{PhotoJob, deadline};
 use super::photo_request::PhotoRequest;
@@ -367,11 +366,5 @@ pub async fn overlay(
     let photo = scans::photo(&state.pool, &id, index)
         .await?
         .ok_or_else(|| ApiError::NotFound(format!("scan {id} has no photo {index}")))?;
-    let png = state
-        .workers
-        .run(deadline(&state), move |_, _| {
-            draw_overlay(&photo, &result, index as usize, max_side)
-        })
-        .await??;
-    Ok(([(header::CONTENT_TYPE, "image/png")], png).into_response())
+    overlay_png(&state, photo, result, index, max_side).await
 }
