@@ -49,18 +49,9 @@ async fn the_first_key_ends_the_open_demo_and_roles_decide_what_a_key_may_do() {
     let closed = app.get("/v1/access").await;
     assert_eq!(closed.status, 200);
     assert_eq!(closed.body, json!({"keys_required": true, "key": null}));
-    let known = app
-        .send(Method::GET, "/v1/access", None, &[("x-api-key", &admin)])
-        .await;
+    let known = app.get_with_key("/v1/access", &admin).await;
     assert_eq!(known.body["key"], json!({"name": "admin", "role": "admin"}));
-    let unknown = app
-        .send(
-            Method::GET,
-            "/v1/access",
-            None,
-            &[("x-api-key", "csk_not-a-key")],
-        )
-        .await;
+    let unknown = app.get_with_key("/v1/access", "csk_not-a-key").await;
     assert_eq!(unknown.status, 200);
     assert_eq!(unknown.body["key"], Value::Null);
 
@@ -99,14 +90,7 @@ async fn the_first_key_ends_the_open_demo_and_roles_decide_what_a_key_may_do() {
     assert_eq!(no_key.status, 401);
     assert_eq!(app.get("/healthz").await.status, 200);
     assert_eq!(app.get("/readyz").await.status, 200);
-    let wrong = app
-        .send(
-            Method::GET,
-            "/v1/modules",
-            None,
-            &[("x-api-key", "csk_nope")],
-        )
-        .await;
+    let wrong = app.get_with_key("/v1/modules", "csk_nope").await;
     assert_eq!(wrong.status, 401);
 
     let reader = make_key(&app, Some(&admin), "dashboard", "reader").await;
@@ -169,18 +153,9 @@ async fn the_first_key_ends_the_open_demo_and_roles_decide_what_a_key_may_do() {
         )
         .await;
     assert_eq!(revoked.status, 204);
-    let reply = app
-        .send(
-            Method::GET,
-            "/v1/modules",
-            None,
-            &[("x-api-key", &inventory)],
-        )
-        .await;
+    let reply = app.get_with_key("/v1/modules", &inventory).await;
     assert_eq!(reply.status, 401);
-    let listed = app
-        .send(Method::GET, "/v1/keys", None, &[("x-api-key", &admin)])
-        .await;
+    let listed = app.get_with_key("/v1/keys", &admin).await;
     let names: Vec<&str> = listed.body["items"]
         .as_array()
         .unwrap()
@@ -208,22 +183,13 @@ async fn identifications_are_seen_by_their_key_and_by_readers_and_the_audit_name
     let location = made.header("location").unwrap().to_string();
     for (key, status) in [(&phone, 200), (&tablet, 404), (&reader, 200), (&admin, 200)] {
         for path in [location.clone(), format!("{location}/urdf")] {
-            let reply = app
-                .send(Method::GET, &path, None, &[("x-api-key", key)])
-                .await;
+            let reply = app.get_with_key(&path, key).await;
             assert_eq!(reply.status, status, "{path}");
         }
     }
     let count = |body: &Value| body["items"].as_array().unwrap().len();
     for (key, n) in [(&phone, 1), (&tablet, 0), (&reader, 1)] {
-        let listed = app
-            .send(
-                Method::GET,
-                "/v1/identifications",
-                None,
-                &[("x-api-key", key)],
-            )
-            .await;
+        let listed = app.get_with_key("/v1/identifications", key).await;
         assert_eq!(count(&listed.body), n);
     }
     let scan = app
@@ -236,9 +202,7 @@ async fn identifications_are_seen_by_their_key_and_by_readers_and_the_audit_name
         .await;
     assert_eq!(scan.status, 201);
     let scan_url = scan.header("location").unwrap().to_string();
-    let other = app
-        .send(Method::GET, &scan_url, None, &[("x-api-key", &tablet)])
-        .await;
+    let other = app.get_with_key(&scan_url, &tablet).await;
     assert_eq!(
         other.status, 404,
         "another operator's scan does not exist for it"
@@ -264,12 +228,7 @@ async fn identifications_are_seen_by_their_key_and_by_readers_and_the_audit_name
         .await;
     assert_eq!(patched.status, 200);
     let trail = app
-        .send(
-            Method::GET,
-            "/v1/audit?resource=/v1/modules/T-901",
-            None,
-            &[("x-api-key", &reader)],
-        )
+        .get_with_key("/v1/audit?resource=/v1/modules/T-901", &reader)
         .await;
     assert_eq!(trail.status, 200, "{}", trail.body);
     let items = trail.body["items"].as_array().unwrap();
@@ -279,12 +238,7 @@ async fn identifications_are_seen_by_their_key_and_by_readers_and_the_audit_name
     assert_eq!(items[0]["detail"]["changes"]["notes"], "on arm 3");
     assert_eq!(items[1]["action"], "module.create");
     let by_admin = app
-        .send(
-            Method::GET,
-            "/v1/audit?key=admin&action=key.create",
-            None,
-            &[("x-api-key", &reader)],
-        )
+        .get_with_key("/v1/audit?key=admin&action=key.create", &reader)
         .await;
     assert_eq!(count(&by_admin.body), 4, "the four keys the admin made");
 }
@@ -324,9 +278,7 @@ async fn a_service_on_another_address_is_never_open_and_keys_have_a_rate() {
     .unwrap();
     let key = out.lines().last().unwrap().to_string();
     assert!(key.starts_with("csk_"));
-    let reply = app
-        .send(Method::GET, "/v1/modules", None, &[("x-api-key", &key)])
-        .await;
+    let reply = app.get_with_key("/v1/modules", &key).await;
     assert_eq!(reply.status, 200);
 
     let limited = spawn_app_with(|s| {

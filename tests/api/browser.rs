@@ -218,17 +218,6 @@ fn share_changed(a: &[[u8; 3]], b: &[[u8; 3]]) -> f64 {
     changed as f64 / a.len().max(1) as f64
 }
 
-/// A module as the API gives it, read with the test's key.
-async fn module(app: &TestApp, key: &str, serial: &str) -> crate::helpers::Reply {
-    app.send(
-        reqwest::Method::GET,
-        &format!("/v1/modules/{serial}"),
-        None,
-        &[("x-api-key", key)],
-    )
-    .await
-}
-
 async fn go(browser: &Client, app: &TestApp, page: &str) {
     browser
         .goto(&format!("{}/#{page}", app.base))
@@ -408,7 +397,7 @@ async fn the_web_app_identifies_a_photo_shows_it_in_3d_and_keeps_the_inventory()
         wait,
     )
     .await;
-    let stored = module(&app, &secret, "WEB-001").await;
+    let stored = app.get_with_key("/v1/modules/WEB-001", &secret).await;
     assert_eq!(stored.status, 200, "{}", stored.body);
     assert_eq!(stored.body["notes"], "registered from the browser test");
 
@@ -459,7 +448,7 @@ async fn the_web_app_identifies_a_photo_shows_it_in_3d_and_keeps_the_inventory()
         wait,
     )
     .await;
-    let edited = module(&app, &secret, "WEB-001").await;
+    let edited = app.get_with_key("/v1/modules/WEB-001", &secret).await;
     assert_eq!(
         (
             edited.body["bus_id"].clone(),

@@ -127,6 +127,12 @@ impl TestApp {
         self.send(reqwest::Method::GET, path, None, &[]).await
     }
 
+    /// A GET that names an API key.
+    pub async fn get_with_key(&self, path: &str, key: &str) -> Reply {
+        self.send(reqwest::Method::GET, path, None, &[("x-api-key", key)])
+            .await
+    }
+
     pub async fn post(&self, path: &str, body: Value) -> Reply {
         self.send(reqwest::Method::POST, path, Some(body), &[])
             .await
