@@ -894,11 +894,13 @@ paths:
             default: tag36h11
         - name: decimate
           in: query
+          description: |
+            Quad detection on an image this many times smaller (1 = full resolution). Without
+            it, chosen from the tags found (see `DetectionPasses`).
           schema:
             type: number
             minimum: 1
             maximum: 8
-            default: 1.5
         - name: sigma
           in: query
           schema:
@@ -1082,11 +1084,13 @@ paths:
             default: tag36h11
         - name: decimate
           in: query
+          description: |
+            Quad detection on an image this many times smaller (1 = full resolution). Without
+            it, chosen from the tags found (see `DetectionPasses`).
           schema:
             type: number
             minimum: 1
             maximum: 8
-            default: 1.5
         - name: sigma
           in: query
           schema:
@@ -3073,7 +3077,7 @@ components:
     PhotoAnswer:
       type: object
       additionalProperties: false
-      required: [photo, registration, shared_links, agreeing_links, reason, camera_in_base, rms_px, image, camera, tags, rejected, timings_ms]
+      required: [photo, registration, shared_links, agreeing_links, reason, camera_in_base, rms_px, image, camera, tags, rejected, detection_passes, timings_ms]
       properties:
         photo:
           description: Its index, in the order the photos were given.
@@ -3117,6 +3121,8 @@ components:
           type: array
           items:
             $ref: "#/components/schemas/RejectedTag"
+        detection_passes:
+          $ref: "#/components/schemas/DetectionPasses"
         timings_ms:
           type: object
           additionalProperties:
@@ -3264,10 +3270,40 @@ components:
           $ref: "#/components/schemas/Corners"
         reason:
           type: string
+    DetectionPasses:
+      description: |
+        How the detector read the photo. Without `decimate`, the decimation is chosen from the
+        tags found: a pass at decimate 2 over the whole image; then, when the tags found say
+        that a smaller tag of the robot could have been missed, a pass at 1.5 or 1 over the
+        part of the image where the robot can be; and every tag not yet read at full
+        resolution is read again at decimate 1 in a window around it (the README's "Automatic
+        decimation"). With `decimate`, one pass at that decimation over the whole image.
+      type: array
+      items:
+        type: object
+        additionalProperties: false
+        required: [decimate, regions, tags]
+        properties:
+          decimate:
+            type: number
+          regions:
+            description: The parts of the image read, each `[x0, y0, x1, y1]` pixels (x1, y1 exclusive).
+            type: array
+            items:
+              type: array
+              items:
+                type: integer
+                minimum: 0
+              minItems: 4
+              maxItems: 4
+          tags:
+            description: Tags the pass found (for the window pass, tags read again).
+            type: integer
+            minimum: 0
     DetectionAnswer:
       type: object
       additionalProperties: false
-      required: [image, camera, poses_unavailable, tags, rejected, links, warnings, timings_ms]
+      required: [image, camera, poses_unavailable, tags, rejected, links, warnings, detection_passes, timings_ms]
       properties:
         image:
           $ref: "#/components/schemas/ImageInfo"
@@ -3314,6 +3350,8 @@ components:
           type: array
           items:
             type: string
+        detection_passes:
+          $ref: "#/components/schemas/DetectionPasses"
         timings_ms:
           type: object
           additionalProperties:

@@ -1,11 +1,14 @@
 //! The decimation sweep: tag recall and detection time against `decimate`, on rendered scenes
-//! whose tags span about 30 to 400 pixels. `cargo bench --bench decimation`
+//! whose tags span about 30 to 600 pixels, and the automatic choice (no `decimate`) beside them.
+//! `cargo bench --bench decimation`
 
 mod common;
 
 use std::time::Instant;
 
-use chainsight::pipeline::detect::{AprilTagDetector, DetectorConfig, TagDetector};
+use chainsight::catalog::DefaultCatalog;
+use chainsight::model::Catalog;
+use chainsight::pipeline::detect::{AprilTagDetector, DetectorConfig, TagDetector, TagScale, auto};
 use chainsight::pipeline::intake::{Limits, intake};
 
 fn main() {
@@ -35,7 +38,9 @@ fn main() {
                 .filter(|t| t.visible && t.pixels >= 30.0)
                 .map(|t| (t.id, t.pixels))
                 .collect();
-            scenes.push((gray, visible));
+            let tags = common::numbered_tags(&scene.robot);
+            let inventory = common::inventory(&scene.robot, &tags);
+            scenes.push((gray, visible, inventory));
         }
     }
     let sizes: Vec<f64> = scenes
@@ -59,7 +64,7 @@ fn main() {
         .unwrap();
         let (mut found, mut total, mut small_found, mut small_total) = (0, 0, 0, 0);
         let start = Instant::now();
-        for (gray, visible) in &scenes {
+        for (gray, visible, _) in &scenes {
             let ids: Vec<u32> = detector.detect(gray).iter().map(|d| d.id).collect();
             for (id, px) in visible {
                 total += 1;
@@ -78,4 +83,34 @@ fn main() {
             100.0 * small_found as f64 / small_total.max(1) as f64
         );
     }
+    // The automatic choice (what a request without `decimate` gets), with the scenes' inventory.
+    let catalog: Catalog = DefaultCatalog::load().unwrap().into();
+    let scale = TagScale::of(&catalog);
+    let mut detector = AprilTagDetector::new(DetectorConfig::default()).unwrap();
+    let (mut found, mut total, mut small_found, mut small_total) = (0, 0, 0, 0);
+    let start = Instant::now();
+    for (gray, visible, inventory) in &scenes {
+        let mut sizes = |ids: &[u32]| {
+            ids.iter()
+                .filter_map(|id| inventory.get(id).map(|r| (*id, r.slot.size)))
+                .collect()
+        };
+        let (tags, _) = auto::detect(&mut detector, gray, scale, &mut sizes);
+        let ids: Vec<u32> = tags.iter().map(|d| d.id).collect();
+        for (id, px) in visible {
+            total += 1;
+            let hit = ids.contains(id);
+            found += usize::from(hit);
+            if *px < 60.0 {
+                small_total += 1;
+                small_found += usize::from(hit);
+            }
+        }
+    }
+    let per_scene = start.elapsed().as_secs_f64() * 1000.0 / scenes.len() as f64;
+    println!(
+        "| auto | {:.1} % | {:.1} % | {per_scene:.0} ms |",
+        100.0 * found as f64 / total as f64,
+        100.0 * small_found as f64 / small_total.max(1) as f64
+    );
 }

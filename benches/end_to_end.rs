@@ -154,6 +154,32 @@ fn score(found: &[[[f64; 2]; 4]], expected: &Expected) -> (f64, f64, f64) {
     )
 }
 
+/// How the answer's tags compare with the C detector's at full resolution on the same image:
+/// how many of its tags the answer has, and the largest corner distance between the two.
+fn against_full_resolution(found: &[[[f64; 2]; 4]], full: &[[[f64; 2]; 4]]) -> String {
+    let centre = |c: &[[f64; 2]; 4]| {
+        [
+            c.iter().map(|p| p[0]).sum::<f64>() / 4.0,
+            c.iter().map(|p| p[1]).sum::<f64>() / 4.0,
+        ]
+    };
+    let (mut shared, mut worst) = (0, 0.0f64);
+    for f in full {
+        let c = centre(f);
+        let near = found.iter().find(|g| {
+            let d = centre(g);
+            (d[0] - c[0]).hypot(d[1] - c[1]) < 2.0
+        });
+        if let Some(g) = near {
+            shared += 1;
+            for k in 0..4 {
+                worst = worst.max((g[k][0] - f[k][0]).hypot(g[k][1] - f[k][1]));
+            }
+        }
+    }
+    format!("{shared} of {} / {worst:.3}", full.len())
+}
+
 /// Milliseconds of `f`, median of `runs`.
 fn time(runs: usize, mut f: impl FnMut()) -> f64 {
     median(
@@ -236,8 +262,9 @@ fn run_case(case: &Case, catalog: &Catalog, runs: usize) {
     let total = median(totals);
     let (recall, mean, max) = score(&found, &case.expected);
     let (recall1, ..) = score(&found1, &case.expected);
+    let from_full = against_full_resolution(&found, &found1);
     println!(
-        "| {} | {:.1} | {:.1} | {:.1} | {:.1} | **{:.1}** | {:.1} | {:.1} | {:.1} | {:.2} | {:.0} % ({:.0} %) | {:.3} / {:.2} | {} |",
+        "| {} | {:.1} | {:.1} | {:.1} | {:.1} | **{:.1}** | {:.1} | {:.1} | {:.1} | {:.2} | {:.0} % ({:.0} %) | {:.3} / {:.2} | {} | {} |",
         case.label,
         stage("decode"),
         stage("detect"),
@@ -252,6 +279,7 @@ fn run_case(case: &Case, catalog: &Catalog, runs: usize) {
         recall1 * 100.0,
         mean,
         max,
+        from_full,
         status.trim()
     );
 }
@@ -301,9 +329,11 @@ fn main() {
     // `--chain-only`: just the growth table below (for profiling the chain stage).
     if !std::env::args().any(|a| a == "--chain-only") {
         println!(
-            "| scene | decode | detect | pose | chain | total | total, detector on 2 threads | C dec 1 | C dec 2 | total / C dec 2 | recall | corner error mean / max px | answer |"
+            "| scene | decode | detect | pose | chain | total | total, detector on 2 threads | C dec 1 | C dec 2 | total / C dec 2 | recall | corner error mean / max px | tags of C dec 1 found / largest corner distance px | answer |"
         );
-        println!("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |");
+        println!(
+            "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"
+        );
         let mut cases = vec![
             rendered("12 MP arm, near", arm, (4000, 3000), Some(0.45), 0),
             rendered("12 MP arm, far", arm, (4000, 3000), Some(2.0), 1),

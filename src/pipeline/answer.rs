@@ -12,6 +12,7 @@ use super::chain::search::BaseRule;
 use super::chain::{
     ChainResult, ChainStatus, ExpectationCheck, Gap, ObservedModule, OpenEnd, Tree, Unattached,
 };
+use super::detect::DetectionPass;
 use super::fuse::{Fused, PhotoRegistration};
 use super::intake::Format;
 use super::lookup::{LocatedTag, RejectedTag};
@@ -53,6 +54,8 @@ pub struct DetectionAnswer {
     pub rejected: Vec<RejectedTag>,
     pub links: Vec<LinkAnswer>,
     pub warnings: Vec<String>,
+    /// How the detector read the image: its decimation and region in each pass.
+    pub detection_passes: Vec<DetectionPass>,
     pub timings_ms: Timings,
 }
 
@@ -106,6 +109,7 @@ pub fn detections(photo: Photo) -> DetectionAnswer {
         rejected: photo.rejected,
         links,
         warnings: photo.warnings,
+        detection_passes: photo.detection_passes,
         timings_ms: photo.timings,
     }
 }
@@ -175,6 +179,8 @@ pub struct PhotoAnswer {
     pub camera: Option<CameraUsed>,
     pub tags: Vec<LocatedTag>,
     pub rejected: Vec<RejectedTag>,
+    /// How the detector read the photo: its decimation and region in each pass.
+    pub detection_passes: Vec<DetectionPass>,
     pub timings_ms: Timings,
 }
 
@@ -320,6 +326,7 @@ pub fn identification(
                 camera: p.camera.clone(),
                 tags: kept_tags(p),
                 rejected: p.rejected.clone(),
+                detection_passes: p.detection_passes.clone(),
                 timings_ms: p.timings.clone(),
             }
         })

@@ -37,7 +37,7 @@ pub use options::PhotoOptions;
 
 use camera::{CameraUsed, Intrinsics, NamedCamera};
 use chain::{ChainResult, LinkTag, ObservedLink, ObservedModule};
-use detect::{DetectorError, Detectors, TagDetector};
+use detect::{DetectionPass, DetectorError, Detectors, Region, TagDetector, TagScale};
 use intake::{Intake, IntakeError, Limits};
 use lookup::{LocatedTag, ModuleStatus, RejectedTag, TagInventory};
 use pose::{LinkEstimate, TagObservation};
@@ -149,6 +149,8 @@ pub struct Photo {
     pub camera: Option<CameraUsed>,
     /// Why there are no link poses, when there are none.
     pub poses_unavailable: Option<String>,
+    /// How the detector read the image (one pass, or the automatic coarse and fine ones).
+    pub detection_passes: Vec<DetectionPass>,
     pub located: Vec<LocatedTag>,
     pub rejected: Vec<RejectedTag>,
     pub estimates: Vec<LinkEstimate>,
@@ -186,7 +188,32 @@ pub fn examine(
     context.cancel.check()?;
 
     let start = Instant::now();
-    let detections = context.detectors.get(&config)?.detect(&intake.gray);
+    let detector = context.detectors.get(&config)?;
+    let inventory = context.inventory;
+    let (detections, detection_passes) = match options.decimate {
+        Some(decimate) => {
+            let found = detector.detect(&intake.gray);
+            let pass = DetectionPass {
+                decimate,
+                regions: vec![Region::whole(&intake.gray)],
+                tags: found.len(),
+            };
+            (found, vec![pass])
+        }
+        // The inventory's tag sizes scale the choice; an ID it cannot resolve here is left
+        // unscaled (the lookup below reports a failing inventory).
+        None => detect::auto::detect(
+            detector,
+            &intake.gray,
+            TagScale::of(context.catalog),
+            &mut |ids| {
+                inventory
+                    .resolve(&config.family, ids)
+                    .map(|found| found.into_iter().map(|(id, r)| (id, r.slot.size)).collect())
+                    .unwrap_or_default()
+            },
+        ),
+    };
     timings.insert("detect", ms(start));
     context.cancel.check()?;
 
@@ -215,6 +242,7 @@ pub fn examine(
         intake,
         camera,
         poses_unavailable,
+        detection_passes,
         located,
         rejected,
         estimates,

@@ -657,3 +657,124 @@ async fn without_intrinsics_the_exif_focal_length_gives_an_estimated_camera() {
         "poses from the estimate"
     );
 }
+
+/// Every tag of an answer, found or rejected: (ID, corners), in one order.
+fn all_tags(body: &Value) -> Vec<(u64, Vec<[f64; 2]>)> {
+    let mut tags: Vec<(u64, Vec<[f64; 2]>)> = ["tags", "rejected"]
+        .iter()
+        .flat_map(|k| body[*k].as_array().unwrap().iter())
+        .map(|t| (t["id"].as_u64().unwrap(), crate::helpers::corners(t)))
+        .collect();
+    tags.sort_by(|a, b| {
+        (a.0, a.1[0][1], a.1[0][0])
+            .partial_cmp(&(b.0, b.1[0][1], b.1[0][0]))
+            .unwrap()
+    });
+    tags
+}
+
+#[tokio::test]
+async fn automatic_decimation_reads_the_tags_of_a_full_resolution_pass() {
+    let app = spawn_app().await;
+    let dir = tempfile::tempdir().unwrap();
+    // Near with large tags (the coarse pass is enough; each tag is read again in a window) and
+    // a 1 MP view with small ones (a finer pass over the robot's part of the image).
+    for (seed, camera, finer_region) in [
+        (
+            4,
+            r#"{"width": 2400, "height": 1800, "distance": 0.7}"#,
+            false,
+        ),
+        (5, r#"{"width": 1152, "height": 864}"#, true),
+    ] {
+        let (png, truth) = scene(&app, dir.path(), "I-T'0-T'0-A0-t0-i0-g0", seed, camera).await;
+        let auto = detect(&app, &intrinsics(&truth), "image/png", png.clone()).await;
+        let full = detect(
+            &app,
+            &format!("{}&decimate=1", intrinsics(&truth)),
+            "image/png",
+            png,
+        )
+        .await;
+        assert_eq!(auto.status, 200, "{}", auto.body);
+        assert_eq!(full.status, 200, "{}", full.body);
+        let passes = auto.body["detection_passes"].as_array().unwrap();
+        let (width, height) = (
+            truth["camera"]["width"].as_u64().unwrap(),
+            truth["camera"]["height"].as_u64().unwrap(),
+        );
+        assert_eq!(passes[0]["decimate"], 2.0, "{passes:?}");
+        assert_eq!(
+            passes[0]["regions"][0],
+            serde_json::json!([0, 0, width, height])
+        );
+        let last = passes.last().unwrap();
+        assert_eq!(last["decimate"], 1.0, "{passes:?}");
+        if finer_region {
+            let region = &last["regions"][0];
+            let area = (region[2].as_u64().unwrap() - region[0].as_u64().unwrap())
+                * (region[3].as_u64().unwrap() - region[1].as_u64().unwrap());
+            assert!(
+                area < width * height,
+                "seed {seed}: the finer pass read the whole image: {passes:?}"
+            );
+        } else {
+            assert_eq!(passes.len(), 2, "{passes:?}");
+            assert!(
+                last["regions"].as_array().unwrap().len() >= 4,
+                "a window per tag: {passes:?}"
+            );
+        }
+        let (a, f) = (all_tags(&auto.body), all_tags(&full.body));
+        assert_eq!(
+            full.body["detection_passes"],
+            serde_json::json!([{"decimate": 1.0, "regions": [[0, 0, width, height]], "tags": f.len()}])
+        );
+        assert!(a.len() >= 5, "seed {seed}: {} tags", a.len());
+        // The rule provides for tags up to 60° from facing the camera: a tag the full pass
+        // found and this one did not must be seen more steeply (shorter side under half the
+        // longer).
+        let sides = |c: &[[f64; 2]]| -> Vec<f64> {
+            (0..4)
+                .map(|k| (c[k][0] - c[(k + 1) % 4][0]).hypot(c[k][1] - c[(k + 1) % 4][1]))
+                .collect()
+        };
+        let same = |x: &(u64, Vec<[f64; 2]>), y: &(u64, Vec<[f64; 2]>)| {
+            x.0 == y.0 && (x.1[0][0] - y.1[0][0]).hypot(x.1[0][1] - y.1[0][1]) < 5.0
+        };
+        let mut compared = 0;
+        for y in &f {
+            let Some(x) = a.iter().find(|x| same(x, y)) else {
+                let s = sides(&y.1);
+                let (short, long) = (
+                    s.iter().copied().fold(f64::MAX, f64::min),
+                    s.iter().copied().fold(0.0, f64::max),
+                );
+                assert!(
+                    short < 0.5 * long,
+                    "seed {seed}: tag {} ({short:.0} × {long:.0} px) was missed",
+                    y.0
+                );
+                continue;
+            };
+            compared += 1;
+            for k in 0..4 {
+                let d = (x.1[k][0] - y.1[k][0]).hypot(x.1[k][1] - y.1[k][1]);
+                assert!(
+                    d < 0.1,
+                    "seed {seed}: tag {} corner {k} is {d:.3} px from full resolution's",
+                    x.0
+                );
+            }
+        }
+        assert!(
+            compared + 1 >= f.len(),
+            "seed {seed}: {compared} of {} tags",
+            f.len()
+        );
+        assert!(
+            a.iter().all(|x| f.iter().any(|y| same(x, y))),
+            "seed {seed}: a tag the full pass did not find"
+        );
+    }
+}

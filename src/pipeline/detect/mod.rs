@@ -1,7 +1,12 @@
-//! Detect: AprilTags in a gray image, behind a small trait so another detector can be added.
+//! Detect: AprilTags in a gray image, behind a small trait so another detector can be added;
+//! `auto` chooses the decimation from the tags found when a request names none.
+
+pub mod auto;
 
 use image::GrayImage;
 use serde::{Deserialize, Serialize};
+
+pub use auto::{DetectionPass, Region, TagScale};
 
 /// A tag the detector found.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -300,9 +305,15 @@ impl AprilTagDetector {
     }
 }
 
-impl TagDetector for AprilTagDetector {
-    fn detect(&mut self, gray: &GrayImage) -> Vec<Detection> {
-        let (w, h) = (gray.width() as usize, gray.height() as usize);
+impl AprilTagDetector {
+    /// Tags inside `region` of the image (`[x0, y0, x1, y1]` pixels), at the configured
+    /// decimation, in image coordinates. A tag cut by the region's edge is not found.
+    pub fn detect_region(&mut self, gray: &GrayImage, region: Region) -> Vec<Detection> {
+        let [x0, y0, x1, y1] = region
+            .clamped(gray.width(), gray.height())
+            .0
+            .map(|v| v as usize);
+        let (w, h) = (x1 - x0, y1 - y0);
         // No tag fits in fewer pixels, and the C library crashes on tiny images.
         if w < MIN_SIDE || h < MIN_SIDE {
             return Vec::new();
@@ -312,9 +323,17 @@ impl TagDetector for AprilTagDetector {
         };
         let stride = image.stride();
         let buffer = image.as_slice_mut();
-        for (row, pixels) in gray.as_raw().chunks_exact(w.max(1)).enumerate() {
-            buffer[row * stride..row * stride + w].copy_from_slice(pixels);
+        let full = gray.width() as usize;
+        for (row, pixels) in gray
+            .as_raw()
+            .chunks_exact(full)
+            .skip(y0)
+            .take(h)
+            .enumerate()
+        {
+            buffer[row * stride..row * stride + w].copy_from_slice(&pixels[x0..x1]);
         }
+        let shift = |p: [f64; 2]| [p[0] + x0 as f64, p[1] + y0 as f64];
         let mut found: Vec<Detection> = self
             .detector
             .detect(&image)
@@ -325,17 +344,27 @@ impl TagDetector for AprilTagDetector {
                 id: d.id() as u32,
                 hamming: d.hamming() as u32,
                 decision_margin: d.decision_margin(),
-                corners: d.corners(),
-                center: d.center(),
+                corners: d.corners().map(shift),
+                center: shift(d.center()),
             })
             .collect();
-        // One order whatever the number of threads the C library split the image over.
-        found.sort_by(|a, b| {
-            (a.id, a.center[1], a.center[0])
-                .partial_cmp(&(b.id, b.center[1], b.center[0]))
-                .unwrap_or(std::cmp::Ordering::Equal)
-        });
+        sort_detections(&mut found);
         found
+    }
+}
+
+/// One order whatever the number of threads the C library split the image over.
+fn sort_detections(found: &mut [Detection]) {
+    found.sort_by(|a, b| {
+        (a.id, a.center[1], a.center[0])
+            .partial_cmp(&(b.id, b.center[1], b.center[0]))
+            .unwrap_or(std::cmp::Ordering::Equal)
+    });
+}
+
+impl TagDetector for AprilTagDetector {
+    fn detect(&mut self, gray: &GrayImage) -> Vec<Detection> {
+        self.detect_region(gray, Region::whole(gray))
     }
 }
 

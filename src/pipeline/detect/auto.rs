@@ -1,0 +1,368 @@
+//! The decimation chosen from the tags found, when a request names none: a coarse pass over
+//! the whole image, then a finer pass only where the robot can be and only when the tags
+//! found say that a smaller one could have been missed.
+//!
+//! The rule. The C detector finds a tag whose shorter side spans at least [`LIMIT_PX`]
+//! pixels of the decimated image (a property of the detector, checked by the test
+//! `the_detector_finds_tags_down_to_its_limit` on clean synthetic tags at several in-plane
+//! rotations and foreshortenings). Every tag of the robot has one of the catalog's sizes, so a
+//! tag the inventory knows, found with its longer side `s` px (about its size facing the
+//! camera), says that a tag of the catalog's smallest size at the same distance spans
+//! `s · smallest / its size`, and, seen [`STEEPEST_VIEW_DEG`] from facing the camera, `cos` of
+//! that on its shorter side. (Tags the inventory does not know say nothing of sizes: the rule
+//! then looks for tags as small as the smallest found.) If that smallest tag, over all the
+//! tags found, clears the limit at the coarse decimation, the coarse pass found what there is.
+//! If not, a second pass reads the image at the largest decimation (1.5 or 1) at which it
+//! does, over the part of the image where the robot's other tags can be: around each of its
+//! tags found, two modules' extent at that tag's scale (a module none of whose tags the coarse
+//! pass found is attached to one whose tags it did). Then every tag not yet read at full
+//! resolution is read again at decimate 1 in a window around it, so that the corners are
+//! those of a full-resolution pass (coarse to fine: quads found cheaply, corners as accurate
+//! as ever). A coarse pass that finds nothing leaves nothing to scale from: the whole image is
+//! read again at the fixed default.
+//!
+//! Tags farther from the camera than the farthest found, or seen more steeply than
+//! [`STEEPEST_VIEW_DEG`], may be missed; send `decimate` to read the whole image at one
+//! decimation.
+
+use std::collections::HashMap;
+
+use image::GrayImage;
+use serde::Serialize;
+
+use super::{AprilTagDetector, Detection, DetectorConfig, sort_detections};
+use crate::model::Catalog;
+
+/// The coarse pass's decimation (the C library decimates by whole factors or by 1.5).
+pub const COARSE_DECIMATE: f32 = 2.0;
+
+/// Shorter side, in pixels of the decimated image, at which the detector still finds a tag.
+pub const LIMIT_PX: f64 = 12.0;
+
+/// The steepest view of a tag the rule provides for, degrees from facing the camera.
+pub const STEEPEST_VIEW_DEG: f64 = 60.0;
+
+/// A rectangle of the image, `[x0, y0, x1, y1]` pixels (x1, y1 exclusive).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+pub struct Region(pub [u32; 4]);
+
+impl Region {
+    pub fn whole(gray: &GrayImage) -> Self {
+        Region([0, 0, gray.width(), gray.height()])
+    }
+
+    /// The part of it inside a `width` × `height` image.
+    pub fn clamped(self, width: u32, height: u32) -> Self {
+        let [x0, y0, x1, y1] = self.0;
+        let (x1, y1) = (x1.min(width), y1.min(height));
+        Region([x0.min(x1), y0.min(y1), x1, y1])
+    }
+
+    /// The same with its top-left corner moved up and left to a multiple of [`ALIGN`].
+    pub fn aligned(self) -> Self {
+        let [x0, y0, x1, y1] = self.0;
+        Region([x0 - x0 % ALIGN, y0 - y0 % ALIGN, x1, y1])
+    }
+}
+
+/// One reading of the image by the detector: how it was decimated, where and what it found.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct DetectionPass {
+    pub decimate: f32,
+    /// The parts of the image read (one, or a window around each tag read again).
+    pub regions: Vec<Region>,
+    pub tags: usize,
+}
+
+/// What the catalog says of the sizes of tags and modules, the rule's scale.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TagScale {
+    /// Sides of the smallest and largest tags on any module type, metres.
+    pub smallest_tag: f64,
+    pub largest_tag: f64,
+    /// A bound on any module's size, metres: the largest distance two of its frames (input,
+    /// outputs, tool, tags) can be apart.
+    pub module_extent: f64,
+}
+
+impl TagScale {
+    /// The catalog's scale; `None` when no module type has a tag.
+    pub fn of(catalog: &Catalog) -> Option<Self> {
+        let sizes = catalog
+            .types
+            .values()
+            .flat_map(|t| t.tag_slots.iter().map(|s| s.size));
+        let (smallest_tag, largest_tag) =
+            sizes.fold((f64::MAX, 0.0f64), |(lo, hi), s| (lo.min(s), hi.max(s)));
+        let distance = |xyz: [f64; 3]| xyz.iter().map(|v| v * v).sum::<f64>().sqrt();
+        // Two frames of a module are at most the sum of their distances from its origin apart,
+        // whatever its joint angle: the sum of its two farthest frames bounds its size.
+        let module_extent = catalog
+            .types
+            .values()
+            .map(|t| {
+                let mut reach: Vec<f64> = std::iter::once(distance(t.input.origin.xyz))
+                    .chain(t.outputs.iter().map(|o| distance(o.origin.xyz)))
+                    .chain(t.tool_frame.iter().map(|f| distance(f.origin.xyz)))
+                    .chain(t.tag_slots.iter().map(|s| distance(s.origin.xyz)))
+                    .collect();
+                reach.sort_by(|a, b| b.total_cmp(a));
+                reach.iter().take(2).sum::<f64>()
+            })
+            .fold(0.0f64, f64::max);
+        (largest_tag > 0.0 && smallest_tag <= largest_tag).then_some(TagScale {
+            smallest_tag,
+            largest_tag,
+            module_extent,
+        })
+    }
+}
+
+fn side(a: [f64; 2], b: [f64; 2]) -> f64 {
+    (a[0] - b[0]).hypot(a[1] - b[1])
+}
+
+/// The longer side of a detected quad, pixels.
+fn longer_side(d: &Detection) -> f64 {
+    (0..4)
+        .map(|k| side(d.corners[k], d.corners[(k + 1) % 4]))
+        .fold(0.0, f64::max)
+}
+
+/// A tag found and, when the inventory knows its ID, its side in metres.
+struct Scaled<'a> {
+    tag: &'a Detection,
+    size: Option<f64>,
+}
+
+/// The robot's tags among those found: the ones the inventory knows, or all of them when it
+/// knows none (an unregistered robot, or `/v1/detections` on any tags).
+fn robot_tags<'a>(found: &'a [Detection], sizes: &HashMap<u32, f64>) -> Vec<Scaled<'a>> {
+    let known: Vec<Scaled> = found
+        .iter()
+        .filter_map(|tag| sizes.get(&tag.id).map(|&s| Scaled { tag, size: Some(s) }))
+        .collect();
+    if known.is_empty() {
+        found.iter().map(|tag| Scaled { tag, size: None }).collect()
+    } else {
+        known
+    }
+}
+
+/// The decimation at which the smallest tag the robot may show at the distance of the
+/// farthest tag found still clears the detector's limit (see the module's text). Tags the
+/// inventory does not know say nothing of the catalog's sizes: the rule then looks for tags
+/// as small as the smallest found.
+fn needed_decimation(robot: &[Scaled], scale: Option<TagScale>) -> f64 {
+    let smallest = robot
+        .iter()
+        .map(|t| match (scale, t.size) {
+            (Some(scale), Some(size)) => longer_side(t.tag) / size * scale.smallest_tag,
+            _ => longer_side(t.tag),
+        })
+        .fold(f64::MAX, f64::min);
+    smallest * STEEPEST_VIEW_DEG.to_radians().cos() / LIMIT_PX
+}
+
+/// Where the robot's other tags can be: around each of its tags found, two modules' extent at
+/// that tag's scale (a module none of whose tags were found is attached to one whose tags
+/// were: its tags lie within that module's extent and its own of a tag found); the bounding
+/// box of those squares. The whole image when none of the tags found is the inventory's (they
+/// need not be a robot's) or the catalog has no tags.
+fn robot_region(robot: &[Scaled], scale: Option<TagScale>, gray: &GrayImage) -> Region {
+    let Some(scale) = scale else {
+        return Region::whole(gray);
+    };
+    let (mut lo, mut hi) = ([f64::MAX; 2], [f64::MIN; 2]);
+    for t in robot {
+        let Some(size) = t.size else {
+            return Region::whole(gray);
+        };
+        let margin = 2.0 * scale.module_extent * longer_side(t.tag) / size;
+        for p in t.tag.corners {
+            for k in 0..2 {
+                lo[k] = lo[k].min(p[k] - margin);
+                hi[k] = hi[k].max(p[k] + margin);
+            }
+        }
+    }
+    let clip = |v: f64, max: u32| v.clamp(0.0, f64::from(max)) as u32;
+    let (w, h) = (gray.width(), gray.height());
+    Region([
+        clip(lo[0].floor(), w),
+        clip(lo[1].floor(), h),
+        clip(hi[0].ceil(), w),
+        clip(hi[1].ceil(), h),
+    ])
+}
+
+/// The same tag found twice: one ID, centres within a quarter of its side.
+fn same_tag(a: &Detection, b: &Detection) -> bool {
+    a.id == b.id && a.family == b.family && side(a.center, b.center) < longer_side(a) / 4.0
+}
+
+/// The detector's reading at `decimate` over `regions` (each aligned), noted in `passes`;
+/// each tag with the decimation it was read at.
+fn pass(
+    detector: &mut AprilTagDetector,
+    gray: &GrayImage,
+    decimate: f32,
+    regions: Vec<Region>,
+    passes: &mut Vec<DetectionPass>,
+) -> Vec<(Detection, f32)> {
+    detector.detector.set_decimation(decimate);
+    let mut found = Vec::new();
+    for &region in &regions {
+        found.extend(
+            detector
+                .detect_region(gray, region)
+                .into_iter()
+                .map(|d| (d, decimate)),
+        );
+    }
+    passes.push(DetectionPass {
+        decimate,
+        regions,
+        tags: found.len(),
+    });
+    found
+}
+
+/// Tags of the image at the decimation chosen from the tags found (see the module's text), with
+/// the passes that found them. `sizes` gives the side in metres of the IDs the inventory knows
+/// among those it is asked. The detector's other settings are the configured ones.
+pub fn detect(
+    detector: &mut AprilTagDetector,
+    gray: &GrayImage,
+    scale: Option<TagScale>,
+    sizes: &mut dyn FnMut(&[u32]) -> HashMap<u32, f64>,
+) -> (Vec<Detection>, Vec<DetectionPass>) {
+    let configured = detector.config.decimate;
+    let whole = Region::whole(gray);
+    let mut passes = Vec::new();
+    // Each tag with the decimation it was read at.
+    let mut found = pass(detector, gray, COARSE_DECIMATE, vec![whole], &mut passes);
+    if found.is_empty() {
+        let fixed = DetectorConfig::default().decimate;
+        found = pass(detector, gray, fixed, vec![whole], &mut passes);
+    } else {
+        let tags: Vec<Detection> = found.iter().map(|(d, _)| d.clone()).collect();
+        let ids: Vec<u32> = tags.iter().map(|d| d.id).collect();
+        let robot = robot_tags(&tags, &sizes(&ids));
+        let needed = needed_decimation(&robot, scale);
+        if needed < f64::from(COARSE_DECIMATE) {
+            let fine = if needed >= 1.5 { 1.5 } else { 1.0 };
+            let region = robot_region(&robot, scale, gray).aligned();
+            let finer = pass(detector, gray, fine, vec![region], &mut passes);
+            found.retain(|(c, _)| !finer.iter().any(|(f, _)| same_tag(f, c)));
+            found.extend(finer);
+        }
+    }
+    // Coarse to fine: every tag not read at full resolution is read again there, in a window
+    // around it, so that its corners are those of a full-resolution pass.
+    let coarse: Vec<usize> = (0..found.len()).filter(|&k| found[k].1 > 1.0).collect();
+    if !coarse.is_empty() {
+        detector.detector.set_decimation(1.0);
+        let windows: Vec<Region> = coarse.iter().map(|&k| window(&found[k].0, gray)).collect();
+        let mut read_again = 0;
+        for (&k, &region) in coarse.iter().zip(&windows) {
+            let again = detector.detect_region(gray, region);
+            if let Some(full) = again.into_iter().find(|f| same_tag(f, &found[k].0)) {
+                found[k] = (full, 1.0);
+                read_again += 1;
+            }
+        }
+        passes.push(DetectionPass {
+            decimate: 1.0,
+            regions: windows,
+            tags: read_again,
+        });
+    }
+    detector.detector.set_decimation(configured);
+    let mut tags: Vec<Detection> = found.into_iter().map(|(d, _)| d).collect();
+    sort_detections(&mut tags);
+    (tags, passes)
+}
+
+/// Pixels a region's corner is moved up and left to, so that the detector's tiles (4 pixels
+/// of the decimated image, at decimate 1 or 1.5) fall where they do on the whole image and a
+/// tag inside reads as it does there.
+const ALIGN: u32 = 12;
+
+/// A window around a tag for reading it at full resolution: its bounding box grown by a
+/// quarter of its side (and two tiles) each way.
+fn window(tag: &Detection, gray: &GrayImage) -> Region {
+    let margin = longer_side(tag) / 8.0 + 8.0;
+    let xs = tag.corners.map(|p| p[0]);
+    let ys = tag.corners.map(|p| p[1]);
+    let lo = |v: [f64; 4]| (v.iter().copied().fold(f64::MAX, f64::min) - margin).max(0.0) as u32;
+    let hi = |v: [f64; 4]| {
+        (v.iter().copied().fold(f64::MIN, f64::max) + margin)
+            .max(0.0)
+            .ceil() as u32
+    };
+    Region([lo(xs), lo(ys), hi(xs), hi(ys)])
+        .aligned()
+        .clamped(gray.width(), gray.height())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::pipeline::detect::TagDetector;
+    use crate::tagfamily::TagFamilyCodes;
+
+    /// A tag drawn on mid-grey, its black square `side` pixels across before foreshortening,
+    /// turned by `angle` in the image plane and squeezed to `squash` of its width (a tag seen
+    /// at acos(squash) from facing the camera), 4 × 4 supersampled.
+    fn drawn_tag(id: u32, side: f64, angle: f64, squash: f64) -> GrayImage {
+        let bitmap = TagFamilyCodes::get("tag36h11").unwrap().bitmap(id).unwrap();
+        let cells = f64::from(bitmap.width);
+        let cell = side / f64::from(bitmap.width_at_border);
+        let n = (side * 2.5) as u32 + 40;
+        let centre = f64::from(n) / 2.0;
+        let (sin, cos) = angle.sin_cos();
+        GrayImage::from_fn(n, n, |x, y| {
+            let mut sum = 0.0;
+            for k in 0..16 {
+                let px = f64::from(x) + (f64::from(k % 4) + 0.5) / 4.0 - centre;
+                let py = f64::from(y) + (f64::from(k / 4) + 0.5) / 4.0 - centre;
+                let u = (cos * px + sin * py) / squash / cell + cells / 2.0;
+                let v = (-sin * px + cos * py) / cell + cells / 2.0;
+                sum += if (0.0..cells).contains(&u) && (0.0..cells).contains(&v) {
+                    if bitmap.is_white(u as u32, v as u32) {
+                        230.0
+                    } else {
+                        25.0
+                    }
+                } else {
+                    140.0
+                };
+            }
+            image::Luma([(sum / 16.0) as u8])
+        })
+    }
+
+    #[test]
+    fn the_detector_finds_tags_down_to_its_limit() {
+        let mut detector = AprilTagDetector::new(DetectorConfig::default()).unwrap();
+        for decimate in [1.0f32, 1.5, 2.0] {
+            detector.detector.set_decimation(decimate);
+            for angle in [0.0, 0.35, 0.7] {
+                for squash in [1.0, 0.5] {
+                    for above in [1.0, 1.2, 1.5] {
+                        // The shorter side at the limit (and above it), in full pixels.
+                        let shorter = LIMIT_PX * f64::from(decimate) * above;
+                        let image = drawn_tag(7, shorter / squash, angle, squash);
+                        let found = detector.detect(&image);
+                        assert!(
+                            found.iter().any(|d| d.id == 7),
+                            "decimate {decimate}, turned {angle} rad, squashed to {squash}: \
+                             a tag with a {shorter:.1} px shorter side was not found"
+                        );
+                    }
+                }
+            }
+        }
+    }
+}
