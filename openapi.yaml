@@ -1004,7 +1004,9 @@ paths:
         The base: `base` names it; otherwise, among the modules that can be the base of the
         tree seen, one that is not a tool, then one standing upright on its input, then the
         reading with the fewest inverted modules, then the smallest serial. Every reading of a
-        chain explains the image equally well, so this is a convention; give `base` for a biped.
+        chain explains the image equally well, so this is a convention: the flange such a base
+        stands on is then an open end (a module the photo does not show may be below it), and
+        the answer is `complete` only with `base` or a met `expect`.
 
         Joint angles come with σ; one the image does not fix (nothing seen beyond it) has
         `determined: false` and a null value. Poses of `camera_pose` and `base_pose` are in the
@@ -2881,9 +2883,10 @@ components:
                 type: string
         open_ends:
           description: |
-            Free ports of the tree (a chain end that is not a tool, a hub's empty port): a module
-            the photo does not show could sit there. Without a met `expect`, any makes the
-            answer `partial`.
+            Free ports of the tree (a chain end that is not a tool, a hub's empty port), and the
+            flange the base stands on when the request did not name the base: a module the photo
+            does not show could sit there. Without a met `expect`, any makes the answer
+            `partial`.
           type: array
           items:
             type: object

@@ -268,6 +268,13 @@ async fn the_web_app_identifies_a_photo_shows_it_in_3d_and_keeps_the_inventory()
     .expect("JSON");
     let fx = truth["camera"]["fx"].as_f64().expect("fx").to_string();
     type_into(&browser, "#fx-input", &fx).await;
+    // The robot stands on its I module: said, so the answer may be complete.
+    type_into(
+        &browser,
+        "#base-input",
+        truth["serials"][0].as_str().expect("a serial"),
+    )
+    .await;
     browser
         .find(Locator::Css("#photo-input"))
         .await

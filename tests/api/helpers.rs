@@ -483,6 +483,16 @@ pub fn intrinsics(truth: &Value) -> String {
     )
 }
 
+/// The camera of a scene's truth and its first module as the base, as query parameters: what a
+/// client that knows where the robot stands sends.
+pub fn intrinsics_and_base(truth: &Value) -> String {
+    format!(
+        "{}&base={}",
+        intrinsics(truth),
+        truth["serials"][0].as_str().unwrap()
+    )
+}
+
 /// Render settings for a clean PNG scene of `chain` (or, with `None`, a random robot) with two
 /// distractor tags, written under `dir`.
 pub fn render_args(

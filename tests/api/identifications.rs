@@ -6,7 +6,9 @@ use std::time::{Duration, Instant};
 use reqwest::Method;
 use serde_json::Value;
 
-use crate::helpers::{Reply, TestApp, intrinsics, render, render_args, spawn_app, spawn_app_with};
+use crate::helpers::{
+    Reply, TestApp, intrinsics, intrinsics_and_base, render, render_args, spawn_app, spawn_app_with,
+};
 
 const CHAIN: &str = "I-T'0-T'0-A0-t0-i0-g0";
 const CAMERA: &str = r#"{"width": 1600, "height": 1200, "hfov": 0.9}"#;
@@ -76,7 +78,7 @@ async fn async_identification_idempotency_listing_and_restart() {
     let app = spawn_app().await;
     let dir = tempfile::tempdir().unwrap();
     let (png, truth) = scene(&app, dir.path(), 3).await;
-    let query = intrinsics(&truth);
+    let query = intrinsics_and_base(&truth);
 
     // Synchronous: the answer carries its ID and where its record is.
     let sync = identify(&app, &query, &png, &[]).await;
@@ -227,7 +229,7 @@ async fn a_shutdown_finishes_accepted_identifications_before_it_stops() {
     let app = spawn_app_with(|s| s.workers = Some(1)).await;
     let dir = tempfile::tempdir().unwrap();
     let (png, truth) = scene(&app, dir.path(), 5).await;
-    let query = format!("{}&async=true", intrinsics(&truth));
+    let query = format!("{}&async=true", intrinsics_and_base(&truth));
     let mut locations = Vec::new();
     let mut states = Vec::new();
     for _ in 0..3 {

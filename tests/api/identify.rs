@@ -9,7 +9,8 @@ use serde_json::Value;
 use serde_json::json;
 
 use crate::helpers::{
-    Reply, TestApp, add_hub, hide_modules, intrinsics, render, render_args, spawn_app,
+    Reply, TestApp, add_hub, hide_modules, intrinsics, intrinsics_and_base, render, render_args,
+    spawn_app,
 };
 
 /// The four robots of the paper's Fig. 8 experiments.
@@ -88,16 +89,9 @@ async fn the_papers_four_robots_come_back_exactly() {
     for (seed, chain) in PAPER_ROBOTS.iter().enumerate() {
         let (png, truth) =
             render_scene(&app, dir.path(), Some(chain), seed as u64 + 1, CAMERA_4MP).await;
-        // The arms stand on their first module by the default rule; a biped needs `base`.
-        let query = if chain.starts_with("G'") {
-            format!(
-                "{}&base={}",
-                intrinsics(&truth),
-                truth["serials"][0].as_str().unwrap()
-            )
-        } else {
-            intrinsics(&truth)
-        };
+        // Each stands on its first module, as the request says (without `base` the module the
+        // chain starts from could stand on one the photo does not show).
+        let query = intrinsics_and_base(&truth);
         let reply = identify(&app, &query, png).await;
         assert_eq!(reply.status, 200, "{}", reply.body);
         eprintln!("{chain}: {}", summary(&reply.body));
@@ -354,7 +348,7 @@ async fn overload_gets_503_with_retry_after_and_every_accepted_photo_is_right() 
     let dir = tempfile::tempdir().unwrap();
     let chain = "I-T'0-T0-A0-i0-t0-g0";
     let (png, truth) = render_scene(&app, dir.path(), Some(chain), 2, CAMERA_4MP).await;
-    let query = intrinsics(&truth);
+    let query = intrinsics_and_base(&truth);
     let app = std::sync::Arc::new(app);
     let requests: Vec<_> = (0..8)
         .map(|_| {
@@ -402,7 +396,7 @@ async fn the_identify_command_answers_as_the_service_does() {
     let dir = tempfile::tempdir().unwrap();
     let answer = chainsight::identify_command::run(chainsight::identify_command::IdentifyArgs {
         database: dir.path().join("offline.db"),
-        options: json!({"fx": c["fx"], "fy": c["fy"], "cx": c["cx"], "cy": c["cy"]}).to_string(),
+        options: json!({"fx": c["fx"], "fy": c["fy"], "cx": c["cx"], "cy": c["cy"], "base": truth["serials"][0]}).to_string(),
         photos: vec![photo],
     })
     .await
@@ -412,7 +406,7 @@ async fn the_identify_command_answers_as_the_service_does() {
     assert_eq!(answer["chain"], truth["chain"]);
 
     let app = spawn_app().await;
-    let reply = identify(&app, &intrinsics(&truth), jpeg).await;
+    let reply = identify(&app, &intrinsics_and_base(&truth), jpeg).await;
     assert_eq!(reply.status, 200, "{}", reply.body);
     for key in [
         "status",
@@ -435,8 +429,22 @@ async fn a_chain_end_that_is_not_a_tool_is_open_until_expect_settles_it() {
     let chain = "I-T0-T90";
     let (png, truth) = render_scene(&app, dir.path(), Some(chain), 3, CAMERA_4MP).await;
     let serials = truth_serials(&truth);
-    let query = intrinsics(&truth);
 
+    // Read from the default rule's base, the chain is open at both ends: its first module may
+    // stand on one the photo does not show.
+    let unsaid = identify(&app, &intrinsics(&truth), png.clone()).await;
+    assert_eq!(
+        unsaid.body["status"],
+        "partial",
+        "{}",
+        summary(&unsaid.body)
+    );
+    let ends = unsaid.body["open_ends"].as_array().unwrap();
+    assert_eq!(ends.len(), 2, "{ends:?}");
+    assert_eq!(ends[0]["serial"], serials[0]);
+    assert_eq!(ends[0]["port"], "input");
+
+    let query = intrinsics_and_base(&truth);
     let open = identify(&app, &query, png.clone()).await;
     assert_eq!(open.status, 200, "{}", open.body);
     assert_eq!(open.body["chain"], chain, "{}", summary(&open.body));
@@ -534,4 +542,39 @@ fn truth_serials(truth: &Value) -> Vec<&str> {
         .iter()
         .map(|s| s.as_str().unwrap())
         .collect()
+}
+
+/// One leg of the paper's biped, the other hidden: what is left is a chain that ends in a tool
+/// and starts from a module that could stand on the world. Without `base` nothing tells it from
+/// a whole robot, so it is not `complete`: its start is an open end.
+#[tokio::test]
+async fn half_a_biped_is_not_taken_for_a_whole_robot() {
+    let app = spawn_app().await;
+    let dir = tempfile::tempdir().unwrap();
+    let chain = PAPER_ROBOTS[3];
+    let (png, truth) = render_scene(&app, dir.path(), Some(chain), 4, CAMERA_4MP).await;
+    let serials = truth_serials(&truth);
+    // G', I and T' of the first leg.
+    let hidden = hide_modules(&png, &truth, &[0, 1, 2]);
+    let reply = identify(&app, &intrinsics(&truth), hidden).await;
+    assert_eq!(reply.status, 200, "{}", reply.body);
+    let body = &reply.body;
+    assert_ne!(body["status"], "complete", "{}", summary(body));
+    let placed: Vec<&str> = body["serials"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|s| s.as_str().unwrap())
+        .collect();
+    assert!(
+        placed.iter().all(|s| serials[3..].contains(s)),
+        "{placed:?}"
+    );
+    if body["status"] == "partial" {
+        let ends = body["open_ends"].as_array().unwrap();
+        assert!(
+            ends.iter().any(|e| e["serial"] == body["serials"][0]),
+            "the start is open: {ends:?}"
+        );
+    }
 }

@@ -181,8 +181,7 @@ async fn a_photo_taken_after_the_robot_moved_is_reported_and_left_out() {
     let (moved, _) = views(&app, dir.path(), ARM, 3, &[camera(2.8, 0.5)], Some(&turned)).await;
     photos.extend(moved);
 
-    let mut options = options(truth);
-    options.as_object_mut().unwrap().remove("base");
+    let options = options(truth);
     let reply = app
         .send_photos("/v1/identify", &photos, Some(options))
         .await;
@@ -282,8 +281,7 @@ async fn the_suggested_next_photo_names_the_hidden_side_and_settles_it() {
     let truth = &truths[0];
     let gripper = truth["serials"].as_array().unwrap().len() - 1;
     let first = hide_modules(&photos[0], truth, &[gripper]);
-    let mut options = options(truth);
-    options.as_object_mut().unwrap().remove("base");
+    let options = options(truth);
 
     let alone = app
         .send_photos(
@@ -480,7 +478,7 @@ async fn a_scan_answers_after_every_photo_and_closes_into_an_identification() {
 async fn a_scan_left_idle_is_closed_and_its_photos_deleted() {
     let app = crate::helpers::spawn_app_with(|s| s.scan_idle_s = 1).await;
     let photo = std::fs::read("examples/fig8a-manipulator.jpg").unwrap();
-    let options = json!({ "fx": 1171.5121418959693 });
+    let options = json!({ "fx": 1171.5121418959693, "base": "I-001" });
     let idle = app.post("/v1/scans", options.clone()).await;
     let id = idle.body["id"].as_str().unwrap().to_string();
     let added = app

@@ -644,11 +644,35 @@ fn lone_module_flipped(tree: &Tree, catalog: &Catalog) -> Option<Tree> {
     })
 }
 
-/// Every port of the tree that no child uses. Tools have none; any other end of the chain has
-/// at least one, and the photo cannot tell whether a module it does not show sits there.
+/// Every port of the tree that no child uses, and, when the default rule chose the base, the
+/// flange the base stands on. Tools have no port; any other end of the chain has at least one,
+/// and the photo cannot tell whether a module it does not show sits there. The same holds at
+/// the chain's start: the module the default rule reads it from may be the robot's base or the
+/// child of a module the photo does not show (a biped seen from one leg), unless the request
+/// names it or it is a tool standing on its tool face.
 fn open_ends(tree: &Tree) -> Vec<OpenEnd> {
     let robot = &tree.robot;
     let mut out = Vec::new();
+    if let Some(root) = robot.modules.first()
+        && tree.base_rule == BaseRule::Default
+    {
+        let flange = if !root.inverted {
+            Some("input".to_string())
+        } else {
+            root.spec.outputs.first().map(|o| o.name.clone())
+        };
+        if let Some(port) = flange {
+            let serial = root.serial.clone().unwrap_or_default();
+            out.push(OpenEnd {
+                reason: format!(
+                    "the answer starts from {serial} (the default rule chose it as the base) and nothing is seen on its `{port}` flange: the robot's base may be there, or a module the photo does not show; give `base` ({serial} if it is the base) or `expect`"
+                ),
+                serial,
+                type_code: root.code().to_string(),
+                port,
+            });
+        }
+    }
     for (i, module) in robot.modules.iter().enumerate() {
         for (port, _) in module.ports() {
             let used = module.children.iter().any(|c| {
