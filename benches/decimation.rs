@@ -4,12 +4,16 @@
 
 mod common;
 
+use std::collections::HashMap;
 use std::time::Instant;
+
+use image::GrayImage;
 
 use chainsight::catalog::DefaultCatalog;
 use chainsight::model::Catalog;
 use chainsight::pipeline::detect::{AprilTagDetector, DetectorConfig, TagDetector, TagScale, auto};
 use chainsight::pipeline::intake::{Limits, intake};
+use chainsight::pipeline::lookup::Resolved;
 
 fn main() {
     let limits = Limits {
@@ -62,41 +66,39 @@ fn main() {
             ..DetectorConfig::default()
         })
         .unwrap();
-        let (mut found, mut total, mut small_found, mut small_total) = (0, 0, 0, 0);
-        let start = Instant::now();
-        for (gray, visible, _) in &scenes {
-            let ids: Vec<u32> = detector.detect(gray).iter().map(|d| d.id).collect();
-            for (id, px) in visible {
-                total += 1;
-                let hit = ids.contains(id);
-                found += usize::from(hit);
-                if *px < 60.0 {
-                    small_total += 1;
-                    small_found += usize::from(hit);
-                }
-            }
-        }
-        let per_scene = start.elapsed().as_secs_f64() * 1000.0 / scenes.len() as f64;
-        println!(
-            "| {decimate} | {:.1} % | {:.1} % | {per_scene:.0} ms |",
-            100.0 * found as f64 / total as f64,
-            100.0 * small_found as f64 / small_total.max(1) as f64
-        );
+        row(&decimate.to_string(), &scenes, |gray, _| {
+            detector.detect(gray).iter().map(|d| d.id).collect()
+        });
     }
     // The automatic choice (what a request without `decimate` gets), with the scenes' inventory.
     let catalog: Catalog = DefaultCatalog::load().unwrap().into();
     let scale = TagScale::of(&catalog);
     let mut detector = AprilTagDetector::new(DetectorConfig::default()).unwrap();
-    let (mut found, mut total, mut small_found, mut small_total) = (0, 0, 0, 0);
-    let start = Instant::now();
-    for (gray, visible, inventory) in &scenes {
+    row("automatic", &scenes, |gray, inventory| {
         let mut sizes = |ids: &[u32]| {
             ids.iter()
                 .filter_map(|id| inventory.get(id).map(|r| (*id, r.slot.size)))
                 .collect()
         };
         let (tags, _) = auto::detect(&mut detector, gray, scale, &mut sizes);
-        let ids: Vec<u32> = tags.iter().map(|d| d.id).collect();
+        tags.iter().map(|d| d.id).collect()
+    });
+}
+
+/// A rendered scene: its gray image, its visible tags (ID, pixels across) and its inventory.
+type SweepScene = (GrayImage, Vec<(u32, f64)>, HashMap<u32, Resolved>);
+
+/// One row of the table: recall over all visible tags and over those under 60 px, and the mean
+/// time of `detect` (the IDs it finds) per scene.
+fn row(
+    label: &str,
+    scenes: &[SweepScene],
+    mut detect: impl FnMut(&GrayImage, &HashMap<u32, Resolved>) -> Vec<u32>,
+) {
+    let (mut found, mut total, mut small_found, mut small_total) = (0, 0, 0, 0);
+    let start = Instant::now();
+    for (gray, visible, inventory) in scenes {
+        let ids = detect(gray, inventory);
         for (id, px) in visible {
             total += 1;
             let hit = ids.contains(id);
@@ -109,7 +111,7 @@ fn main() {
     }
     let per_scene = start.elapsed().as_secs_f64() * 1000.0 / scenes.len() as f64;
     println!(
-        "| auto | {:.1} % | {:.1} % | {per_scene:.0} ms |",
+        "| {label} | {:.1} % | {:.1} % | {per_scene:.0} ms |",
         100.0 * found as f64 / total as f64,
         100.0 * small_found as f64 / small_total.max(1) as f64
     );

@@ -68,9 +68,18 @@ fn rendered(label: &str, chain: &str, size: (u32, u32), distance: Option<f64>, s
         .filter(|t| t.visible && t.pixels >= 30.0)
         .map(|t| t.corners)
         .collect();
+    // The base named, as a client that knows where the robot stands sends it.
+    let first = &scene.robot.modules[0];
+    let base = first
+        .serial
+        .clone()
+        .unwrap_or_else(|| format!("{}-0", first.code()));
     Case {
         label: label.into(),
-        options: options_for(&scene.camera),
+        options: PhotoOptions {
+            base: Some(base),
+            ..options_for(&scene.camera)
+        },
         inventory: common::inventory(&scene.robot, &tags),
         jpeg: scene.jpeg,
         expected: Expected { corners },
