@@ -27,7 +27,7 @@ pub mod lookup;
 pub mod options;
 pub mod pose;
 
-use std::collections::BTreeMap;
+use std::collections::{BTreeMap, HashMap};
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Instant;
@@ -39,7 +39,7 @@ use camera::{CameraUsed, Intrinsics, NamedCamera};
 use chain::{ChainResult, LinkTag, ObservedLink, ObservedModule};
 use detect::{DetectionPass, DetectorError, Detectors, Region, TagDetector, TagScale};
 use intake::{Intake, IntakeError, Limits};
-use lookup::{LocatedTag, ModuleStatus, RejectedTag, TagInventory};
+use lookup::{LocatedTag, ModuleStatus, RejectedTag, Resolved, TagInventory};
 use pose::{LinkEstimate, TagObservation};
 
 use crate::model::Catalog;
@@ -190,6 +190,8 @@ pub fn examine(
     let start = Instant::now();
     let detector = context.detectors.get(&config)?;
     let inventory = context.inventory;
+    // What the automatic decimation asked the inventory, kept so the lookup asks only the rest.
+    let mut resolved: HashMap<u32, Resolved> = HashMap::new();
     let (detections, detection_passes) = match options.decimate {
         Some(decimate) => {
             let found = detector.detect(&intake.gray);
@@ -207,10 +209,8 @@ pub fn examine(
             &intake.gray,
             TagScale::of(context.catalog),
             &mut |ids| {
-                inventory
-                    .resolve(&config.family, ids)
-                    .map(|found| found.into_iter().map(|(id, r)| (id, r.slot.size)).collect())
-                    .unwrap_or_default()
+                resolved = inventory.resolve(&config.family, ids).unwrap_or_default();
+                resolved.iter().map(|(id, r)| (*id, r.slot.size)).collect()
             },
         ),
     };
@@ -218,11 +218,18 @@ pub fn examine(
     context.cancel.check()?;
 
     let start = Instant::now();
-    let ids: Vec<u32> = detections.iter().map(|d| d.id).collect();
-    let resolved = context
-        .inventory
-        .resolve(&config.family, &ids)
-        .map_err(PipelineError::Lookup)?;
+    let unasked: Vec<u32> = detections
+        .iter()
+        .map(|d| d.id)
+        .filter(|id| !resolved.contains_key(id))
+        .collect();
+    if !unasked.is_empty() || resolved.is_empty() {
+        let rest = context
+            .inventory
+            .resolve(&config.family, &unasked)
+            .map_err(PipelineError::Lookup)?;
+        resolved.extend(rest);
+    }
     let (located, mut rejected) = lookup::lookup(&detections, &resolved);
     timings.insert("lookup", ms(start));
     let warnings = status_warnings(&located);
