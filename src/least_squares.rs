@@ -40,6 +40,17 @@ pub struct Settings {
     pub max_iterations: usize,
     /// A step that lowers the cost by less than this fraction of it is the last one.
     pub relative_tolerance: f64,
+    /// Stop on a plateau: when this many steps in a row each lower the cost by less than this
+    /// fraction of it. Near a minimum the gains fall off quadratically, so this only ends a
+    /// crawl (Gauss–Newton steps on a saddle or ridge, where JᵀJ misses the curvature), which
+    /// otherwise spends the whole iteration budget for almost nothing.
+    pub stall: Option<Stall>,
+}
+
+#[derive(Debug, Clone, Copy)]
+pub struct Stall {
+    pub relative_gain: f64,
+    pub steps: usize,
 }
 
 /// The solver's answer: the point, its residuals and their sum of squares.
@@ -128,6 +139,7 @@ pub fn minimise<P: Problem>(
     }
     let dim = problem.dim();
     let mut lambda = INITIAL_DAMPING;
+    let mut slow_steps = 0;
     for _ in 0..settings.max_iterations {
         iterations += 1;
         let jacobian = jacobian(problem, &point, &r);
@@ -145,8 +157,16 @@ pub fn minimise<P: Problem>(
             let rc = DVector::from_vec(problem.residuals(&candidate));
             let c = rc.norm_squared();
             if c < cost {
+                let gain = (cost - c) / cost.max(1e-12);
+                slow_steps = match settings.stall {
+                    Some(stall) if gain < stall.relative_gain => slow_steps + 1,
+                    _ => 0,
+                };
+                let stalled = settings
+                    .stall
+                    .is_some_and(|stall| slow_steps >= stall.steps);
                 let converged =
-                    cost - c < settings.relative_tolerance * cost.max(1e-12) || step.norm() < 1e-12;
+                    gain < settings.relative_tolerance || step.norm() < 1e-12 || stalled;
                 point = candidate;
                 r = rc;
                 cost = c;
@@ -208,6 +228,10 @@ mod tests {
         let settings = Settings {
             max_iterations: 100,
             relative_tolerance: 1e-14,
+            stall: Some(Stall {
+                relative_gain: 1e-6,
+                steps: 3,
+            }),
         };
         let solution = minimise(&problem, [1.0, 0.5], settings);
         assert!(
@@ -224,6 +248,47 @@ mod tests {
         let j = jacobian(&problem, &solution.point, &solution.residuals);
         // ∂r/∂a at x = 0 is exp(0) = 1.
         assert!((j[(0, 0)] - 1.0).abs() < 1e-5);
+    }
+
+    /// r = (x², 1000): Gauss–Newton halves x each step, so the cost's gain is a tiny fraction
+    /// of its constant part from the first step: a plateau the stall rule leaves at once.
+    struct Plateau;
+
+    impl Problem for Plateau {
+        type Point = f64;
+        fn dim(&self) -> usize {
+            1
+        }
+        fn residuals(&self, x: &f64) -> Vec<f64> {
+            vec![x * x, 1000.0]
+        }
+        fn moved(&self, x: &f64, step: &[f64]) -> f64 {
+            x + step[0]
+        }
+        fn difference_step(&self, _: &f64, _: usize) -> f64 {
+            1e-7
+        }
+    }
+
+    #[test]
+    fn a_crawl_stops_after_the_stall_steps_and_runs_on_without_the_rule() {
+        let settings = |stall| Settings {
+            max_iterations: 40,
+            relative_tolerance: 1e-14,
+            stall,
+        };
+        let stalled = minimise(
+            &Plateau,
+            1.0,
+            settings(Some(Stall {
+                relative_gain: 1e-6,
+                steps: 3,
+            })),
+        );
+        assert_eq!(stalled.iterations, 3);
+        let crawled = minimise(&Plateau, 1.0, settings(None));
+        assert!(crawled.iterations > 5, "{}", crawled.iterations);
+        assert!(crawled.point.abs() < stalled.point.abs());
     }
 
     #[test]
@@ -243,6 +308,7 @@ mod tests {
         let settings = Settings {
             max_iterations: 10,
             relative_tolerance: 1e-12,
+            stall: None,
         };
         let solution = minimise(&problem, [1.0, 2.0], settings);
         assert_eq!(solution.point, [1.0, 2.0]);

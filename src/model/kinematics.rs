@@ -43,31 +43,111 @@ impl Robot {
     /// Forward kinematics. `angles[i]` is the joint angle θ of module `i` (ignored for modules
     /// without a joint; missing entries are 0).
     pub fn forward(&self, angles: &[f64]) -> Kinematics {
+        let plan = KinematicPlan::new(self);
+        let poses = plan.forward(angles);
         let mut links: Vec<HashMap<String, Isometry3<f64>>> =
-            Vec::with_capacity(self.modules.len());
-        for (index, module) in self.modules.iter().enumerate() {
+            (0..self.modules.len()).map(|_| HashMap::new()).collect();
+        for ((module, name), pose) in plan.links.iter().zip(poses) {
+            links[*module].insert(name.clone(), pose);
+        }
+        Kinematics { links }
+    }
+}
+
+/// A robot's forward kinematics prepared once: every link numbered and every frame that no
+/// joint angle moves (a mount: port, connection angle, attach frame) multiplied out ahead, so
+/// that one evaluation is a product per link. The chain refinement evaluates it thousands of
+/// times per photo; `Robot::forward` goes through it too, so both give the same numbers to
+/// the bit.
+#[derive(Debug, Clone)]
+pub struct KinematicPlan {
+    /// Link number → (module, link name).
+    links: Vec<(usize, String)>,
+    /// Per module, in the robot's order (a parent before its children).
+    steps: Vec<Step>,
+}
+
+#[derive(Debug, Clone)]
+struct Step {
+    /// The link number of the parent's port link (`None` on the base).
+    parent_link: Option<usize>,
+    /// T_parent-link_attach-link (on the base: T_base_attach-link).
+    mount: Isometry3<f64>,
+    /// The link number of the attach link.
+    near: usize,
+    /// The joint: the far link's number, its axis in the near link's frame (upright), and
+    /// whether the module is inverted (the motion is then the upright one's inverse).
+    joint: Option<(usize, nalgebra::Unit<Vector3<f64>>, bool)>,
+}
+
+impl KinematicPlan {
+    pub fn new(robot: &Robot) -> Self {
+        let mut links: Vec<(usize, String)> = Vec::new();
+        let mut steps: Vec<Step> = Vec::with_capacity(robot.modules.len());
+        let number = |links: &mut Vec<(usize, String)>, module: usize, name: &str| {
+            links.push((module, name.to_string()));
+            links.len() - 1
+        };
+        for (index, module) in robot.modules.iter().enumerate() {
             let attach = module
                 .attach()
                 .expect("a valid robot's modules all have an attach frame");
-            let base_of_attach_link = match &module.mount {
-                None => self.mount_transform(index),
-                Some(mount) => {
-                    let port = self.modules[mount.parent]
-                        .port(&mount.port)
-                        .expect("a resolved port exists");
-                    links[mount.parent][&port.link] * self.mount_transform(index)
-                }
-            };
-            let mut poses = HashMap::new();
-            poses.insert(attach.link.clone(), base_of_attach_link);
-            let theta = angles.get(index).copied().unwrap_or(0.0);
-            if let Some((near, far, motion)) = module.joint_motion(theta) {
-                debug_assert_eq!(near, attach.link);
-                poses.insert(far, base_of_attach_link * motion);
-            }
-            links.push(poses);
+            let parent_link = module.mount.as_ref().map(|mount| {
+                let port = robot.modules[mount.parent]
+                    .port(&mount.port)
+                    .expect("a resolved port exists");
+                let found = links
+                    .iter()
+                    .position(|(m, name)| *m == mount.parent && *name == port.link);
+                found.expect("a parent comes before its children")
+            });
+            let near = number(&mut links, index, &attach.link);
+            let joint = module.joint_motion(0.0).map(|(near_name, far_name, _)| {
+                debug_assert_eq!(near_name, attach.link);
+                let joint = module.spec.joint.as_ref().expect("a joint's motion");
+                let axis = nalgebra::Unit::new_normalize(joint.axis_vector());
+                (number(&mut links, index, &far_name), axis, module.inverted)
+            });
+            steps.push(Step {
+                parent_link,
+                mount: robot.mount_transform(index),
+                near,
+                joint,
+            });
         }
-        Kinematics { links }
+        Self { links, steps }
+    }
+
+    /// The number of `module`'s link `name`.
+    pub fn link_index(&self, module: usize, name: &str) -> Option<usize> {
+        self.links
+            .iter()
+            .position(|(m, n)| *m == module && n == name)
+    }
+
+    /// How many links the robot has.
+    pub fn link_count(&self) -> usize {
+        self.links.len()
+    }
+
+    /// Every link's pose in the base frame, by link number.
+    pub fn forward(&self, angles: &[f64]) -> Vec<Isometry3<f64>> {
+        let mut poses = vec![Isometry3::identity(); self.links.len()];
+        for (index, step) in self.steps.iter().enumerate() {
+            let near = match step.parent_link {
+                None => step.mount,
+                Some(parent) => poses[parent] * step.mount,
+            };
+            poses[step.near] = near;
+            if let Some((far, axis, inverted)) = step.joint {
+                let theta = angles.get(index).copied().unwrap_or(0.0);
+                let rotation = nalgebra::Rotation3::from_axis_angle(&axis, theta);
+                let upright = Isometry3::from_parts(Translation3::identity(), rotation.into());
+                let motion = if inverted { upright.inverse() } else { upright };
+                poses[far] = near * motion;
+            }
+        }
+        poses
     }
 }
 

@@ -204,6 +204,7 @@ pub fn pose_difference_step(pose: &Isometry3<f64>, k: usize) -> f64 {
 const POSE_SOLVER: least_squares::Settings = least_squares::Settings {
     max_iterations: 60,
     relative_tolerance: 1e-12,
+    stall: None,
 };
 
 /// The pose (T_camera_link) that best explains `tags`' corners from `start`, and the plain RMS

@@ -8,7 +8,7 @@ use nalgebra::{Isometry3, UnitQuaternion, Vector3};
 use super::{LinkTag, ObservedModule, ViewCamera};
 use crate::least_squares::{self, Solution};
 use crate::model::Robot;
-use crate::model::kinematics::Kinematics;
+use crate::model::kinematics::KinematicPlan;
 use crate::pipeline::pose::{self, TagObservation, perturb, pose_difference_step, rms};
 
 /// Pixels: the floor on the corner noise used for the joint angles' σ.
@@ -88,12 +88,18 @@ const RIVAL_CHI2: f64 = 9.0;
 const CHAIN_SOLVER: least_squares::Settings = least_squares::Settings {
     max_iterations: 50,
     relative_tolerance: 1e-10,
+    // A crawl ends sooner; the valley scan that follows looks for the better valley.
+    stall: Some(least_squares::Stall {
+        relative_gain: 1e-6,
+        steps: 3,
+    }),
 };
 
 /// One tag corner set placed on a robot link.
 struct Placed<'a> {
     module: usize,
-    link: &'a str,
+    /// Its link's number in the robot's `KinematicPlan`.
+    link: usize,
     id: u32,
     view: usize,
     tag: &'a TagObservation,
@@ -104,9 +110,9 @@ struct Placed<'a> {
 /// The link with the most tags: its observed pose gives the base pose to start from, and the
 /// valley scan can hold it still.
 #[derive(Clone, Copy)]
-struct Anchor<'a> {
-    module: usize,
-    link: &'a str,
+struct Anchor {
+    /// The link's number in the robot's `KinematicPlan`.
+    link: usize,
     pose: Isometry3<f64>,
 }
 
@@ -125,6 +131,7 @@ struct ChainState {
 struct ChainProblem<'a> {
     views: &'a [ViewCamera],
     robot: &'a Robot,
+    plan: KinematicPlan,
     placed: Vec<Placed<'a>>,
     /// Views whose pose is solved for: all that see a placed tag but the first such one, which
     /// holds the frame still (the base and the views could otherwise all move together).
@@ -137,10 +144,10 @@ impl ChainProblem<'_> {
     /// Every placed tag's corner residuals at `state`, weighted as the solver sees them or
     /// plain (pixels).
     fn corner_residuals(&self, state: &ChainState, weighted: bool) -> Vec<f64> {
-        let k = self.robot.forward(&state.angles);
+        let links = self.plan.forward(&state.angles);
         let mut out = Vec::with_capacity(self.placed.len() * 8);
         for p in &self.placed {
-            self.push_tag(&mut out, state, k.link(p.module, p.link), p, weighted);
+            self.push_tag(&mut out, state, &links[p.link], p, weighted);
         }
         out
     }
@@ -153,17 +160,16 @@ impl ChainProblem<'_> {
     fn residuals_reusing(
         &self,
         state: &ChainState,
-        kinematics: &Kinematics,
-        then: &Kinematics,
+        links: &[Isometry3<f64>],
+        then: &[Isometry3<f64>],
         earlier: &[f64],
     ) -> Vec<f64> {
         let mut out = Vec::with_capacity(self.placed.len() * 8);
         for (t, p) in self.placed.iter().enumerate() {
-            let link = kinematics.link(p.module, p.link);
-            if link == then.link(p.module, p.link) {
+            if links[p.link] == then[p.link] {
                 out.extend_from_slice(&earlier[t * 8..t * 8 + 8]);
             } else {
-                self.push_tag(&mut out, state, link, p, true);
+                self.push_tag(&mut out, state, &links[p.link], p, true);
             }
         }
         out
@@ -174,12 +180,12 @@ impl ChainProblem<'_> {
         &self,
         out: &mut Vec<f64>,
         state: &ChainState,
-        link: Option<Isometry3<f64>>,
+        link: &Isometry3<f64>,
         p: &Placed,
         weighted: bool,
     ) {
         let camera = &self.views[p.view].camera;
-        let link = state.views[p.view] * state.base * link.unwrap_or_else(Isometry3::identity);
+        let link = state.views[p.view] * state.base * link;
         let from = out.len();
         pose::push_residuals(out, camera, &link, p.tag);
         if weighted {
@@ -247,8 +253,8 @@ impl least_squares::Problem for ChainProblem<'_> {
             return self.residuals(moved);
         }
         let (then, now) = (
-            self.robot.forward(&at.angles),
-            self.robot.forward(&moved.angles),
+            self.plan.forward(&at.angles),
+            self.plan.forward(&moved.angles),
         );
         self.residuals_reusing(moved, &now, &then, r.as_slice())
     }
@@ -275,17 +281,19 @@ pub fn refine(
     start: &[(f64, AngleSource)],
     max_joint_sigma: f64,
 ) -> Refined {
-    let placed = place_tags(observed, of);
+    let plan = KinematicPlan::new(robot);
+    let placed = place_tags(&plan, observed, of);
     let angles: Vec<f64> = start.iter().map(|(a, _)| *a).collect();
-    let anchor = anchor_link(observed, of);
-    let base = base_from_anchor(robot, &angles, anchor);
-    let free = free_joints(robot, &placed, &angles);
+    let anchor = anchor_link(&plan, observed, of);
+    let base = base_from_anchor(&plan, &angles, anchor);
+    let free = free_joints(robot, &plan, &placed, &angles);
     let mut seen: Vec<usize> = placed.iter().map(|p| p.view).collect();
     seen.sort_unstable();
     seen.dedup();
     let problem = ChainProblem {
         views,
         robot,
+        plan,
         placed,
         free_views: seen.iter().skip(1).copied().collect(),
         free,
@@ -296,6 +304,7 @@ pub fn refine(
         angles,
     };
     let mut iterations = 0;
+    let first = settle_first_angles(&problem, anchor, first);
     let mut best = problem.solve(first, &mut iterations);
     let rivals = scan_for_other_valleys(&problem, anchor, &mut best, &mut iterations);
     let (sigma, ambiguous) = joint_uncertainty(&problem, &best, &rivals);
@@ -355,11 +364,19 @@ pub fn refine(
 }
 
 /// Every observed tag on the robot module it belongs to.
-fn place_tags<'a>(observed: &'a [ObservedModule], of: &[usize]) -> Vec<Placed<'a>> {
+fn place_tags<'a>(
+    plan: &KinematicPlan,
+    observed: &'a [ObservedModule],
+    of: &[usize],
+) -> Vec<Placed<'a>> {
     of.iter()
         .enumerate()
         .flat_map(|(i, o)| {
-            observed[*o].links.iter().flat_map(move |(link, obs)| {
+            observed[*o].links.iter().flat_map(move |(name, obs)| {
+                // The observed module is of the robot module's type: its links are the plan's.
+                let link = plan
+                    .link_index(i, name)
+                    .expect("a link of the module's type");
                 obs.tags.iter().map(move |t: &LinkTag| Placed {
                     module: i,
                     link,
@@ -374,7 +391,7 @@ fn place_tags<'a>(observed: &'a [ObservedModule], of: &[usize]) -> Vec<Placed<'a
 }
 
 /// The observed link with the most tags (the last of equals).
-fn anchor_link<'a>(observed: &'a [ObservedModule], of: &[usize]) -> Option<Anchor<'a>> {
+fn anchor_link(plan: &KinematicPlan, observed: &[ObservedModule], of: &[usize]) -> Option<Anchor> {
     of.iter()
         .enumerate()
         .flat_map(|(i, o)| {
@@ -384,43 +401,74 @@ fn anchor_link<'a>(observed: &'a [ObservedModule], of: &[usize]) -> Option<Ancho
                 .map(move |(name, link)| (i, name, link))
         })
         .max_by_key(|(_, _, link)| link.tags.len())
-        .map(|(module, link, observation)| Anchor {
-            module,
-            link,
+        .map(|(module, name, observation)| Anchor {
+            link: plan
+                .link_index(module, name)
+                .expect("a link of the module's type"),
             pose: observation.pose,
         })
 }
 
 /// The base pose the anchor's observed pose implies: T_cam_base = T_cam_link · T_base_link⁻¹.
-fn base_from_anchor(robot: &Robot, angles: &[f64], anchor: Option<Anchor>) -> Isometry3<f64> {
+fn base_from_anchor(
+    plan: &KinematicPlan,
+    angles: &[f64],
+    anchor: Option<Anchor>,
+) -> Isometry3<f64> {
     let Some(anchor) = anchor else {
         return Isometry3::identity();
     };
-    let kinematics = robot.forward(angles);
-    anchor.pose
-        * kinematics
-            .link(anchor.module, anchor.link)
-            .unwrap_or_else(Isometry3::identity)
-            .inverse()
+    anchor.pose * plan.forward(angles)[anchor.link].inverse()
 }
 
 /// The joints whose angle moves some placed tag.
-fn free_joints(robot: &Robot, placed: &[Placed], angles: &[f64]) -> Vec<usize> {
-    let now = robot.forward(angles);
+fn free_joints(
+    robot: &Robot,
+    plan: &KinematicPlan,
+    placed: &[Placed],
+    angles: &[f64],
+) -> Vec<usize> {
+    let now = plan.forward(angles);
     robot
         .joint_modules()
         .into_iter()
         .filter(|j| {
             let mut moved = angles.to_vec();
             moved[*j] += 0.1;
-            let then = robot.forward(&moved);
+            let then = plan.forward(&moved);
             placed.iter().any(|p| {
-                let (x, y) = (now.link(p.module, p.link), then.link(p.module, p.link));
-                matches!((x, y), (Some(x), Some(y)) if (x.inverse() * y).rotation.angle() > 1e-6
-                    || (x.translation.vector - y.translation.vector).norm() > 1e-9)
+                let (x, y) = (now[p.link], then[p.link]);
+                (x.inverse() * y).rotation.angle() > 1e-6
+                    || (x.translation.vector - y.translation.vector).norm() > 1e-9
             })
         })
         .collect()
+}
+
+/// Before the first solve, each free joint in turn moves to the cheapest point of its scan
+/// where that fits better than its first angle. A first angle read from a tag's mirror pose
+/// starts in another valley of the cost, where the solver crawls for its whole budget (a
+/// 15-module tree: 50 iterations to a cost twenty times the truth's); moved first, it solves
+/// in a few. The scan after the solve still looks for every other valley.
+fn settle_first_angles(
+    problem: &ChainProblem,
+    anchor: Option<Anchor>,
+    mut state: ChainState,
+) -> ChainState {
+    let mut cost = problem.cost(&state);
+    for &j in &problem.free {
+        let Some(joint) = problem.robot.modules[j].spec.joint.as_ref() else {
+            continue;
+        };
+        if let Some((valley, c)) = scan_joint(problem, anchor, &state, j, joint)
+            .into_iter()
+            .next()
+            && c < cost
+        {
+            (state, cost) = (valley, c);
+        }
+    }
+    state
 }
 
 /// A first angle from a tag seen at a grazing angle can start in the wrong valley (the tag's
@@ -495,8 +543,7 @@ fn scan_joint(
     j: usize,
     joint: &crate::catalog::Joint,
 ) -> Vec<(ChainState, f64)> {
-    let robot = problem.robot;
-    let current = robot.forward(&here.angles);
+    let current = problem.plan.forward(&here.angles);
     let at_here = problem.corner_residuals(here, true);
     let sum_of_squares = |r: Vec<f64>| r.iter().map(|v| v * v).sum::<f64>();
     let samples: Vec<(ChainState, f64)> = (0..SCAN_SAMPLES)
@@ -504,24 +551,20 @@ fn scan_joint(
         .map(|theta| {
             let mut angles = here.angles.clone();
             angles[j] = theta;
-            let kinematics = robot.forward(&angles);
+            let links = problem.plan.forward(&angles);
             // The base held: the links before the joint keep their residuals.
             let held = ChainState {
                 base: here.base,
                 views: here.views.clone(),
                 angles: angles.clone(),
             };
-            let cost =
-                sum_of_squares(problem.residuals_reusing(&held, &kinematics, &current, &at_here));
+            let cost = sum_of_squares(problem.residuals_reusing(&held, &links, &current, &at_here));
             let mut best = (held, cost);
             // Or the anchor link held, where turning the joint moves it (and the base with it).
             if let Some(anchor) = anchor
-                && let (Some(now), Some(then)) = (
-                    current.link(anchor.module, anchor.link),
-                    kinematics.link(anchor.module, anchor.link),
-                )
-                && now != then
+                && current[anchor.link] != links[anchor.link]
             {
+                let (now, then) = (current[anchor.link], links[anchor.link]);
                 let state = ChainState {
                     base: here.base * now * then.inverse(),
                     views: here.views.clone(),
