@@ -239,14 +239,9 @@ impl Frame {
     }
 }
 
-/// The grid spacing for one free angle, or for two.
-fn grid_step(dimensions: usize) -> f64 {
-    if dimensions == 1 {
-        1f64.to_radians()
-    } else {
-        4f64.to_radians()
-    }
-}
+/// The grid spacing over the first free angle when there are two; each grid point's second
+/// angle is exact, and the best point is refined.
+const GRID_STEP_DEGREES: f64 = 1.0;
 
 /// Evenly spaced angles over `(lo, hi)`, ends included, at most `step` apart.
 fn axis_points((lo, hi): (f64, f64), step: f64) -> Vec<f64> {
@@ -256,75 +251,95 @@ fn axis_points((lo, hi): (f64, f64), step: f64) -> Vec<f64> {
         .collect()
 }
 
+/// The angles a sinusoid is read at: f(θ) = c₀ + c₁ cos θ + c₂ sin θ from f(0), f(π/2), f(π).
+const QUARTERS: [f64; 3] = [0.0, std::f64::consts::FRAC_PI_2, std::f64::consts::PI];
+
+fn sinusoid([f0, f90, f180]: [f64; 3]) -> [f64; 3] {
+    let c0 = (f0 + f180) / 2.0;
+    [c0, (f0 - f180) / 2.0, f90 - c0]
+}
+
+/// Where c₀ + c₁ cos θ + c₂ sin θ is least over `[lo, hi]`, and its value there: the
+/// sinusoid's one minimum per turn, at θ* = atan2(−c₂, −c₁), if a turn of it falls in the
+/// range, else the better end.
+fn sinusoid_min([c0, c1, c2]: [f64; 3], (lo, hi): (f64, f64)) -> (f64, f64) {
+    let value = |t: f64| c0 + c1 * t.cos() + c2 * t.sin();
+    let mut best = [lo, hi]
+        .map(|t| (t, value(t)))
+        .into_iter()
+        .min_by(|x, y| x.1.total_cmp(&y.1))
+        .expect("two ends");
+    let star = lo + ((-c2).atan2(-c1) - lo).rem_euclid(std::f64::consts::TAU);
+    if star <= hi && value(star) < best.1 {
+        best = (star, value(star));
+    }
+    best
+}
+
 /// The cheapest reading of a connection of `va` to `vb` at `rz` over the free joint angles
-/// (`bounds`: `va`'s, then `vb`'s): a grid, then a pattern search from the best grid point.
-/// Hand-written because it is a few lines and the cost is a smooth, cheap, low-dimensional
-/// trigonometric function with several minima, where a grid start matters more than the
-/// local method. The grid separates: each of its frames depends on one side's angle alone, so
-/// each is computed once per grid value and the grid compares them.
+/// within their limits (the angles returned: `va`'s, then `vb`'s, for the sides with one).
+///
+/// The cost has a closed form in the angles. A flange turned by θ about its joint has every
+/// frame entry linear in (1, cos θ, sin θ) (Rodrigues), and in Eq. 3's squared distances the
+/// squares of one side's entries sum to a constant (a rotation's Frobenius norm is √3; a
+/// point turned about an axis through its link's origin keeps its distance from it), so the
+/// cost is u(θa)ᵀ M v(θb) with u = (1, cos θa, sin θa), v likewise and M 3×3, read off the
+/// cost at three angles a side. One free angle: a sinusoid, least in closed form. Two: for
+/// each θa the best θb is closed form, θa by a grid and a pattern search. Hand-written: no
+/// crate minimises this, and it is a few lines.
 fn cheapest_reading(
     va: &FlangeView,
     vb: &FlangeView,
     rz: &Isometry3<f64>,
-    bounds: &[(f64, f64)],
     sigma_r: f64,
     sigma_t: f64,
 ) -> (Vec<f64>, f64) {
-    let split = |t: &[f64]| {
-        let mut it = t.iter().copied();
-        let ta = va.joint.as_ref().map(|_| it.next().unwrap_or(0.0));
-        let tb = vb.joint.as_ref().map(|_| it.next().unwrap_or(0.0));
-        (ta.unwrap_or(0.0), tb.unwrap_or(0.0))
-    };
-    let cost_at = |t: &[f64]| {
-        let (ta, tb) = split(t);
-        mismatch(&(va.at(ta) * rz), &vb.at(tb), sigma_r, sigma_t)
-    };
-    if bounds.is_empty() {
-        return (Vec::new(), cost_at(&[]));
-    }
-    let step = grid_step(bounds.len());
-    let grid = |view: &FlangeView| {
-        view.bounds()
-            .map_or_else(|| vec![0.0], |b| axis_points(b, step))
-    };
-    let (grid_a, grid_b) = (grid(va), grid(vb));
-    let frames_a: Vec<Frame> = grid_a
-        .iter()
-        .map(|&t| Frame::of(&(va.at(t) * rz)))
-        .collect();
-    let frames_b: Vec<Frame> = grid_b.iter().map(|&t| Frame::of(&vb.at(t))).collect();
-    let mut best = (vec![0.0; bounds.len()], f64::INFINITY);
-    for (x, frame_a) in grid_a.iter().zip(&frames_a) {
-        for (y, frame_b) in grid_b.iter().zip(&frames_b) {
-            let v = frame_a.mismatch(frame_b, sigma_r, sigma_t);
-            if v < best.1 {
-                let point = [va.joint.as_ref().map(|_| *x), vb.joint.as_ref().map(|_| *y)];
-                best = (point.into_iter().flatten().collect(), v);
-            }
+    let cost = |ta: f64, tb: f64| mismatch(&(va.at(ta) * rz), &vb.at(tb), sigma_r, sigma_t);
+    match (va.bounds(), vb.bounds()) {
+        (None, None) => (Vec::new(), cost(0.0, 0.0)),
+        (Some(range), None) => {
+            let (t, _) = sinusoid_min(sinusoid(QUARTERS.map(|t| cost(t, 0.0))), range);
+            (vec![t], cost(t, 0.0))
         }
-    }
-    let (mut x, mut value) = best;
-    let mut h = step;
-    while h > 1e-7 {
-        let mut improved = false;
-        for d in 0..x.len() {
-            for sign in [-1.0, 1.0] {
-                let mut trial = x.clone();
-                trial[d] = (trial[d] + sign * h).clamp(bounds[d].0, bounds[d].1);
-                let v = cost_at(&trial);
-                if v < value {
-                    x = trial;
-                    value = v;
-                    improved = true;
+        (None, Some(range)) => {
+            let (t, _) = sinusoid_min(sinusoid(QUARTERS.map(|t| cost(0.0, t))), range);
+            (vec![t], cost(0.0, t))
+        }
+        (Some(range_a), Some(range_b)) => {
+            // Row i: the coefficients in θb at θa = QUARTERS[i]; then each coefficient's own
+            // sinusoid in θa.
+            let rows = QUARTERS.map(|ta| sinusoid(QUARTERS.map(|tb| cost(ta, tb))));
+            let m = [0, 1, 2].map(|k| sinusoid(rows.map(|row| row[k])));
+            let in_b = |ta: f64| {
+                let (c, s) = (ta.cos(), ta.sin());
+                m.map(|[c0, c1, c2]| c0 + c1 * c + c2 * s)
+            };
+            let best_b = |ta: f64| sinusoid_min(in_b(ta), range_b);
+            let step = GRID_STEP_DEGREES.to_radians();
+            let (mut ta, mut value) = axis_points(range_a, step)
+                .into_iter()
+                .map(|t| (t, best_b(t).1))
+                .min_by(|x, y| x.1.total_cmp(&y.1))
+                .expect("a grid point at least");
+            let mut h = step;
+            while h > 1e-9 {
+                let mut improved = false;
+                for sign in [-1.0, 1.0] {
+                    let trial = (ta + sign * h).clamp(range_a.0, range_a.1);
+                    let v = best_b(trial).1;
+                    if v < value {
+                        (ta, value) = (trial, v);
+                        improved = true;
+                    }
+                }
+                if !improved {
+                    h /= 2.0;
                 }
             }
-        }
-        if !improved {
-            h /= 2.0;
+            let tb = best_b(ta).0;
+            (vec![ta, tb], cost(ta, tb))
         }
     }
-    (x, value)
 }
 
 /// The closest any reading of a pair came to fitting, for explaining why a module stayed
@@ -369,8 +384,6 @@ pub fn candidates(
                     let (Some(va), Some(vb)) = (views_a.first(), views_b.first()) else {
                         continue;
                     };
-                    let bounds: Vec<(f64, f64)> =
-                        va.bounds().into_iter().chain(vb.bounds()).collect();
                     let split = |t: &[f64]| {
                         let mut it = t.iter().copied();
                         let ta = va.joint.as_ref().map(|_| it.next().unwrap_or(0.0));
@@ -389,14 +402,7 @@ pub fn candidates(
                                     .map(move |vb| (va, vb))
                             })
                             .map(|(va, vb)| {
-                                cheapest_reading(
-                                    va,
-                                    vb,
-                                    &rz,
-                                    &bounds,
-                                    params.rotation_tolerance,
-                                    sigma_t,
-                                )
+                                cheapest_reading(va, vb, &rz, params.rotation_tolerance, sigma_t)
                             })
                             .min_by(|x, y| x.1.total_cmp(&y.1))
                             .expect("one view each at least");
@@ -425,4 +431,86 @@ pub fn candidates(
     }
     out.sort_by(|x, y| x.cost.total_cmp(&y.cost));
     (out, nearest)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::{Rng, SeedableRng};
+    use rand_chacha::ChaCha8Rng as Random;
+
+    fn random_pose(random: &mut Random) -> Isometry3<f64> {
+        let mut v = || random.random_range(-1.0..1.0);
+        Isometry3::new(
+            Vector3::new(v() * 0.1, v() * 0.1, v() * 0.1 + 0.5),
+            Vector3::new(v() * 3.0, v() * 3.0, v() * 3.0),
+        )
+    }
+
+    fn random_view(random: &mut Random, free: bool) -> FlangeView {
+        let near = random_pose(random);
+        let far = random_pose(random);
+        let joint = free.then(|| {
+            let axis = Unit::new_normalize(Vector3::new(
+                random.random_range(-1.0..1.0),
+                random.random_range(-1.0..1.0),
+                random.random_range(-1.0..1.0),
+            ));
+            let lo = random.random_range(-4.0..0.0);
+            (axis, lo, lo + random.random_range(0.5..6.0))
+        });
+        FlangeView {
+            near,
+            joint,
+            far,
+            photo: None,
+        }
+    }
+
+    /// The closed form is never beaten by a dense search over the same ranges, and the
+    /// structure it rests on (the cost is u(θa)ᵀ M v(θb)) holds at random angles.
+    #[test]
+    fn the_cheapest_reading_is_the_least_cost_over_the_free_angles() {
+        let mut random = Random::seed_from_u64(11);
+        for case in 0..60 {
+            let (free_a, free_b) = (case % 3 != 1, case % 3 != 0);
+            let (va, vb) = (
+                random_view(&mut random, free_a),
+                random_view(&mut random, free_b),
+            );
+            let rz = connection_rotation(90 * (case % 4));
+            let (sigma_r, sigma_t) = (0.05, 0.01);
+            let bounds: Vec<(f64, f64)> = va.bounds().into_iter().chain(vb.bounds()).collect();
+            let (theta, found) = cheapest_reading(&va, &vb, &rz, sigma_r, sigma_t);
+            assert_eq!(theta.len(), bounds.len());
+            for (t, (lo, hi)) in theta.iter().zip(&bounds) {
+                assert!(
+                    (lo..=hi).contains(&t),
+                    "case {case}: {t} outside [{lo}, {hi}]"
+                );
+            }
+            let cost = |ta: f64, tb: f64| mismatch(&(va.at(ta) * rz), &vb.at(tb), sigma_r, sigma_t);
+            let grid = |view: &FlangeView, n: usize| {
+                view.bounds().map_or_else(
+                    || vec![0.0],
+                    |(lo, hi)| {
+                        (0..=n)
+                            .map(|k| lo + (hi - lo) * k as f64 / n as f64)
+                            .collect()
+                    },
+                )
+            };
+            let n = if free_a && free_b { 400 } else { 20_000 };
+            let mut dense = f64::INFINITY;
+            for ta in grid(&va, n) {
+                for tb in grid(&vb, n) {
+                    dense = dense.min(cost(ta, tb));
+                }
+            }
+            assert!(
+                found <= dense + 1e-9 * dense.max(1.0),
+                "case {case}: closed form {found} against a dense search {dense}"
+            );
+        }
+    }
 }
