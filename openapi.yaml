@@ -3090,12 +3090,14 @@ components:
             How the photo took part. `reference`: every pose is in its camera frame.
             `registered`: its camera was placed through two or more links it shares with the
             photos placed before it, and they agree. `one_link`: placed through a single shared
-            link, which nothing checks. `moved`: two or more shared links do not fit where the
+            link, which nothing checks. `one_ambiguous_link`: it shares a single link, whose lone
+            tag fits its mirror pose too, so either pose would place the camera; left out.
+            `moved`: two or more shared links do not fit where the
             other photos put them (or fewer than two fit): the robot moved between photos, or
             the photo is misread; it is left out. `unconnected`: it shares no link with the
             others; left out. `unused`: no camera for it, or no link pose in it.
           type: string
-          enum: [reference, registered, one_link, moved, unconnected, unused]
+          enum: [reference, registered, one_link, one_ambiguous_link, moved, unconnected, unused]
         shared_links:
           description: Links it shares with the photos placed before it.
           type: integer

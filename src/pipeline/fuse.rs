@@ -35,6 +35,11 @@ pub enum Registration {
     Registered,
     /// Placed through a single shared link: nothing could check it.
     OneLink,
+    /// It shares a single link with the photos placed, and one of the two sightings is a lone
+    /// tag that fits its mirror pose too: either pose would place the camera, and nothing
+    /// tells which. Left out (a camera placed by a guess puts every link only it shows in the
+    /// wrong place).
+    OneAmbiguousLink,
     /// Two or more of its shared links disagree with the rest (or fewer than two agree): the
     /// robot moved, or the photo is misread. Left out.
     Moved,
@@ -167,6 +172,20 @@ fn propose(
         }
     }
     best
+}
+
+/// Whether `proposal` rests on a single shared link seen as one tag that fits its mirror pose
+/// too, in this photo or where the others put it.
+fn one_ambiguous_link(
+    proposal: &Proposal,
+    links: &BTreeMap<LinkKey, (&ObservedModule, &ObservedLink)>,
+    world: &World,
+) -> bool {
+    let shared = proposal.agreeing.len() + proposal.disagreeing.len();
+    let Some(key) = proposal.agreeing.keys().next().filter(|_| shared == 1) else {
+        return false;
+    };
+    poses(links[key].1).len() > 1 || world[key].len() > 1
 }
 
 /// The camera pose (T_view_reference) that best explains the agreeing links' tag corners with
@@ -411,13 +430,16 @@ fn register<'p, 'l>(
 
     let mut pending: Vec<usize> = usable.iter().copied().filter(|p| *p != reference).collect();
     loop {
-        // The photo the most shared links agree on goes next.
+        // The photo the most shared links agree on goes next; one that only a single ambiguous
+        // link would place waits (a photo placed later may share more with it).
         let next = pending
             .iter()
             .enumerate()
             .filter_map(|(k, p)| {
-                let proposal = propose(registrar.links[*p].as_ref()?, &registrar.world, params)?;
-                Some((k, *p, proposal))
+                let links = registrar.links[*p].as_ref()?;
+                let proposal = propose(links, &registrar.world, params)?;
+                (!one_ambiguous_link(&proposal, links, &registrar.world))
+                    .then_some((k, *p, proposal))
             })
             .max_by_key(|(_, p, proposal)| {
                 (
@@ -465,7 +487,22 @@ fn register<'p, 'l>(
         registrar.add_view(photo, from_reference, Some(&proposal));
     }
     for photo in pending {
+        let ambiguous = registrar.links[photo].as_ref().and_then(|links| {
+            let proposal = propose(links, &registrar.world, params)?;
+            one_ambiguous_link(&proposal, links, &registrar.world).then_some(())
+        });
         let entry = &mut registrar.fused.photos[photo];
+        if ambiguous.is_some() {
+            entry.registration = Registration::OneAmbiguousLink;
+            (entry.shared_links, entry.agreeing_links) = (1, 1);
+            entry.reason = Some(
+                "it shares a single link with the other photos, and that link shows one tag that fits two poses (its mirror): where its camera stood cannot be told; it is left out (a photo that also shows another module already seen places it)".into(),
+            );
+            registrar.fused.warnings.push(format!(
+                "photo {photo} shares only one ambiguous link with the others and is left out"
+            ));
+            continue;
+        }
         entry.registration = Registration::Unconnected;
         entry.reason = Some(
             "it shares no module link with the other photos, so where its camera stood is unknown; it is left out".into(),

@@ -1222,6 +1222,39 @@ mod tests {
     }
 
     #[test]
+    fn a_photo_placed_only_through_a_lone_tag_that_fits_its_mirror_is_left_out() {
+        let catalog = catalog();
+        let (robot, angles, ..) = seen(&catalog, "I-T0-T90-A0-g0", 0.3, 0.9);
+        let first = photo(&robot, &angles, 0.9, &[0, 1, 2, 3]);
+        // The second photo shares only the adapter (one link) with the first.
+        let mut second = photo(&robot, &angles, 2.4, &[3, 4]);
+        use fuse::Registration::{OneAmbiguousLink, OneLink, Reference};
+        let how = |f: &fuse::Fused| f.photos.iter().map(|p| p.registration).collect::<Vec<_>>();
+        let placed = fused(&[&first, &second]);
+        assert_eq!(how(&placed), [Reference, OneLink]);
+        assert_eq!(placed.views.len(), 2);
+
+        // Its lone tag also fits a mirror pose there: which pose places the camera is a guess.
+        let adapter = second.2.iter_mut().find(|m| m.spec.code == "A").unwrap();
+        assert_eq!(adapter.links.len(), 1);
+        let link = adapter.links.values_mut().next().unwrap();
+        link.alternative =
+            Some(link.pose * UnitQuaternion::from_axis_angle(&Vector3::y_axis(), 0.6));
+        let guessed = fused(&[&first, &second]);
+        assert_eq!(how(&guessed), [Reference, OneAmbiguousLink]);
+        assert_eq!(guessed.views.len(), 1, "the second photo is not used");
+        assert!(guessed.modules.iter().all(|m| m.spec.code != "g"));
+        assert!(
+            guessed.photos[1]
+                .reason
+                .as_deref()
+                .is_some_and(|r| r.contains("mirror")),
+            "{:?}",
+            guessed.photos[1].reason
+        );
+    }
+
+    #[test]
     fn refinement_leaves_a_wrong_valley_for_the_angle_the_tags_show() {
         let catalog = catalog();
         let (robot, angles, camera, observed) = seen(&catalog, "I-T0-T0-I0-A0-g0", 0.7, 0.6);
