@@ -58,6 +58,16 @@ fn options_for(camera: &chainsight::camera::Camera) -> PhotoOptions {
     }
 }
 
+/// The serial of a scene's first module: the base, named as a client that knows where the
+/// robot stands sends it.
+fn base_of(robot: &chainsight::model::Robot) -> String {
+    let first = &robot.modules[0];
+    first
+        .serial
+        .clone()
+        .unwrap_or_else(|| format!("{}-0", first.code()))
+}
+
 fn rendered(label: &str, chain: &str, size: (u32, u32), distance: Option<f64>, seed: u64) -> Case {
     let scene = common::scene(chain, size.0, size.1, distance, seed);
     let tags = common::numbered_tags(&scene.robot);
@@ -68,16 +78,10 @@ fn rendered(label: &str, chain: &str, size: (u32, u32), distance: Option<f64>, s
         .filter(|t| t.visible && t.pixels >= 30.0)
         .map(|t| t.corners)
         .collect();
-    // The base named, as a client that knows where the robot stands sends it.
-    let first = &scene.robot.modules[0];
-    let base = first
-        .serial
-        .clone()
-        .unwrap_or_else(|| format!("{}-0", first.code()));
     Case {
         label: label.into(),
         options: PhotoOptions {
-            base: Some(base),
+            base: Some(base_of(&scene.robot)),
             ..options_for(&scene.camera)
         },
         inventory: common::inventory(&scene.robot, &tags),
@@ -380,6 +384,7 @@ fn main() {
         let inventory = common::inventory(&scene.robot, &tags);
         let options = PhotoOptions {
             decimate: Some(1.0),
+            base: Some(base_of(&scene.robot)),
             ..options_for(&scene.camera)
         };
         let mut detectors = Detectors::new(FamilyLimits::only("tag36h11", 2));
