@@ -363,14 +363,20 @@ pub fn candidates(
     for a in 0..modules.len() {
         for b in a + 1..modules.len() {
             let (ma, mb) = (&modules[a], &modules[b]);
-            let distance = (ma.origin() - mb.origin()).norm();
-            // Eq. 1, per pair: the two reaches bound how far apart connected modules can be.
-            if distance > reach(&ma.spec) + reach(&mb.spec) + params.neighbour_slack {
-                continue;
-            }
             let depth = (ma.depth() + mb.depth()) / 2.0;
             let sigma_t =
                 (params.translation_tolerance * depth.abs()).max(params.min_translation_tolerance);
+            // Eq. 1, per pair: the two reaches bound how far apart connected modules can be,
+            // plus the flange offset a connection within `max_edge_cost` may have (its
+            // position term alone is offset²/σ_t²). Without that term a true connection seen
+            // from afar, where single-tag poses are centimetres off in depth, was never tried.
+            let within = reach(&ma.spec)
+                + reach(&mb.spec)
+                + params.neighbour_slack
+                + params.max_edge_cost.sqrt() * sigma_t;
+            if (ma.origin() - mb.origin()).norm() > within {
+                continue;
+            }
             for (fa, flange_a) in all_flanges[a].iter().enumerate() {
                 for (fb, flange_b) in all_flanges[b].iter().enumerate() {
                     if flange_a.size != flange_b.size {

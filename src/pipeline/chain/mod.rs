@@ -39,7 +39,8 @@ pub struct ChainParams {
     /// A second tree whose total cost is within this of the best one makes the answer
     /// ambiguous.
     pub ambiguity_margin: f64,
-    /// ε₁ of Eq. 1: slack on the distance between two modules that can be connected, metres.
+    /// ε₁ of Eq. 1: slack on the distance between two modules that can be connected, metres
+    /// (on top of the position error a connection within `max_edge_cost` may have).
     pub neighbour_slack: f64,
     /// A joint angle whose standard deviation after refinement is above this is reported as
     /// not determined by the image, radians.
@@ -1280,6 +1281,46 @@ mod tests {
         );
         assert!(joint.determined);
         assert!(refined.rms < 1e-3, "{}", refined.rms);
+    }
+
+    #[test]
+    fn a_true_connection_seen_from_afar_is_tried_though_its_depth_error_exceeds_the_reaches() {
+        let catalog = catalog();
+        let (_, _, _, mut observed) = seen(&catalog, "I-T0-A0-g0", 0.4, 0.8);
+        let params = ChainParams::default();
+        let (a, g) = (2, 3);
+        // As if seen from 4 m, where a single tag's pose is centimetres off in depth: the
+        // gripper's link sits further out along the line from the adapter.
+        let depth = 4.0;
+        let sigma_t = params.translation_tolerance * depth;
+        let reaches = matings::reach(&observed[a].spec) + matings::reach(&observed[g].spec);
+        let apart = observed[g].origin() - observed[a].origin();
+        let offset = reaches + params.neighbour_slack - apart.norm() + 0.01;
+        assert!(
+            offset < 0.8 * params.max_edge_cost.sqrt() * sigma_t,
+            "an offset the cost still accepts: {offset}"
+        );
+        for module in &mut observed {
+            for link in module.links.values_mut() {
+                link.depth = depth;
+            }
+        }
+        for link in observed[g].links.values_mut() {
+            link.pose.translation.vector += apart.normalize() * offset;
+        }
+        let moved = (observed[g].origin() - observed[a].origin()).norm();
+        assert!(
+            moved > reaches + params.neighbour_slack,
+            "beyond Eq. 1's reaches"
+        );
+
+        let (candidates, _) = matings::candidates(&observed, &catalog.sizes, &params);
+        let found = candidates.iter().find(|m| (m.a, m.b) == (a, g));
+        assert!(
+            found.is_some_and(|m| m.cost <= params.max_edge_cost),
+            "{:?}",
+            candidates
+        );
     }
 
     #[test]
