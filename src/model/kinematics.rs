@@ -4,7 +4,7 @@ use std::collections::HashMap;
 
 use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
 
-use super::robot::Robot;
+use super::robot::{Robot, joint_turn};
 
 /// Rotation about z by a connection angle in degrees.
 pub fn connection_rotation(angle_degrees: i32) -> Isometry3<f64> {
@@ -125,11 +125,6 @@ impl KinematicPlan {
             .position(|(m, n)| *m == module && n == name)
     }
 
-    /// How many links the robot has.
-    pub fn link_count(&self) -> usize {
-        self.links.len()
-    }
-
     /// Every link's pose in the base frame, by link number.
     pub fn forward(&self, angles: &[f64]) -> Vec<Isometry3<f64>> {
         let mut poses = vec![Isometry3::identity(); self.links.len()];
@@ -141,10 +136,7 @@ impl KinematicPlan {
             poses[step.near] = near;
             if let Some((far, axis, inverted)) = step.joint {
                 let theta = angles.get(index).copied().unwrap_or(0.0);
-                let rotation = nalgebra::Rotation3::from_axis_angle(&axis, theta);
-                let upright = Isometry3::from_parts(Translation3::identity(), rotation.into());
-                let motion = if inverted { upright.inverse() } else { upright };
-                poses[far] = near * motion;
+                poses[far] = near * joint_turn(&axis, theta, inverted);
             }
         }
         poses

@@ -48,6 +48,18 @@ fn flip() -> Isometry3<f64> {
     )
 }
 
+/// A joint's motion in chain order at angle `theta`: the turn about `axis` (the catalog's,
+/// parent to child), or its inverse when the module is installed inverted.
+pub fn joint_turn(
+    axis: &nalgebra::Unit<Vector3<f64>>,
+    theta: f64,
+    inverted: bool,
+) -> Isometry3<f64> {
+    let rotation = Rotation3::from_axis_angle(axis, theta);
+    let upright = Isometry3::from_parts(nalgebra::Translation3::identity(), rotation.into());
+    if inverted { upright.inverse() } else { upright }
+}
+
 /// A mounting frame of a module: on which link, where.
 #[derive(Debug, Clone)]
 pub struct Frame {
@@ -151,12 +163,11 @@ impl RobotModule {
     pub fn joint_motion(&self, theta: f64) -> Option<(String, String, Isometry3<f64>)> {
         let joint = self.spec.joint.as_ref()?;
         let axis = nalgebra::Unit::new_normalize(joint.axis_vector());
-        let rotation = Rotation3::from_axis_angle(&axis, theta);
-        let upright = Isometry3::from_parts(nalgebra::Translation3::identity(), rotation.into());
+        let motion = joint_turn(&axis, theta, self.inverted);
         Some(if self.inverted {
-            (joint.child.clone(), joint.parent.clone(), upright.inverse())
+            (joint.child.clone(), joint.parent.clone(), motion)
         } else {
-            (joint.parent.clone(), joint.child.clone(), upright)
+            (joint.parent.clone(), joint.child.clone(), motion)
         })
     }
 
