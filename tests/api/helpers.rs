@@ -596,6 +596,16 @@ pub fn hide_modules(png: &[u8], truth: &Value, modules: &[usize]) -> Vec<u8> {
     out.into_inner()
 }
 
+/// The `serials` of a scene's truth or of an answer, in order (a truth's base first).
+pub fn serials_of(value: &serde_json::Value) -> Vec<&str> {
+    value["serials"]
+        .as_array()
+        .expect("serials")
+        .iter()
+        .map(|s| s.as_str().expect("a serial"))
+        .collect()
+}
+
 pub fn tool(name: &str) -> Option<std::path::PathBuf> {
     let path = std::env::var_os("PATH")?;
     std::env::split_paths(&path)

@@ -10,7 +10,7 @@ use serde_json::json;
 
 use crate::helpers::{
     Reply, TestApp, add_hub, hide_modules, intrinsics, intrinsics_and_base, render, render_args,
-    spawn_app,
+    serials_of, spawn_app,
 };
 
 /// The four robots of the paper's Fig. 8 experiments.
@@ -141,7 +141,7 @@ async fn random_robots_with_trees_and_distractors_come_back_exactly() {
         let chain = truth["chain"].as_str().unwrap().to_string();
         let base = truth["serials"][0].as_str().unwrap();
         // The robot's serials, as the MES that built it knows them: where it ends is known.
-        let serials = truth_serials(&truth);
+        let serials = serials_of(&truth);
         let query = format!(
             "{}&base={base}&expect={}",
             intrinsics(&truth),
@@ -268,7 +268,7 @@ async fn every_connection_is_true(app: &TestApp, reply: &Value, truth: &Value, w
         .post("/v1/robots/describe", json!({"chain": truth["chain"]}))
         .await;
     assert_eq!(described.status, 200, "{}", described.body);
-    let serials = truth_serials(truth);
+    let serials = serials_of(truth);
     let truth_modules = described.body["modules"].as_array().unwrap();
     let reported = reply["modules"].as_array().unwrap();
     for m in reported {
@@ -428,7 +428,7 @@ async fn a_chain_end_that_is_not_a_tool_is_open_until_expect_settles_it() {
     let dir = tempfile::tempdir().unwrap();
     let chain = "I-T0-T90";
     let (png, truth) = render_scene(&app, dir.path(), Some(chain), 3, CAMERA_4MP).await;
-    let serials = truth_serials(&truth);
+    let serials = serials_of(&truth);
 
     // Read from the default rule's base, the chain is open at both ends: its first module may
     // stand on one the photo does not show.
@@ -534,16 +534,6 @@ fn example(name: &str) -> (std::path::PathBuf, Vec<u8>, Value) {
     (photo.clone(), std::fs::read(photo).unwrap(), truth)
 }
 
-/// The serials of a scene's truth, base first.
-fn truth_serials(truth: &Value) -> Vec<&str> {
-    truth["serials"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|s| s.as_str().unwrap())
-        .collect()
-}
-
 /// One leg of the paper's biped, the other hidden: what is left is a chain that ends in a tool
 /// and starts from a module that could stand on the world. Without `base` nothing tells it from
 /// a whole robot, so it is not `complete`: its start is an open end.
@@ -553,19 +543,14 @@ async fn half_a_biped_is_not_taken_for_a_whole_robot() {
     let dir = tempfile::tempdir().unwrap();
     let chain = PAPER_ROBOTS[3];
     let (png, truth) = render_scene(&app, dir.path(), Some(chain), 4, CAMERA_4MP).await;
-    let serials = truth_serials(&truth);
+    let serials = serials_of(&truth);
     // G', I and T' of the first leg.
     let hidden = hide_modules(&png, &truth, &[0, 1, 2]);
     let reply = identify(&app, &intrinsics(&truth), hidden).await;
     assert_eq!(reply.status, 200, "{}", reply.body);
     let body = &reply.body;
     assert_ne!(body["status"], "complete", "{}", summary(body));
-    let placed: Vec<&str> = body["serials"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|s| s.as_str().unwrap())
-        .collect();
+    let placed = serials_of(body);
     assert!(
         placed.iter().all(|s| serials[3..].contains(s)),
         "{placed:?}"

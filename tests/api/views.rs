@@ -3,7 +3,7 @@
 
 use serde_json::{Value, json};
 
-use crate::helpers::{TestApp, hide_modules, render, render_args, spawn_app};
+use crate::helpers::{TestApp, hide_modules, render, render_args, serials_of, spawn_app};
 
 const BIPED: &str = "G'-I0-T'0-L0-T'0-T0-I'0-G0";
 
@@ -19,13 +19,7 @@ fn camera(azimuth: f64, elevation: f64) -> String {
 
 /// Render settings for the robot of `truth` as it stood: its serials and joint angles.
 fn same_robot_as(args: &mut chainsight::scenes::RenderArgs, truth: &Value) {
-    let serials: Vec<&str> = truth["serials"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|s| s.as_str().unwrap())
-        .collect();
-    args.serials = Some(serials.join(","));
+    args.serials = Some(serials_of(truth).join(","));
     args.joints = Some(truth["joints"].to_string());
 }
 

@@ -339,6 +339,23 @@ pub struct OpenEnd {
     pub reason: String,
 }
 
+impl OpenEnd {
+    /// `port` of `module` open, with the reason `say(serial, port)`.
+    fn at(
+        module: &crate::model::robot::RobotModule,
+        port: String,
+        say: impl FnOnce(&str, &str) -> String,
+    ) -> Self {
+        let serial = module.serial.clone().unwrap_or_default();
+        OpenEnd {
+            reason: say(&serial, &port),
+            type_code: module.code().to_string(),
+            serial,
+            port,
+        }
+    }
+}
+
 #[derive(Debug, Clone)]
 pub struct ChainResult {
     pub status: ChainStatus,
@@ -663,15 +680,11 @@ fn open_ends(tree: &Tree) -> Vec<OpenEnd> {
             root.spec.outputs.first().map(|o| o.name.clone())
         };
         if let Some(port) = flange {
-            let serial = root.serial.clone().unwrap_or_default();
-            out.push(OpenEnd {
-                reason: format!(
+            out.push(OpenEnd::at(root, port, |serial, port| {
+                format!(
                     "the answer starts from {serial} (the default rule chose it as the base) and nothing is seen on its `{port}` flange: the robot's base may be there, or a module the photo does not show; give `base` ({serial} if it is the base) or `expect`"
-                ),
-                serial,
-                type_code: root.code().to_string(),
-                port,
-            });
+                )
+            }));
         }
     }
     for (i, module) in robot.modules.iter().enumerate() {
@@ -685,15 +698,11 @@ fn open_ends(tree: &Tree) -> Vec<OpenEnd> {
             if used {
                 continue;
             }
-            let serial = module.serial.clone().unwrap_or_default();
-            out.push(OpenEnd {
-                reason: format!(
+            out.push(OpenEnd::at(module, port, |serial, port| {
+                format!(
                     "nothing is seen on port `{port}` of {serial} (module {i}): a module the photo does not show may be there; give `expect` (the serials or the number of modules) or a photo of that side"
-                ),
-                serial,
-                type_code: module.code().to_string(),
-                port,
-            });
+                )
+            }));
         }
     }
     out
