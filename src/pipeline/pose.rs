@@ -3,8 +3,8 @@
 //! every corner through the full camera model, distortion included).
 
 use nalgebra::{
-    Isometry3, Matrix3, Point2, Point3, Rotation3, SMatrix, SVector, Translation3, UnitQuaternion,
-    Vector3,
+    Isometry3, Matrix3, Matrix6, Point2, Point3, Rotation3, SMatrix, SVector, Translation3,
+    UnitQuaternion, Vector3,
 };
 
 use crate::camera::Camera;
@@ -198,6 +198,35 @@ pub fn pose_difference_step(pose: &Isometry3<f64>, k: usize) -> f64 {
     } else {
         1e-7 * pose.translation.vector.norm().max(0.1)
     }
+}
+
+/// The covariance of a pose's six `perturb` parameters that its corners fix, for independent
+/// corner errors of `corner_sigma` px: σ²(JᵀJ)⁻¹, J the forward-difference Jacobian of
+/// `residuals` at `at` (weighted as the solve weighs them, so edge-on tags count for less).
+/// `None` when the corners leave some direction free.
+pub fn covariance(
+    residuals: impl Fn(&Isometry3<f64>) -> Vec<f64>,
+    at: &Isometry3<f64>,
+    corner_sigma: f64,
+) -> Option<Matrix6<f64>> {
+    let r0 = residuals(at);
+    let mut jacobian = nalgebra::DMatrix::zeros(r0.len(), 6);
+    for k in 0..6 {
+        let h = pose_difference_step(at, k);
+        let mut step = [0.0; 6];
+        step[k] = h;
+        let r = residuals(&perturb(at, &step));
+        for (row, (a, b)) in r.iter().zip(&r0).enumerate() {
+            jacobian[(row, k)] = (a - b) / h;
+        }
+    }
+    let information: Matrix6<f64> = (jacobian.transpose() * &jacobian)
+        .fixed_view::<6, 6>(0, 0)
+        .into_owned();
+    information
+        .try_inverse()
+        .map(|inverse| inverse * (corner_sigma * corner_sigma))
+        .filter(|c| c.iter().all(|v| v.is_finite()))
 }
 
 /// When the pose solver stops; a single link converges in a handful of iterations.
@@ -490,5 +519,66 @@ mod tests {
         assert_eq!(fitted.outliers, vec![2]);
         assert!(fitted.tag_rms[2] > OUTLIER_RMS);
         assert!((fitted.pose.translation.vector - link.translation.vector).norm() < 1e-6);
+    }
+
+    /// The covariance says how far noisy corners move the solved pose: over many noisy
+    /// draws of one tag's corners, the spread of the solved rotation and position about the
+    /// truth matches it (and it grows as the tag is seen from further off).
+    #[test]
+    fn the_pose_covariance_is_the_spread_of_poses_solved_from_noisy_corners() {
+        use rand::SeedableRng;
+        use rand_distr::{Distribution, Normal};
+        let camera = camera();
+        let size = 0.04;
+        let sigma = 0.5;
+        let mut random = rand_chacha::ChaCha8Rng::seed_from_u64(3);
+        let noise = Normal::new(0.0, sigma).unwrap();
+        let mut spreads = Vec::new();
+        for depth in [0.6, 1.5] {
+            let truth = at(0.03, -0.02, depth, 0.5, -0.3, 0.2);
+            let corners = corners_of(&camera, &truth, size);
+            let tag = TagObservation {
+                corners,
+                size,
+                slot: Isometry3::identity(),
+            };
+            let predicted =
+                covariance(|pose| residuals(&camera, pose, &[&tag]), &truth, sigma).unwrap();
+            // Variance along the predicted worst rotation direction, from the solved poses.
+            let eigen = predicted
+                .fixed_view::<3, 3>(0, 0)
+                .into_owned()
+                .symmetric_eigen();
+            let k = eigen.eigenvalues.imax();
+            let worst = eigen.eigenvectors.column(k).into_owned();
+            let (mut along, mut depth_sq, draws) = (0.0, 0.0, 400);
+            for _ in 0..draws {
+                let noisy = TagObservation {
+                    corners: corners.map(|[x, y]| {
+                        [x + noise.sample(&mut random), y + noise.sample(&mut random)]
+                    }),
+                    ..tag.clone()
+                };
+                let (pose, _) = refine(&camera, truth, &[&noisy]);
+                let error = (pose.rotation * truth.rotation.inverse()).scaled_axis();
+                along += error.dot(&worst).powi(2);
+                depth_sq += (pose.translation.z - truth.translation.z).powi(2);
+            }
+            let (along, depth_var) = (along / draws as f64, depth_sq / draws as f64);
+            let ratio = along / eigen.eigenvalues[k];
+            assert!(
+                (0.6..1.6).contains(&ratio),
+                "at {depth} m: rotation variance {along} against {} predicted",
+                eigen.eigenvalues[k]
+            );
+            let ratio = depth_var / predicted[(5, 5)];
+            assert!(
+                (0.6..1.6).contains(&ratio),
+                "at {depth} m: depth variance {depth_var} against {} predicted",
+                predicted[(5, 5)]
+            );
+            spreads.push(eigen.eigenvalues[k].sqrt());
+        }
+        assert!(spreads[1] > 2.0 * spreads[0], "{spreads:?}");
     }
 }

@@ -17,12 +17,13 @@
 
 use std::collections::HashMap;
 
-use nalgebra::{Isometry3, Matrix3, Translation3, Unit, UnitQuaternion, Vector3};
+use nalgebra::{Isometry3, Matrix3, Matrix6, Translation3, Unit, UnitQuaternion, Vector3};
 use serde::Serialize;
 
-use super::{ChainParams, ObservedLink, ObservedModule};
+use super::{ChainParams, ObservedLink, ObservedModule, ViewCamera};
 use crate::catalog::{InterfaceSize, ModuleTypeSpec};
 use crate::model::kinematics::connection_rotation;
+use crate::pipeline::pose;
 
 /// A mounting flange of a module type: its input (index 0) or one of its outputs.
 #[derive(Debug, Clone)]
@@ -122,6 +123,75 @@ struct FlangeView {
     /// are compared in one photo's view (whatever error placed that photo cancels out, Eq. 3
     /// being unchanged when both frames move together), or both fused.
     photo: Option<usize>,
+    /// How well the observed link's corners fix this frame.
+    spread: Spread,
+}
+
+/// How far a flange frame may be off for the corners that placed it: one standard deviation,
+/// along its worst direction, of its rotation (radians) and of its origin's position (metres).
+/// Zero where the corners leave a direction free (the fixed tolerances alone apply then).
+#[derive(Debug, Clone, Copy, Default)]
+struct Spread {
+    rotation: f64,
+    position: f64,
+}
+
+impl Spread {
+    /// From the covariance of the observed link's pose (T_reference_link, `perturb`'s
+    /// parameters) for a flange whose origin sits at `offset` from the link's origin, in the
+    /// reference frame: a rotation δ of the link moves that origin by δ × offset.
+    fn of(covariance: &Matrix6<f64>, offset: &Vector3<f64>) -> Self {
+        let rotation = covariance.fixed_view::<3, 3>(0, 0).into_owned();
+        let mut lever = nalgebra::Matrix3x6::zeros();
+        lever
+            .fixed_view_mut::<3, 3>(0, 0)
+            .copy_from(&(-offset.cross_matrix()));
+        lever
+            .fixed_view_mut::<3, 3>(0, 3)
+            .copy_from(&Matrix3::identity());
+        let position = lever * covariance * lever.transpose();
+        let largest = |m: Matrix3<f64>| m.symmetric_eigenvalues().max().max(0.0).sqrt();
+        Spread {
+            rotation: largest(rotation),
+            position: largest(position),
+        }
+    }
+}
+
+/// The covariance of `link`'s pose `at` (T_reference_link) from the corners of its tags in
+/// `photo` (all photos when `None`), each through its own photo's camera.
+fn link_covariance(
+    cameras: &[ViewCamera],
+    link: &ObservedLink,
+    photo: Option<usize>,
+    at: &Isometry3<f64>,
+    corner_sigma: f64,
+) -> Option<Matrix6<f64>> {
+    let tags: Vec<_> = link
+        .tags
+        .iter()
+        .filter(|t| photo.is_none_or(|v| t.view == v))
+        .filter_map(|t| Some((cameras.get(t.view)?, t)))
+        .collect();
+    if tags.is_empty() {
+        return None;
+    }
+    let residuals = |pose: &Isometry3<f64>| {
+        let mut out = Vec::with_capacity(tags.len() * 8);
+        for (camera, tag) in &tags {
+            let from = out.len();
+            pose::push_residuals(
+                &mut out,
+                &camera.camera,
+                &(camera.from_reference * pose),
+                &tag.observation,
+            );
+            let weight = pose::trust(&tag.observation).sqrt();
+            out[from..].iter_mut().for_each(|r| *r *= weight);
+        }
+        out
+    };
+    pose::covariance(residuals, at, corner_sigma)
 }
 
 impl FlangeView {
@@ -147,8 +217,30 @@ impl FlangeView {
 /// uses (the port frame of a parent, the attach frame of a child). One view per pose of the
 /// observed link (two when its tag's mirror pose fits about as well), as all photos put it
 /// (`photo: None`) and, with several photos, as each photo alone put it.
-fn views(module: &ObservedModule, flange: &Flange, as_port: bool) -> Vec<FlangeView> {
+fn views(
+    module: &ObservedModule,
+    covariances: &Covariances,
+    flange: &Flange,
+    as_port: bool,
+) -> Vec<FlangeView> {
     let mut all = Vec::new();
+    for photo in photos_of(module) {
+        for alternative in [false, true] {
+            all.extend(view(
+                module,
+                covariances,
+                flange,
+                as_port,
+                photo,
+                alternative,
+            ));
+        }
+    }
+    all
+}
+
+/// The photos a module's links are seen in, `None` (all fused) first.
+fn photos_of(module: &ObservedModule) -> Vec<Option<usize>> {
     let mut photos: Vec<Option<usize>> = vec![None];
     photos.extend(
         module
@@ -158,43 +250,75 @@ fn views(module: &ObservedModule, flange: &Flange, as_port: bool) -> Vec<FlangeV
     );
     photos.sort_unstable();
     photos.dedup();
-    for photo in photos {
-        for alternative in [false, true] {
-            all.extend(view(module, flange, as_port, photo, alternative));
+    photos
+}
+
+/// A link's pose in one photo (`None`: all fused), or its mirror pose there.
+fn pose_in(link: &ObservedLink, photo: Option<usize>, alternative: bool) -> Option<Isometry3<f64>> {
+    let (pose, mirror) = match photo {
+        None => (link.pose, link.alternative),
+        Some(v) => {
+            let seen = link.seen.iter().find(|s| s.view == v)?;
+            (seen.pose, seen.alternative)
+        }
+    };
+    if alternative { mirror } else { Some(pose) }
+}
+
+/// One module's link pose covariances, by (link, photo, mirror pose or not): every flange
+/// of the link shares them.
+type Covariances<'a> = HashMap<(&'a str, Option<usize>, bool), Matrix6<f64>>;
+
+fn covariances<'a>(
+    cameras: &[ViewCamera],
+    module: &'a ObservedModule,
+    corner_sigma: f64,
+) -> Covariances<'a> {
+    let mut out = HashMap::new();
+    for (name, link) in &module.links {
+        for photo in photos_of(module) {
+            for alternative in [false, true] {
+                let covariance = pose_in(link, photo, alternative)
+                    .and_then(|at| link_covariance(cameras, link, photo, &at, corner_sigma));
+                if let Some(c) = covariance {
+                    out.insert((name.as_str(), photo, alternative), c);
+                }
+            }
         }
     }
-    all
+    out
 }
 
 fn view(
     module: &ObservedModule,
+    covariances: &Covariances,
     flange: &Flange,
     as_port: bool,
     photo: Option<usize>,
     alternative: bool,
 ) -> Option<FlangeView> {
-    let pose_of = |link: &ObservedLink| {
-        let (pose, mirror) = match photo {
-            None => (link.pose, link.alternative),
-            Some(v) => {
-                let seen = link.seen.iter().find(|s| s.view == v)?;
-                (seen.pose, seen.alternative)
-            }
-        };
-        if alternative { mirror } else { Some(pose) }
-    };
     // A port at the input, or an attach frame at an output, faces the other way.
     let frame = if as_port == flange.is_input {
         flange.pose * flip()
     } else {
         flange.pose
     };
+    // The flange origin's offset from the link origin, in the reference frame (with a free
+    // joint, at angle 0: a turn about the axis keeps its length, which is what matters most).
+    let spread = |link: &str, near: &Isometry3<f64>| {
+        covariances
+            .get(&(link, photo, alternative))
+            .map(|c| Spread::of(c, &(near.rotation * frame.translation.vector)))
+            .unwrap_or_default()
+    };
     if let Some(link) = module.links.get(&flange.link) {
+        let near = pose_in(link, photo, alternative)?;
         return Some(FlangeView {
-            near: pose_of(link)?,
+            near,
             joint: None,
             far: frame,
             photo,
+            spread: spread(&flange.link, &near),
         });
     }
     let joint = module.spec.joint.as_ref()?;
@@ -204,12 +328,13 @@ fn view(
     } else {
         (&joint.child, -joint.axis_vector())
     };
-    let near = pose_of(module.links.get(observed)?)?;
+    let near = pose_in(module.links.get(observed)?, photo, alternative)?;
     Some(FlangeView {
         near,
         joint: Some((Unit::new_normalize(axis), joint.lower, joint.upper)),
         far: frame,
         photo,
+        spread: spread(observed, &near),
     })
 }
 
@@ -352,7 +477,13 @@ pub struct Nearest {
 
 /// Every connection between nearby modules whose cost is within `max_edge_cost`, cheapest
 /// first; and per module, the cheapest reading of any pair at all.
+///
+/// Eq. 3's tolerances are per pair: the fixed ones (`rotation_tolerance`, and
+/// `translation_tolerance` of the depth), or where the two flanges' own spreads (from their
+/// links' pose covariances) add up to more, those: a small tag seen from afar fixes its link's
+/// rotation to tens of degrees, not to 4°.
 pub fn candidates(
+    cameras: &[ViewCamera],
     modules: &[ObservedModule],
     sizes: &HashMap<String, InterfaceSize>,
     params: &ChainParams,
@@ -360,20 +491,59 @@ pub fn candidates(
     let mut out = Vec::new();
     let mut nearest: Vec<Option<Nearest>> = vec![None; modules.len()];
     let all_flanges: Vec<Vec<Flange>> = modules.iter().map(|m| flanges(&m.spec)).collect();
+    let all_covariances: Vec<Covariances> = modules
+        .iter()
+        .map(|m| covariances(cameras, m, params.corner_sigma))
+        .collect();
+    // Per module and flange: its views as a parent's port and as a child's attach frame.
+    let flange_views = |as_port: bool| -> Vec<Vec<Vec<FlangeView>>> {
+        modules
+            .iter()
+            .zip(&all_flanges)
+            .zip(&all_covariances)
+            .map(|((m, fs), covariances)| {
+                fs.iter()
+                    .map(|f| views(m, covariances, f, as_port))
+                    .collect()
+            })
+            .collect()
+    };
+    let (ports, attaches) = (flange_views(true), flange_views(false));
+    // The widest position spread of any flange view of each module, for Eq. 1's bound.
+    let widest: Vec<f64> = ports
+        .iter()
+        .chain(&attaches)
+        .map(|fs| {
+            fs.iter()
+                .flatten()
+                .map(|v| v.spread.position)
+                .fold(0.0, f64::max)
+        })
+        .collect();
+    let widest = |m: usize| widest[m].max(widest[m + modules.len()]);
     for a in 0..modules.len() {
         for b in a + 1..modules.len() {
             let (ma, mb) = (&modules[a], &modules[b]);
             let depth = (ma.depth() + mb.depth()) / 2.0;
-            let sigma_t =
+            let fixed_t =
                 (params.translation_tolerance * depth.abs()).max(params.min_translation_tolerance);
+            let sigma_t = |va: &FlangeView, vb: &FlangeView| {
+                fixed_t.max(va.spread.position.hypot(vb.spread.position))
+            };
+            let sigma_r = |va: &FlangeView, vb: &FlangeView| {
+                params
+                    .rotation_tolerance
+                    .max(va.spread.rotation.hypot(vb.spread.rotation))
+            };
             // Eq. 1, per pair: the two reaches bound how far apart connected modules can be,
             // plus the flange offset a connection within `max_edge_cost` may have (its
-            // position term alone is offset²/σ_t²). Without that term a true connection seen
-            // from afar, where single-tag poses are centimetres off in depth, was never tried.
+            // position term alone is offset²/σ_t², σ_t at most the widest the pair's views
+            // allow). Without that term a true connection seen from afar, where single-tag
+            // poses are centimetres off in depth, was never tried.
             let within = reach(&ma.spec)
                 + reach(&mb.spec)
                 + params.neighbour_slack
-                + params.max_edge_cost.sqrt() * sigma_t;
+                + params.max_edge_cost.sqrt() * fixed_t.max(widest(a).hypot(widest(b)));
             if (ma.origin() - mb.origin()).norm() > within {
                 continue;
             }
@@ -385,8 +555,7 @@ pub fn candidates(
                     let Some(size) = sizes.get(&flange_a.size) else {
                         continue;
                     };
-                    let (views_a, views_b) =
-                        (views(ma, flange_a, true), views(mb, flange_b, false));
+                    let (views_a, views_b) = (&ports[a][fa], &attaches[b][fb]);
                     let (Some(va), Some(vb)) = (views_a.first(), views_b.first()) else {
                         continue;
                     };
@@ -408,7 +577,7 @@ pub fn candidates(
                                     .map(move |vb| (va, vb))
                             })
                             .map(|(va, vb)| {
-                                cheapest_reading(va, vb, &rz, params.rotation_tolerance, sigma_t)
+                                cheapest_reading(va, vb, &rz, sigma_r(va, vb), sigma_t(va, vb))
                             })
                             .min_by(|x, y| x.1.total_cmp(&y.1))
                             .expect("one view each at least");
@@ -470,6 +639,7 @@ mod tests {
             joint,
             far,
             photo: None,
+            spread: Spread::default(),
         }
     }
 

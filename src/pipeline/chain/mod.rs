@@ -34,6 +34,10 @@ pub struct ChainParams {
     pub translation_tolerance: f64,
     /// The position tolerance never drops below this, metres.
     pub min_translation_tolerance: f64,
+    /// The detector's corner error, pixels (one standard deviation). With it each link's pose
+    /// covariance says how far its corners fix it; where that is looser than the tolerances
+    /// above (a small tag far away, one seen edge-on), Eq. 3 takes the looser.
+    pub corner_sigma: f64,
     /// Matches costing more than this (Eq. 3, in tolerance units squared) are not connections.
     pub max_edge_cost: f64,
     /// A second tree whose total cost is within this of the best one makes the answer
@@ -73,6 +77,7 @@ impl Default for ChainParams {
             rotation_tolerance: 4f64.to_radians(),
             translation_tolerance: 0.008,
             min_translation_tolerance: 0.006,
+            corner_sigma: 0.5,
             max_edge_cost: 12.0,
             ambiguity_margin: 3.0,
             neighbour_slack: 0.05,
@@ -94,6 +99,7 @@ impl ChainParams {
             ("rotation_tolerance", self.rotation_tolerance),
             ("translation_tolerance", self.translation_tolerance),
             ("min_translation_tolerance", self.min_translation_tolerance),
+            ("corner_sigma", self.corner_sigma),
             ("max_edge_cost", self.max_edge_cost),
             ("max_joint_sigma", self.max_joint_sigma),
             ("tag_warning_rms", self.tag_warning_rms),
@@ -493,7 +499,7 @@ pub fn identify(
     expect: Option<&Expectation>,
 ) -> ChainResult {
     let mut warnings = Vec::new();
-    let (candidates, nearest) = matings::candidates(observed, &catalog.sizes, params);
+    let (candidates, nearest) = matings::candidates(views, observed, &catalog.sizes, params);
     let (forests, finished) = search::best_forests(
         observed,
         &candidates,
@@ -544,14 +550,33 @@ pub fn identify(
     let gaps = main.map_or_else(Vec::new, |main| {
         gaps(observed, &components, main, catalog, params)
     });
-    let alternatives = tree.as_ref().map_or_else(Vec::new, |t| {
-        let mut all = alternative_trees(observed, &candidates, &forests, t, base, catalog, params);
-        all.extend(lone_module_flipped(t, catalog));
-        all
-    });
     let mut refined = tree
         .as_ref()
         .map(|t| refine_tree(views, t, observed, &candidates, best, params));
+    // Another tree within the margin is a reading of the photos unless their corners refute
+    // it: Eq. 3 judges each connection from its two links' poses alone, the refinement every
+    // corner against the whole chain, which tells apart trees whose connection costs are
+    // close because a link is poorly seen.
+    let mut alternatives = Vec::new();
+    if let (Some(t), Some(r)) = (&tree, &refined) {
+        for (other, forest) in
+            alternative_trees(observed, &candidates, &forests, t, base, catalog, params)
+        {
+            let refuted = same_tags(t, &other)
+                && r.refutes(&refine_tree(
+                    views,
+                    &other,
+                    observed,
+                    &candidates,
+                    forest,
+                    params,
+                ));
+            if !refuted {
+                alternatives.push(other);
+            }
+        }
+        alternatives.extend(lone_module_flipped(t, catalog));
+    }
     // A joint is determined only where every reading within the margin agrees on it.
     if let (Some(t), Some(r)) = (&tree, &mut refined) {
         for other in &alternatives {
@@ -826,15 +851,15 @@ fn gaps(
 
 /// The runner-up forests with as many connections, within the ambiguity margin of the best,
 /// whose main trees are other chains (each chain once), best first.
-fn alternative_trees(
+fn alternative_trees<'f>(
     observed: &[ObservedModule],
     candidates: &[Mating],
-    forests: &[Forest],
+    forests: &'f [Forest],
     tree: &Tree,
     base: Option<&str>,
     catalog: &Catalog,
     params: &ChainParams,
-) -> Vec<Tree> {
+) -> Vec<(Tree, &'f Forest)> {
     let best = &forests[0];
     let mut seen = vec![tree.robot.chain()];
     forests[1..]
@@ -845,15 +870,26 @@ fn alternative_trees(
         .filter_map(|f| {
             let components = search::components(observed.len(), candidates, &f.edges);
             let k = main_component(observed, &components, base)?;
-            build_tree(observed, candidates, f, &components[k], base, catalog)
+            build_tree(observed, candidates, f, &components[k], base, catalog).map(|t| (t, f))
         })
-        .filter(|other| {
+        .filter(|(other, _)| {
             let chain = other.robot.chain();
             let new = !seen.contains(&chain);
             seen.push(chain);
             new
         })
         .collect()
+}
+
+/// Whether two trees place the same observed modules (so their refined fits are over the
+/// same corners).
+fn same_tags(tree: &Tree, other: &Tree) -> bool {
+    let sorted = |t: &Tree| {
+        let mut v = t.observed.clone();
+        v.sort_unstable();
+        v
+    };
+    sorted(tree) == sorted(other)
 }
 
 /// First joint angles (from two tag bundles, else from the connection that fixed them) and
@@ -1078,6 +1114,21 @@ mod tests {
         joint_angle: f64,
         azimuth: f64,
     ) -> (Robot, Vec<f64>, Camera, Vec<ObservedModule>) {
+        let view = View {
+            azimuth,
+            elevation: 0.5,
+            distance: None,
+        };
+        seen_from(catalog, chain, joint_angle, view)
+    }
+
+    /// `chain` as `seen` makes it, from `view`.
+    fn seen_from(
+        catalog: &Catalog,
+        chain: &str,
+        joint_angle: f64,
+        view: View,
+    ) -> (Robot, Vec<f64>, Camera, Vec<ObservedModule>) {
         let assembly = crate::model::parse(chain).unwrap().assembly;
         let mut robot = Robot::from_assembly(&assembly, catalog).unwrap();
         for (k, m) in robot.modules.iter_mut().enumerate() {
@@ -1089,11 +1140,6 @@ mod tests {
             .map(|m| m.spec.joint.as_ref().map_or(0.0, |_| joint_angle))
             .collect();
         let camera = Camera::with_fov(2000, 1500, 1.0);
-        let view = View {
-            azimuth,
-            elevation: 0.5,
-            distance: None,
-        };
         let camera_pose = place_camera(&robot, &angles, &camera, view);
         let observed = observe(&robot, &angles, &camera, &camera_pose);
         (robot, angles, camera, observed)
@@ -1292,10 +1338,59 @@ mod tests {
         assert!(refined.rms < 1e-3, "{}", refined.rms);
     }
 
+    /// A small tag seen from afar fixes its link's depth only to tens of centimetres: a true
+    /// connection whose link is that far off in the photo is judged by what its corners can
+    /// tell (the link's pose covariance), not refused by the fixed tolerance of 0.8 % of the
+    /// depth.
+    #[test]
+    fn a_link_seen_through_a_small_far_tag_is_judged_by_what_its_corners_fix() {
+        let catalog = catalog();
+        let view = View {
+            azimuth: 0.8,
+            elevation: 0.5,
+            distance: Some(9.0),
+        };
+        let (_, _, camera, mut observed) = seen_from(&catalog, "I-T0-A0-g0", 0.4, view);
+        let params = ChainParams::default();
+        let (a, g) = (2, 3);
+        assert_eq!(observed[g].links.len(), 1, "the gripper shows one link");
+        // Its one tag spans about 5 px; its link 0.3 m too far along the line of sight: four
+        // times the fixed tolerance (a cost of about 18 against the limit of 12 with it, 1
+        // with the spread its corners allow).
+        let depth = observed[g].depth();
+        assert!(depth > 8.0, "{depth}");
+        for link in observed[g].links.values_mut() {
+            link.pose.translation.vector *= (depth + 0.3) / depth;
+        }
+        let cost = |params: &ChainParams| {
+            let (candidates, nearest) =
+                matings::candidates(&one(&camera), &observed, &catalog.sizes, params);
+            let accepted = candidates
+                .iter()
+                .filter(|m| (m.a, m.b) == (a, g))
+                .map(|m| m.cost)
+                .fold(f64::INFINITY, f64::min);
+            (accepted, nearest[g].map(|n| n.cost))
+        };
+        let (accepted, _) = cost(&params);
+        assert!(accepted <= params.max_edge_cost, "cost {accepted}");
+        // With corners taken as exact, only the fixed tolerances apply, and they refuse it.
+        let exact = ChainParams {
+            corner_sigma: 1e-6,
+            ..params
+        };
+        let (accepted, nearest) = cost(&exact);
+        assert!(accepted.is_infinite(), "cost {accepted}");
+        assert!(
+            nearest.is_some_and(|c| c > exact.max_edge_cost),
+            "{nearest:?}"
+        );
+    }
+
     #[test]
     fn a_true_connection_seen_from_afar_is_tried_though_its_depth_error_exceeds_the_reaches() {
         let catalog = catalog();
-        let (_, _, _, mut observed) = seen(&catalog, "I-T0-A0-g0", 0.4, 0.8);
+        let (_, _, camera, mut observed) = seen(&catalog, "I-T0-A0-g0", 0.4, 0.8);
         let params = ChainParams::default();
         let (a, g) = (2, 3);
         // As if seen from 4 m, where a single tag's pose is centimetres off in depth: the
@@ -1323,7 +1418,8 @@ mod tests {
             "beyond Eq. 1's reaches"
         );
 
-        let (candidates, _) = matings::candidates(&observed, &catalog.sizes, &params);
+        let (candidates, _) =
+            matings::candidates(&one(&camera), &observed, &catalog.sizes, &params);
         let found = candidates.iter().find(|m| (m.a, m.b) == (a, g));
         assert!(
             found.is_some_and(|m| m.cost <= params.max_edge_cost),
@@ -1365,9 +1461,10 @@ mod tests {
     #[test]
     fn matings_read_each_true_connection_cheapest_and_skip_a_module_out_of_reach() {
         let catalog = catalog();
-        let (robot, _, _, mut observed) = seen(&catalog, "I-T90-T180-A0-g0", 0.4, 0.7);
+        let (robot, _, camera, mut observed) = seen(&catalog, "I-T90-T180-A0-g0", 0.4, 0.7);
         let params = ChainParams::default();
-        let (candidates, _) = matings::candidates(&observed, &catalog.sizes, &params);
+        let (candidates, _) =
+            matings::candidates(&one(&camera), &observed, &catalog.sizes, &params);
         for (k, module) in robot.modules.iter().enumerate() {
             let Some(mount) = &module.mount else { continue };
             let pair = (mount.parent.min(k), mount.parent.max(k));
@@ -1387,7 +1484,8 @@ mod tests {
         for link in observed[far].links.values_mut() {
             link.pose.translation.vector.x += 2.0;
         }
-        let (candidates, nearest) = matings::candidates(&observed, &catalog.sizes, &params);
+        let (candidates, nearest) =
+            matings::candidates(&one(&camera), &observed, &catalog.sizes, &params);
         assert!(candidates.iter().all(|c| c.a != far && c.b != far));
         assert!(nearest[far].is_none());
     }
@@ -1395,9 +1493,13 @@ mod tests {
     #[test]
     fn the_search_finds_the_cheapest_valid_forest_using_each_flange_once() {
         let catalog = catalog();
-        let (_, _, _, observed) = seen(&catalog, "I-T0-T90-A0", 0.5, 1.1);
-        let (mut candidates, _) =
-            matings::candidates(&observed, &catalog.sizes, &ChainParams::default());
+        let (_, _, camera, observed) = seen(&catalog, "I-T0-T90-A0", 0.5, 1.1);
+        let (mut candidates, _) = matings::candidates(
+            &one(&camera),
+            &observed,
+            &catalog.sizes,
+            &ChainParams::default(),
+        );
         // A bogus reading cheaper than any: the flange the best connection uses on one module,
         // mated to a third module. Taking both would use that flange twice.
         let first = candidates[0].clone();
@@ -1527,6 +1629,60 @@ mod tests {
         let closed = identify(&one(&camera), &observed, &catalog, &params, base, None);
         assert!(closed.open_ends.is_empty());
         assert_eq!(closed.status, ChainStatus::Complete);
+    }
+
+    /// A tree within the margin whose refined fit the corners refute is not another reading:
+    /// with the limits so wide that wrong connection angles are candidates and their trees
+    /// within the margin, the exact photo's answer is still `complete`.
+    #[test]
+    fn a_tree_within_the_margin_that_the_corners_refute_is_no_alternative() {
+        let catalog = catalog();
+        let (robot, _, camera, observed) = seen(&catalog, "I-T0-T90-A0-g0", 0.3, 0.9);
+        let params = ChainParams {
+            max_edge_cost: 5000.0,
+            ambiguity_margin: 1e6,
+            ..ChainParams::default()
+        };
+        let base = robot.modules[0].serial.as_deref();
+        let result = identify(
+            &one(&camera),
+            &observed,
+            &catalog,
+            &params,
+            base,
+            Some(&Expectation::Modules(robot.modules.len())),
+        );
+        let tree = result.tree.as_ref().expect("a tree");
+        assert_eq!(tree.robot.chain(), robot.chain());
+        // Eq. 3 alone leaves other trees within the margin ...
+        let (forests, _) = search::best_forests(
+            &observed,
+            &result.candidates,
+            params.forests_kept,
+            params.search_budget,
+        );
+        let within = alternative_trees(
+            &observed,
+            &result.candidates,
+            &forests,
+            tree,
+            base,
+            &catalog,
+            &params,
+        );
+        assert!(!within.is_empty());
+        // ... which the corners refute.
+        assert!(
+            result.alternatives.is_empty(),
+            "{:?}",
+            result.alternatives.len()
+        );
+        assert_eq!(
+            result.status,
+            ChainStatus::Complete,
+            "{:?}",
+            result.warnings
+        );
     }
 
     #[test]

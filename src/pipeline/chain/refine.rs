@@ -60,6 +60,18 @@ pub struct Refined {
     pub tag_rms: Vec<TagFit>,
     pub rms: f64,
     pub iterations: usize,
+    /// The solver's cost at the solution (weighted corner residuals squared and summed) and
+    /// the corner variance it implies, px²: what another reading's fit is judged against.
+    pub cost: f64,
+    pub corner_variance: f64,
+}
+
+impl Refined {
+    /// Whether the corners refute `other`, a reading of the same tags refined the same way: it
+    /// fits them worse than this one by more than `RIVAL_CHI2` corner variances.
+    pub fn refutes(&self, other: &Refined) -> bool {
+        (other.cost - self.cost) / self.corner_variance > RIVAL_CHI2
+    }
 }
 
 /// The twist of `rotation` about `axis`: the joint angle two observed link frames imply.
@@ -360,6 +372,8 @@ pub fn refine(
         tag_rms,
         rms: rms(&plain),
         iterations,
+        cost: best.cost,
+        corner_variance: corner_variance(&best, least_squares::Problem::dim(&problem)),
     }
 }
 
@@ -589,6 +603,13 @@ fn scan_joint(
     valleys
 }
 
+/// The corner variance a solution's residuals imply, px² (never below a tenth of a pixel
+/// squared, even on a perfect fit).
+fn corner_variance(best: &Solution<ChainState>, dim: usize) -> f64 {
+    let dof = best.residuals.len().saturating_sub(dim).max(1);
+    (best.cost / dof as f64).max(MIN_CORNER_SIGMA * MIN_CORNER_SIGMA)
+}
+
 /// Per module: the joint angle's standard deviation from the covariance at the solution,
 /// s² (JᵀJ)⁻¹ (with a tiny ridge, so a direction the image does not fix shows up as a huge σ
 /// instead of a failed inverse), and whether a rival valley makes it ambiguous.
@@ -614,8 +635,7 @@ fn joint_uncertainty(
     for k in 0..dim {
         jt_j[(k, k)] += 1e-12 * scale;
     }
-    // Corner noise is never below a tenth of a pixel, even on a perfect fit.
-    let s2 = (best.cost / (r.len() - dim) as f64).max(MIN_CORNER_SIGMA * MIN_CORNER_SIGMA);
+    let s2 = corner_variance(best, dim);
     // A second valley whose cost is within RIVAL_CHI2 of the best (in units of the residual
     // variance) explains the image about as well: the angle is not determined.
     for j in &problem.free {
