@@ -101,15 +101,24 @@ pub fn trust(tag: &TagObservation) -> f64 {
 }
 
 /// Scales one tag's eight residuals by sqrt(w), w = trust / (1 + e²) per corner, which makes
-/// a residual's square the Cauchy cost's local weight.
+/// a residual's square the Cauchy cost's local weight. A corner behind the camera keeps its
+/// full residual: weighted down it would cost no more than a corner a few pixels off, and a
+/// solver could step a whole photo's camera behind its tags (a flat plateau it never leaves).
 pub fn weigh(residuals: &mut [f64], trust: f64) {
     for corner in residuals.chunks_exact_mut(2) {
+        if corner[0] == BEHIND_CAMERA && corner[1] == BEHIND_CAMERA {
+            continue;
+        }
         let e2 = corner[0] * corner[0] + corner[1] * corner[1];
         let w = (trust / (1.0 + e2)).sqrt();
         corner[0] *= w;
         corner[1] *= w;
     }
 }
+
+/// The residual of each coordinate of a corner behind the camera, pixels: far beyond any
+/// real one, so no solver step that puts a corner there is taken.
+pub const BEHIND_CAMERA: f64 = 1e4;
 
 /// Residuals of every corner of `tags` under `pose` (T_camera_link); far ones for points
 /// behind the camera, so the solver backs away from them.
@@ -137,8 +146,8 @@ pub fn push_residuals(
                 out.push(p.y - tag.corners[k][1]);
             }
             None => {
-                out.push(1e4);
-                out.push(1e4);
+                out.push(BEHIND_CAMERA);
+                out.push(BEHIND_CAMERA);
             }
         }
     }
@@ -519,6 +528,33 @@ mod tests {
         assert_eq!(fitted.outliers, vec![2]);
         assert!(fitted.tag_rms[2] > OUTLIER_RMS);
         assert!((fitted.pose.translation.vector - link.translation.vector).norm() < 1e-6);
+    }
+
+    /// The solver's cost of a tag behind the camera is above that of any pose in front of
+    /// it, however far off: the Cauchy weight bounds a corner's cost, and a camera stepped
+    /// behind its tags would otherwise cost no more than a bad fit (and never come back).
+    #[test]
+    fn a_pose_behind_the_camera_costs_more_than_any_in_front_of_it() {
+        let camera = camera();
+        let truth = at(0.03, -0.02, 0.6, 0.5, -0.3, 0.2);
+        let tag = TagObservation {
+            corners: corners_of(&camera, &truth, 0.04),
+            size: 0.04,
+            slot: Isometry3::identity(),
+        };
+        let cost = |pose: &Isometry3<f64>| -> f64 {
+            weighted_residuals(&camera, pose, &[&tag])
+                .iter()
+                .map(|r| r * r)
+                .sum()
+        };
+        let mut far_off = truth;
+        far_off.translation.vector.x += 0.3;
+        let mut behind = truth;
+        behind.translation.vector.z = -0.6;
+        assert!(cost(&truth) < 1e-12);
+        assert!(cost(&far_off) < 4.0, "{}", cost(&far_off));
+        assert!(cost(&behind) > 1e6 * cost(&far_off), "{}", cost(&behind));
     }
 
     /// The covariance says how far noisy corners move the solved pose: over many noisy
