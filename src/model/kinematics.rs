@@ -125,6 +125,11 @@ impl KinematicPlan {
             .position(|(m, n)| *m == module && n == name)
     }
 
+    /// The number of `module`'s far link (the one its joint turns), if it has a joint.
+    pub fn far_link(&self, module: usize) -> Option<usize> {
+        self.steps.get(module)?.joint.map(|(far, _, _)| far)
+    }
+
     /// Every link's pose in the base frame, by link number.
     pub fn forward(&self, angles: &[f64]) -> Vec<Isometry3<f64>> {
         let mut poses = vec![Isometry3::identity(); self.links.len()];

@@ -1342,6 +1342,45 @@ mod tests {
     /// connection whose link is that far off in the photo is judged by what its corners can
     /// tell (the link's pose covariance), not refused by the fixed tolerance of 0.8 % of the
     /// depth.
+    /// Two I modules in a row turn about one axis line: the link between them can sit a
+    /// turn off with both joints compensating, every link beyond where it belongs. No scan of
+    /// one joint reaches the true valley from there (each moves everything beyond it); the
+    /// scan of the pair, one turned against the other, does.
+    #[test]
+    fn refinement_leaves_a_wrong_valley_of_two_joints_on_one_axis() {
+        let catalog = catalog();
+        let (robot, angles, camera, observed) = seen(&catalog, "I-T0-I0-I0-A0-g0", 0.4, 0.6);
+        let of: Vec<usize> = (0..robot.modules.len()).collect();
+        let (j, k) = (2, 3);
+        assert_eq!(
+            (robot.modules[j].code(), robot.modules[k].code()),
+            ("I", "I")
+        );
+        let start: Vec<(f64, refine::AngleSource)> = angles
+            .iter()
+            .enumerate()
+            .map(|(i, a)| {
+                let off = match i {
+                    2 => 2.0,
+                    3 => -2.0,
+                    _ => 0.0,
+                };
+                (a + off, refine::AngleSource::TwoBundles)
+            })
+            .collect();
+        let refined = refine::refine(&one(&camera), &robot, &observed, &of, &start, 0.15);
+        for i in [j, k] {
+            let joint = refined.joints[i].as_ref().unwrap();
+            assert!(
+                (joint.angle - angles[i]).abs() < 1e-4,
+                "joint {i}: {} instead of {}",
+                joint.angle,
+                angles[i]
+            );
+        }
+        assert!(refined.rms < 1e-3, "{}", refined.rms);
+    }
+
     #[test]
     fn a_link_seen_through_a_small_far_tag_is_judged_by_what_its_corners_fix() {
         let catalog = catalog();

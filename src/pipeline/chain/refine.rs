@@ -474,7 +474,7 @@ fn settle_first_angles(
         let Some(joint) = problem.robot.modules[j].spec.joint.as_ref() else {
             continue;
         };
-        if let Some((valley, c)) = scan_joint(problem, anchor, &state, j, joint)
+        if let Some((valley, c)) = scan_joint(problem, anchor, &state, j, joint, None)
             .into_iter()
             .next()
             && c < cost
@@ -502,25 +502,39 @@ fn scan_for_other_valleys(
     for _ in 0..SCAN_PASSES {
         rival.iter_mut().for_each(|r| *r = None);
         let mut moved = false;
-        for &j in &problem.free {
+        let sweeps: Vec<(usize, Option<(usize, f64)>)> = problem
+            .free
+            .iter()
+            .map(|&j| (j, None))
+            .chain(
+                coaxial_pairs(problem, &best.point.angles)
+                    .into_iter()
+                    .map(|(j, k, sign)| (j, Some((k, sign)))),
+            )
+            .collect();
+        for (j, partner) in sweeps {
             let Some(joint) = robot.modules[j].spec.joint.as_ref() else {
                 continue;
             };
             let here = best.point.clone();
-            let mut valleys: Vec<ChainState> = scan_joint(problem, anchor, &here, j, joint)
-                .into_iter()
-                .filter(|(state, c)| {
-                    wrap(state.angles[j] - here.angles[j]).abs() > VALLEY_SEPARATION
-                        && *c < 2.0 * best.cost + 1.0
-                })
-                .map(|(state, _)| state)
-                .collect::<Vec<_>>();
+            let mut valleys: Vec<ChainState> =
+                scan_joint(problem, anchor, &here, j, joint, partner)
+                    .into_iter()
+                    .filter(|(state, c)| {
+                        wrap(state.angles[j] - here.angles[j]).abs() > VALLEY_SEPARATION
+                            && *c < 2.0 * best.cost + 1.0
+                    })
+                    .map(|(state, _)| state)
+                    .collect::<Vec<_>>();
             valleys.truncate(2);
             for valley in valleys {
                 // From the best solution so far (a first valley may have replaced it), with
                 // this joint and the base where the valley has them.
                 let mut angles = best.point.angles.clone();
                 angles[j] = valley.angles[j];
+                if let Some((k, _)) = partner {
+                    angles[k] = valley.angles[k];
+                }
                 let start = ChainState {
                     base: valley.base,
                     views: valley.views,
@@ -537,7 +551,9 @@ fn scan_for_other_valleys(
                 } else {
                     other.cost
                 };
-                rival[j] = Some(rival[j].map_or(runner_up, |v: f64| v.min(runner_up)));
+                for m in std::iter::once(j).chain(partner.map(|(k, _)| k)) {
+                    rival[m] = Some(rival[m].map_or(runner_up, |v: f64| v.min(runner_up)));
+                }
             }
         }
         if !moved {
@@ -547,7 +563,42 @@ fn scan_for_other_valleys(
     rival
 }
 
-/// The local minima of the cost over joint `j`'s range from `here` (everything else held),
+/// Pairs of free joints, a module and its child, that turn about one axis line (two I
+/// modules in a row): turning the first by δ and the second by ∓δ (the sign returned) moves
+/// only the link between them, a valley no scan of one joint alone reaches (each such scan
+/// moves everything beyond it too). Found numerically: the child's far link stays put.
+fn coaxial_pairs(problem: &ChainProblem, angles: &[f64]) -> Vec<(usize, usize, f64)> {
+    let robot = problem.robot;
+    let before = problem.plan.forward(angles);
+    let mut out = Vec::new();
+    for &k in &problem.free {
+        let (Some(mount), Some(far)) = (&robot.modules[k].mount, problem.plan.far_link(k)) else {
+            continue;
+        };
+        let j = mount.parent;
+        if !problem.free.contains(&j) {
+            continue;
+        }
+        for sign in [1.0, -1.0] {
+            let mut turned = angles.to_vec();
+            turned[j] += COAXIAL_PROBE;
+            turned[k] -= sign * COAXIAL_PROBE;
+            let after = problem.plan.forward(&turned)[far];
+            let still = (after.translation.vector - before[far].translation.vector).norm() < 1e-9
+                && after.rotation.angle_to(&before[far].rotation) < 1e-9;
+            if still {
+                out.push((j, k, sign));
+            }
+        }
+    }
+    out
+}
+
+/// The turn (radians) `coaxial_pairs` probes with.
+const COAXIAL_PROBE: f64 = 0.5;
+
+/// The local minima of the cost over joint `j`'s range from `here` (everything else held, or
+/// with `partner` = (k, sign) joint k turned by −sign times j's turn, within its limits),
 /// cheapest first. Each sample holds either the base or the anchor link where they are now,
 /// whichever fits better (turning a joint before the anchor moves the base with it).
 fn scan_joint(
@@ -556,6 +607,7 @@ fn scan_joint(
     here: &ChainState,
     j: usize,
     joint: &crate::catalog::Joint,
+    partner: Option<(usize, f64)>,
 ) -> Vec<(ChainState, f64)> {
     let current = problem.plan.forward(&here.angles);
     let at_here = problem.corner_residuals(here, true);
@@ -565,6 +617,13 @@ fn scan_joint(
         .map(|theta| {
             let mut angles = here.angles.clone();
             angles[j] = theta;
+            if let Some((k, sign)) = partner {
+                angles[k] = here.angles[k] - sign * (theta - here.angles[j]);
+                let limits = problem.robot.modules[k].spec.joint.as_ref();
+                if limits.is_none_or(|l| !(l.lower..=l.upper).contains(&angles[k])) {
+                    return (here.clone(), f64::INFINITY);
+                }
+            }
             let links = problem.plan.forward(&angles);
             // The base held: the links before the joint keep their residuals.
             let held = ChainState {
