@@ -556,21 +556,22 @@ pub fn identify(
     // Another tree within the margin is a reading of the photos unless their corners refute
     // it: Eq. 3 judges each connection from its two links' poses alone, the refinement every
     // corner against the whole chain, which tells apart trees whose connection costs are
-    // close because a link is poorly seen.
+    // close because a link is poorly seen. Never one that ties the best tree's Eq. 3 cost
+    // (to 1e-9): that is a symmetry the photos cannot break (an I joint's angle traded
+    // against the next connection angle), and a refinement that fits it worse only stopped
+    // short of its best.
     let mut alternatives = Vec::new();
     if let (Some(t), Some(r)) = (&tree, &refined) {
         for (other, forest) in
             alternative_trees(observed, &candidates, &forests, t, base, catalog, params)
         {
-            let refuted = same_tags(t, &other)
-                && r.refutes(&refine_tree(
-                    views,
-                    &other,
-                    observed,
-                    &candidates,
-                    forest,
-                    params,
-                ));
+            let ties = (other.cost - t.cost).abs() <= 1e-9 * t.cost.abs().max(1.0);
+            let refuted = !ties
+                && same_tags(t, &other)
+                && r.refutes(
+                    &refine_tree(views, &other, observed, &candidates, forest, params),
+                    params.max_fit_rms,
+                );
             if !refuted {
                 alternatives.push(other);
             }

@@ -67,10 +67,14 @@ pub struct Refined {
 }
 
 impl Refined {
-    /// Whether the corners refute `other`, a reading of the same tags refined the same way: it
-    /// fits them worse than this one by more than `RIVAL_CHI2` corner variances.
-    pub fn refutes(&self, other: &Refined) -> bool {
-        (other.cost - self.cost) / self.corner_variance > RIVAL_CHI2
+    /// Whether the corners refute `other`, a reading of the same tags refined the same way:
+    /// it fits them worse than this one by more than `RIVAL_CHI2` corner variances, and badly
+    /// in itself (over `max_fit_rms`, where an answer is never `complete`). A reading that
+    /// fits within that stays a reading: readings related by a symmetry the photos cannot
+    /// break fit equally at their best, and one refinement stuck short of its best must not
+    /// make the other look certain.
+    pub fn refutes(&self, other: &Refined, max_fit_rms: f64) -> bool {
+        (other.cost - self.cost) / self.corner_variance > RIVAL_CHI2 && other.rms > max_fit_rms
     }
 }
 
