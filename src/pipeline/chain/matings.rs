@@ -510,17 +510,16 @@ pub fn candidates(
     };
     let (ports, attaches) = (flange_views(true), flange_views(false));
     // The widest position spread of any flange view of each module, for Eq. 1's bound.
-    let widest: Vec<f64> = ports
-        .iter()
-        .chain(&attaches)
-        .map(|fs| {
-            fs.iter()
+    let widest: Vec<f64> = (0..modules.len())
+        .map(|m| {
+            ports[m]
+                .iter()
+                .chain(&attaches[m])
                 .flatten()
                 .map(|v| v.spread.position)
                 .fold(0.0, f64::max)
         })
         .collect();
-    let widest = |m: usize| widest[m].max(widest[m + modules.len()]);
     for a in 0..modules.len() {
         for b in a + 1..modules.len() {
             let (ma, mb) = (&modules[a], &modules[b]);
@@ -543,7 +542,7 @@ pub fn candidates(
             let within = reach(&ma.spec)
                 + reach(&mb.spec)
                 + params.neighbour_slack
-                + params.max_edge_cost.sqrt() * fixed_t.max(widest(a).hypot(widest(b)));
+                + params.max_edge_cost.sqrt() * fixed_t.max(widest[a].hypot(widest[b]));
             if (ma.origin() - mb.origin()).norm() > within {
                 continue;
             }

@@ -1311,6 +1311,19 @@ mod tests {
         );
     }
 
+    /// First angles for the refinement: the true `angles`, each module in `off` turned by its
+    /// amount (radians), as if read from two tag bundles.
+    fn start_off(angles: &[f64], off: &[(usize, f64)]) -> Vec<(f64, refine::AngleSource)> {
+        angles
+            .iter()
+            .enumerate()
+            .map(|(i, a)| {
+                let turn: f64 = off.iter().filter(|(m, _)| *m == i).map(|(_, t)| t).sum();
+                (a + turn, refine::AngleSource::TwoBundles)
+            })
+            .collect()
+    }
+
     #[test]
     fn refinement_leaves_a_wrong_valley_for_the_angle_the_tags_show() {
         let catalog = catalog();
@@ -1319,14 +1332,7 @@ mod tests {
         // The second I joint starts 2.5 rad off, as from a tag's mirror pose.
         let last = 3;
         assert_eq!(robot.modules[last].code(), "I");
-        let start: Vec<(f64, refine::AngleSource)> = angles
-            .iter()
-            .enumerate()
-            .map(|(i, a)| {
-                let a = if i == last { a - 2.5 } else { *a };
-                (a, refine::AngleSource::TwoBundles)
-            })
-            .collect();
+        let start = start_off(&angles, &[(last, -2.5)]);
         let refined = refine::refine(&one(&camera), &robot, &observed, &of, &start, 0.15);
         let joint = refined.joints[last].as_ref().unwrap();
         assert!(
@@ -1357,18 +1363,7 @@ mod tests {
             (robot.modules[j].code(), robot.modules[k].code()),
             ("I", "I")
         );
-        let start: Vec<(f64, refine::AngleSource)> = angles
-            .iter()
-            .enumerate()
-            .map(|(i, a)| {
-                let off = match i {
-                    2 => 2.0,
-                    3 => -2.0,
-                    _ => 0.0,
-                };
-                (a + off, refine::AngleSource::TwoBundles)
-            })
-            .collect();
+        let start = start_off(&angles, &[(j, 2.0), (k, -2.0)]);
         let refined = refine::refine(&one(&camera), &robot, &observed, &of, &start, 0.15);
         for i in [j, k] {
             let joint = refined.joints[i].as_ref().unwrap();
