@@ -1345,10 +1345,6 @@ mod tests {
         assert!(refined.rms < 1e-3, "{}", refined.rms);
     }
 
-    /// A small tag seen from afar fixes its link's depth only to tens of centimetres: a true
-    /// connection whose link is that far off in the photo is judged by what its corners can
-    /// tell (the link's pose covariance), not refused by the fixed tolerance of 0.8 % of the
-    /// depth.
     /// Two I modules in a row turn about one axis line: the link between them can sit a
     /// turn off with both joints compensating, every link beyond where it belongs. No scan of
     /// one joint reaches the true valley from there (each moves everything beyond it); the
@@ -1377,6 +1373,10 @@ mod tests {
         assert!(refined.rms < 1e-3, "{}", refined.rms);
     }
 
+    /// A small tag seen from afar fixes its link's depth only to tens of centimetres: a true
+    /// connection whose link is that far off in the photo is judged by what its corners can
+    /// tell (the link's pose covariance), not refused by the fixed tolerance of 0.8 % of the
+    /// depth.
     #[test]
     fn a_link_seen_through_a_small_far_tag_is_judged_by_what_its_corners_fix() {
         let catalog = catalog();
