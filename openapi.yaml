@@ -3282,7 +3282,10 @@ components:
         that a smaller tag of the robot could have been missed, a pass at 1.5 or 1 over the
         part of the image where the robot can be; and every tag not yet read at full
         resolution is read again at decimate 1 in a window around it (the README's "Automatic
-        decimation"). With `decimate`, one pass at that decimation over the whole image.
+        decimation"). A first pass that finds nothing is followed by whole-image passes at 1.5
+        and then 1 until one finds a tag. When the tags found read their bits faintly (blur),
+        a pass at decimate 1 over a sharpened copy of the robot's part of the image
+        (`sharpened`). With `decimate`, one pass at that decimation over the whole image.
       type: array
       items:
         type: object
@@ -3305,6 +3308,13 @@ components:
             description: Tags the pass found (for the window pass, tags read again).
             type: integer
             minimum: 0
+          sharpened:
+            description: |
+              Present on a pass over a sharpened copy of the robot's part of the image (the
+              tags found read their bits faintly, the mark of blur): the unsharp mask's width
+              in pixels.
+            type: number
+            exclusiveMinimum: 0
     DetectionAnswer:
       type: object
       additionalProperties: false

@@ -199,6 +199,7 @@ pub fn examine(
                 decimate,
                 regions: vec![Region::whole(&intake.gray)],
                 tags: found.len(),
+                sharpened: None,
             };
             (found, vec![pass])
         }

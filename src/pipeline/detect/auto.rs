@@ -19,7 +19,18 @@
 //! resolution is read again at decimate 1 in a window around it, so that the corners are
 //! those of a full-resolution pass (coarse to fine: quads found cheaply, corners as accurate
 //! as ever). A coarse pass that finds nothing leaves nothing to scale from: the whole image is
-//! read again at the fixed default.
+//! read again at decimate 1.5, and at 1 if that finds nothing either; the rule then scales from
+//! the tags the finer reading found (a robot far away shows only tags too small for the coarse
+//! pass, and its smallest ones may be too small for 1.5 as well).
+//!
+//! Blur. A defocused photo (or a tag only a few pixels per cell) mixes neighbouring cells,
+//! and the detector reads a tag's bits fainter than its border: [`bit_clarity`](sharpen::bit_clarity) measures this
+//! on each tag found. When the least clear one is under [`CLEAR_BITS`](sharpen::CLEAR_BITS), a tag a little smaller
+//! or more blurred would not decode at all, so the robot's part of the image is read once more,
+//! at the decimation it was read at, sharpened by an unsharp mask half a cell of that tag wide
+//! (`sharpen`); the tags only that reading finds are added, their corners located on the
+//! unaltered image. A blur that leaves no tag decodable leaves nothing to measure: such a photo
+//! gets no sharpened pass.
 //!
 //! Tags farther from the camera than the farthest found, or seen more steeply than
 //! [`STEEPEST_VIEW_DEG`], may be missed; send `decimate` to read the whole image at one
@@ -30,11 +41,15 @@ use std::collections::HashMap;
 use image::GrayImage;
 use serde::Serialize;
 
-use super::{AprilTagDetector, Detection, DetectorConfig, sort_detections};
+use super::{AprilTagDetector, Detection, sharpen, sort_detections};
 use crate::model::Catalog;
 
 /// The coarse pass's decimation (the C library decimates by whole factors or by 1.5).
 pub const COARSE_DECIMATE: f32 = 2.0;
+
+/// The finer readings after the coarse one, in turn (the C library decimates by whole factors
+/// or by 1.5).
+const FINER_DECIMATIONS: [f32; 2] = [1.5, 1.0];
 
 /// Shorter side, in pixels of the decimated image, at which the detector still finds a tag.
 pub const LIMIT_PX: f64 = 12.0;
@@ -72,6 +87,9 @@ pub struct DetectionPass {
     /// The parts of the image read (one, or a window around each tag read again).
     pub regions: Vec<Region>,
     pub tags: usize,
+    /// The unsharp mask's width in pixels, for a pass over a sharpened copy of the image.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub sharpened: Option<f64>,
 }
 
 /// What the catalog says of the sizes of tags and modules, the rule's scale.
@@ -224,6 +242,7 @@ fn pass(
         decimate,
         regions,
         tags: found.len(),
+        sharpened: None,
     });
     found
 }
@@ -242,21 +261,33 @@ pub fn detect(
     let mut passes = Vec::new();
     // Each tag with the decimation it was read at.
     let mut found = pass(detector, gray, COARSE_DECIMATE, vec![whole], &mut passes);
-    if found.is_empty() {
-        let fixed = DetectorConfig::default().decimate;
-        found = pass(detector, gray, fixed, vec![whole], &mut passes);
-    } else {
+    // Nothing found leaves nothing to scale from: the whole image is read finer in turn until
+    // a reading finds a tag, and the rule then scales from what that reading found.
+    let mut read_at = COARSE_DECIMATE;
+    // Where and at what decimation the robot's part of the image was read.
+    let mut blur_check = None;
+    for finer in FINER_DECIMATIONS {
+        if !found.is_empty() {
+            break;
+        }
+        found = pass(detector, gray, finer, vec![whole], &mut passes);
+        read_at = finer;
+    }
+    if !found.is_empty() {
         let tags: Vec<Detection> = found.iter().map(|(d, _)| d.clone()).collect();
         let ids: Vec<u32> = tags.iter().map(|d| d.id).collect();
         let robot = robot_tags(&tags, &sizes(&ids));
         let needed = needed_decimation(&robot, scale);
-        if needed < f64::from(COARSE_DECIMATE) {
+        let region = robot_region(&robot, scale, gray).aligned();
+        let mut region_read_at = read_at;
+        if needed < f64::from(read_at) {
             let fine = if needed >= 1.5 { 1.5 } else { 1.0 };
-            let region = robot_region(&robot, scale, gray).aligned();
             let finer = pass(detector, gray, fine, vec![region], &mut passes);
             found.retain(|(c, _)| !finer.iter().any(|(f, _)| same_tag(f, c)));
             found.extend(finer);
+            region_read_at = fine;
         }
+        blur_check = Some((region, region_read_at));
     }
     // Coarse to fine: every tag not read at full resolution is read again there, in a window
     // around it, so that its corners are those of a full-resolution pass.
@@ -276,7 +307,28 @@ pub fn detect(
             decimate: 1.0,
             regions: windows,
             tags: read_again,
+            sharpened: None,
         });
+    }
+    // Bits blurred at the scale of a cell: a tag a little smaller or more blurred than the
+    // least clear one found (read at full resolution) would not decode, so the robot's part of
+    // the image is read again, sharpened, at the same decimation (see the module's text).
+    if let Some((region, decimate)) = blur_check {
+        let tags: Vec<&Detection> = found.iter().map(|(d, _)| d).collect();
+        if let Some(width) = sharpen::unsharp_width(&tags, gray) {
+            detector.detector.set_decimation(decimate);
+            let new: Vec<Detection> = sharpen::read(detector, gray, region, width)
+                .into_iter()
+                .filter(|s| !tags.iter().any(|f| same_tag(f, s)))
+                .collect();
+            passes.push(DetectionPass {
+                decimate,
+                regions: vec![region],
+                tags: new.len(),
+                sharpened: Some(width),
+            });
+            found.extend(new.into_iter().map(|d| (d, decimate)));
+        }
     }
     detector.detector.set_decimation(configured);
     let mut tags: Vec<Detection> = found.into_iter().map(|(d, _)| d).collect();
@@ -307,15 +359,20 @@ fn window(tag: &Detection, gray: &GrayImage) -> Region {
 }
 
 #[cfg(test)]
-mod tests {
+pub(super) mod tests {
     use super::*;
-    use crate::pipeline::detect::TagDetector;
+    use crate::pipeline::detect::{DetectorConfig, TagDetector};
     use crate::tagfamily::TagFamilyCodes;
 
     /// A tag drawn on mid-grey, its black square `side` pixels across before foreshortening,
     /// turned by `angle` in the image plane and squeezed to `squash` of its width (a tag seen
     /// at acos(squash) from facing the camera), 4 × 4 supersampled.
-    fn drawn_tag(id: u32, side: f64, angle: f64, squash: f64) -> GrayImage {
+    pub(in crate::pipeline::detect) fn drawn_tag(
+        id: u32,
+        side: f64,
+        angle: f64,
+        squash: f64,
+    ) -> GrayImage {
         let bitmap = TagFamilyCodes::get("tag36h11").unwrap().bitmap(id).unwrap();
         let cells = f64::from(bitmap.width);
         let cell = side / f64::from(bitmap.width_at_border);
@@ -364,5 +421,77 @@ mod tests {
                 }
             }
         }
+    }
+
+    /// Tags drawn side by side on one mid-grey image.
+    pub(in crate::pipeline::detect) fn side_by_side(tags: &[GrayImage]) -> GrayImage {
+        let width = tags.iter().map(GrayImage::width).sum::<u32>();
+        let height = tags.iter().map(GrayImage::height).max().unwrap_or(0);
+        let mut image = GrayImage::from_pixel(width, height, image::Luma([140]));
+        let mut x = 0;
+        for tag in tags {
+            image::imageops::replace(&mut image, tag, i64::from(x), 0);
+            x += tag.width();
+        }
+        image
+    }
+
+    #[test]
+    fn a_robot_too_far_for_the_coarse_pass_is_read_as_finely_as_its_smallest_tag_needs() {
+        // A far robot: its larger tag too small for decimate 2, its smaller one for 1.5 as well.
+        let image = side_by_side(&[drawn_tag(3, 14.0, 0.2, 1.0), drawn_tag(5, 11.0, 0.2, 1.0)]);
+        let mut detector = AprilTagDetector::new(DetectorConfig::default()).unwrap();
+        let ids_at = |detector: &mut AprilTagDetector, decimate: f32| {
+            detector.detector.set_decimation(decimate);
+            let mut ids: Vec<u32> = detector.detect(&image).iter().map(|d| d.id).collect();
+            ids.sort();
+            ids
+        };
+        // The scene is what it is meant to be: each reading finds less than the next finer one.
+        assert_eq!(ids_at(&mut detector, 2.0), Vec::<u32>::new());
+        assert_eq!(ids_at(&mut detector, 1.5), vec![3]);
+        assert_eq!(ids_at(&mut detector, 1.0), vec![3, 5]);
+        detector.detector.set_decimation(1.5);
+        let (found, passes) = detect(&mut detector, &image, None, &mut |_| HashMap::new());
+        let ids: Vec<u32> = found.iter().map(|d| d.id).collect();
+        assert_eq!(ids, vec![3, 5], "passes: {passes:?}");
+        let decimations: Vec<f32> = passes.iter().map(|p| p.decimate).collect();
+        assert_eq!(decimations[..3], [2.0, 1.5, 1.0]);
+    }
+
+    #[test]
+    fn tags_blurred_past_reading_are_read_on_a_sharpened_copy() {
+        // Defocus over the whole image: the larger tag still decodes, faintly; the smaller one
+        // only once the image is sharpened.
+        let drawn = side_by_side(&[drawn_tag(3, 40.0, 0.2, 1.0), drawn_tag(5, 32.0, 0.2, 1.0)]);
+        let image = imageproc::filter::gaussian_blur_f32(&drawn, 2.5);
+        let mut detector = AprilTagDetector::new(DetectorConfig::default()).unwrap();
+        detector.detector.set_decimation(1.0);
+        let plain: Vec<u32> = detector.detect(&image).iter().map(|d| d.id).collect();
+        assert_eq!(plain, vec![3], "the scene is what it is meant to be");
+        let clarity = sharpen::bit_clarity(&detector.detect(&image)[0], &image).unwrap();
+        assert!(
+            clarity < sharpen::CLEAR_BITS,
+            "the found tag reads at {clarity}"
+        );
+        let (found, passes) = detect(&mut detector, &image, None, &mut |_| HashMap::new());
+        let ids: Vec<u32> = found.iter().map(|d| d.id).collect();
+        assert_eq!(ids, vec![3, 5], "passes: {passes:?}");
+        // Half a cell of the larger tag (40 px over 8 cells), the scale at which its bits mix.
+        let width = passes.iter().find_map(|p| p.sharpened).unwrap();
+        assert!((width - 2.5).abs() < 0.2, "unsharp width {width}");
+        // Where it was drawn: the centre of the second tile (140 px wide, the first 140).
+        let centre = found[1].center;
+        assert!(
+            (centre[0] - 200.0).hypot(centre[1] - 60.0) < 0.5,
+            "centre {centre:?}"
+        );
+        // The same tags unblurred read clearly: no sharpened pass.
+        let (found, passes) = detect(&mut detector, &drawn, None, &mut |_| HashMap::new());
+        assert_eq!(found.len(), 2);
+        assert!(
+            passes.iter().all(|p| p.sharpened.is_none()),
+            "passes: {passes:?}"
+        );
     }
 }

@@ -1,0 +1,246 @@
+//! Blur: a reading of a sharpened copy of the image when the tags found say that blur limits
+//! what the detector reads (see `auto`'s text).
+//!
+//! The corners of a tag found on the copy are the copy's: an unsharp mask is symmetric, so it
+//! leaves a blurred edge where it was while steepening it, and on blurred synthetic tags the
+//! copy's corners are closer to the truth than the blurred image's own (the test
+//! `corners_read_on_the_sharpened_copy_are_no_worse_than_the_blurred_images`).
+
+use image::GrayImage;
+
+use super::{AprilTagDetector, Detection, Region};
+
+/// The shorter side of a detected quad, pixels.
+fn shorter_side(d: &Detection) -> f64 {
+    (0..4)
+        .map(|k| {
+            let (a, b) = (d.corners[k], d.corners[(k + 1) % 4]);
+            (a[0] - b[0]).hypot(a[1] - b[1])
+        })
+        .fold(f64::MAX, f64::min)
+}
+use crate::tagfamily::TagFamilyCodes;
+
+/// The grey level at a point of the image (pixel centres at half pixels), bilinear.
+fn grey_at(gray: &GrayImage, p: [f64; 2]) -> Option<f64> {
+    let (x, y) = (p[0] - 0.5, p[1] - 0.5);
+    let (x0, y0) = (x.floor(), y.floor());
+    if x0 < 0.0
+        || y0 < 0.0
+        || x0 + 1.0 >= f64::from(gray.width())
+        || y0 + 1.0 >= f64::from(gray.height())
+    {
+        return None;
+    }
+    let (fx, fy) = (x - x0, y - y0);
+    let at = |dx: u32, dy: u32| f64::from(gray.get_pixel(x0 as u32 + dx, y0 as u32 + dy)[0]);
+    Some(
+        (1.0 - fy) * ((1.0 - fx) * at(0, 0) + fx * at(1, 0))
+            + fy * ((1.0 - fx) * at(0, 1) + fx * at(1, 1)),
+    )
+}
+
+/// How clearly a found tag's bits read: the detector's decision margin (the mean distance of
+/// its bits from the threshold) against half the contrast of the tag's two outer rings (the
+/// detected square's border and the quiet zone around it, each a band of one colour). About
+/// 1 when each bit is as dark or light as the border; blur at the scale of a cell (a defocused
+/// photo, a tag a few pixels per cell) mixes neighbouring bits and drives it towards 0. `None`
+/// where the rings fall outside the image or the family has no quiet zone.
+pub fn bit_clarity(tag: &Detection, gray: &GrayImage) -> Option<f64> {
+    let codes = TagFamilyCodes::get(&tag.family)?;
+    let bitmap = codes.bitmap(tag.id)?;
+    let (start, cells) = (bitmap.border_start, f64::from(bitmap.width_at_border));
+    if start == 0 {
+        return None;
+    }
+    // Corners: bottom-left, bottom-right, top-right, top-left of the detected square; the
+    // rings are of one colour all round, so the tag's turn does not matter here.
+    let [bl, br, tr, tl] = tag.corners;
+    let at = |u: f64, v: f64| {
+        [0, 1].map(|k| {
+            (1.0 - u) * (1.0 - v) * tl[k]
+                + u * (1.0 - v) * tr[k]
+                + u * v * br[k]
+                + (1.0 - u) * v * bl[k]
+        })
+    };
+    let (mut light, mut dark) = (Vec::new(), Vec::new());
+    let width = bitmap.width;
+    for y in 0..width {
+        for x in 0..width {
+            let ring = x.min(y).min(width - 1 - x).min(width - 1 - y);
+            if ring + 1 != start && ring != start {
+                continue;
+            }
+            let u = (f64::from(x) + 0.5 - f64::from(start)) / cells;
+            let v = (f64::from(y) + 0.5 - f64::from(start)) / cells;
+            let value = grey_at(gray, at(u, v))?;
+            if bitmap.is_white(x, y) {
+                light.push(value)
+            } else {
+                dark.push(value)
+            }
+        }
+    }
+    let median = |v: &mut Vec<f64>| {
+        v.sort_by(f64::total_cmp);
+        v.get(v.len() / 2).copied()
+    };
+    let contrast = (median(&mut light)? - median(&mut dark)?).abs();
+    (contrast > 0.0).then(|| 2.0 * f64::from(tag.decision_margin) / contrast)
+}
+
+/// Bits read less clearly than this ([`bit_clarity`]) call for a sharpened reading: the
+/// detector, with its default decode sharpening, reads a sharp tag's bits at 1.6–1.9 (its
+/// sharpening lifts isolated bits above the border's contrast); below 1 its bits are fainter
+/// than the border, the mark of blur that mixes neighbouring cells.
+pub const CLEAR_BITS: f64 = 1.4;
+
+/// The unsharp mask's gain: the sharpened image is the image plus this many times its
+/// difference from its blurred copy.
+const UNSHARP_AMOUNT: f32 = 2.0;
+
+/// Pixels a cell must span for its faintness to say blur: a tag of fewer pixels per cell reads
+/// faintly for want of pixels (each pixel averages parts of neighbouring cells), which no
+/// sharpening restores. Measured along the tag's shorter side: a tag seen obliquely has narrow
+/// cells across it.
+const MIN_CELL_PX: f64 = 3.0;
+
+/// The unsharp mask's width when some tag found, of at least [`MIN_CELL_PX`] a cell, reads less
+/// clearly than [`CLEAR_BITS`]: half a cell of the least clear one (the scale at which its bits
+/// mix), in pixels.
+pub(super) fn unsharp_width(found: &[&Detection], gray: &GrayImage) -> Option<f64> {
+    let (clarity, cell) = found
+        .iter()
+        .filter_map(|t| {
+            let cells = TagFamilyCodes::get(&t.family)?.width_at_border;
+            let cell = shorter_side(t) / f64::from(cells);
+            (cell >= MIN_CELL_PX).then_some((bit_clarity(t, gray)?, cell))
+        })
+        .min_by(|a, b| a.0.total_cmp(&b.0))?;
+    (clarity < CLEAR_BITS).then_some(cell / 2.0)
+}
+
+/// `image` sharpened in place by an unsharp mask: plus [`UNSHARP_AMOUNT`] times its difference
+/// from its blur `width` pixels wide. The blur is the `image` crate's `fast_blur` (three box
+/// blurs, close to a Gaussian, at a cost per pixel that does not grow with the width, in bytes:
+/// 2 a pixel beside the image). By hand around it because imageproc's `sharpen_gaussian` works
+/// on f32 copies (8 bytes a pixel) with a kernel as wide as the blur.
+fn unsharp(image: &mut GrayImage, width: f64) {
+    let blurred = image::imageops::fast_blur(image, width as f32);
+    for (p, b) in image.pixels_mut().zip(blurred.pixels()) {
+        let (v, b) = (f32::from(p[0]), f32::from(b[0]));
+        p[0] = (v + UNSHARP_AMOUNT * (v - b)).round().clamp(0.0, 255.0) as u8;
+    }
+}
+
+/// Tags found in `region` of `gray` sharpened by an unsharp mask `width` pixels wide, at the
+/// detector's decimation, with their corners as found on the sharpened copy.
+pub(super) fn read(
+    detector: &mut AprilTagDetector,
+    gray: &GrayImage,
+    region: Region,
+    width: f64,
+) -> Vec<Detection> {
+    let [x0, y0, x1, y1] = region.clamped(gray.width(), gray.height()).0;
+    let mut sharpened = image::imageops::crop_imm(gray, x0, y0, x1 - x0, y1 - y0).to_image();
+    unsharp(&mut sharpened, width);
+    let shift = |p: [f64; 2]| [p[0] + f64::from(x0), p[1] + f64::from(y0)];
+    detector
+        .detect_region(&sharpened, Region::whole(&sharpened))
+        .into_iter()
+        .map(|d| Detection {
+            corners: d.corners.map(shift),
+            center: shift(d.center),
+            ..d
+        })
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::pipeline::detect::auto::tests::drawn_tag;
+    use crate::pipeline::detect::{DetectorConfig, TagDetector};
+
+    /// The corners of `drawn_tag(_, side, angle, 1.0)`'s black square, in an `n`-pixel image.
+    fn drawn_corners(side: f64, angle: f64, n: u32) -> [[f64; 2]; 4] {
+        let (sin, cos) = angle.sin_cos();
+        let centre = f64::from(n) / 2.0;
+        [(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)].map(|(a, b)| {
+            let (a, b) = (a * side / 2.0, b * side / 2.0);
+            [centre + cos * a - sin * b, centre + sin * a + cos * b]
+        })
+    }
+
+    /// The largest distance from a true corner to the nearest found one, pixels.
+    fn corner_error(found: &[[f64; 2]; 4], truth: &[[f64; 2]; 4]) -> f64 {
+        truth
+            .iter()
+            .map(|t| {
+                found
+                    .iter()
+                    .map(|f| (f[0] - t[0]).hypot(f[1] - t[1]))
+                    .fold(f64::MAX, f64::min)
+            })
+            .fold(0.0, f64::max)
+    }
+
+    #[test]
+    fn corners_read_on_the_sharpened_copy_are_no_worse_than_the_blurred_images() {
+        let mut detector = AprilTagDetector::new(DetectorConfig {
+            decimate: 1.0,
+            ..DetectorConfig::default()
+        })
+        .unwrap();
+        let mut errors = (Vec::new(), Vec::new());
+        for (id, side, angle) in [
+            (5, 32.0, 0.2),
+            (7, 32.0, 0.5),
+            (9, 40.0, -0.3),
+            (11, 28.0, 0.1),
+        ] {
+            let drawn = drawn_tag(id, side, angle, 1.0);
+            let truth = drawn_corners(side, angle, drawn.width());
+            for sigma in [1.5, 2.0] {
+                let image = imageproc::filter::gaussian_blur_f32(&drawn, sigma);
+                let as_is = detector.detect(&image);
+                // Half a cell wide, as `unsharp_width` chooses it for this tag.
+                let copy = read(&mut detector, &image, Region::whole(&image), side / 16.0);
+                let error = corner_error(&copy[0].corners, &truth);
+                assert!(
+                    error < 0.35,
+                    "tag {id}, blur {sigma}: {error:.3} px off on the copy"
+                );
+                errors.0.push(corner_error(&as_is[0].corners, &truth));
+                errors.1.push(error);
+            }
+        }
+        let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len() as f64;
+        let (as_is, copy) = (mean(&errors.0), mean(&errors.1));
+        assert!(
+            copy <= as_is,
+            "mean corner error {copy:.3} px on the copy, {as_is:.3} as is"
+        );
+    }
+
+    #[test]
+    fn sharp_tags_read_clearly_and_blurred_ones_faintly() {
+        let mut detector = AprilTagDetector::new(DetectorConfig::default()).unwrap();
+        let drawn = drawn_tag(5, 40.0, 0.2, 1.0);
+        let clarity = |image: &GrayImage, detector: &mut AprilTagDetector| {
+            bit_clarity(&detector.detect(image)[0], image).unwrap()
+        };
+        let sharp = clarity(&drawn, &mut detector);
+        assert!(sharp > CLEAR_BITS, "sharp: {sharp}");
+        let blurred = imageproc::filter::gaussian_blur_f32(&drawn, 3.0);
+        let faint = clarity(&blurred, &mut detector);
+        assert!(faint < CLEAR_BITS, "blurred: {faint}");
+        assert!(
+            unsharp_width(&detector.detect(&drawn).iter().collect::<Vec<_>>(), &drawn).is_none()
+        );
+        let found = detector.detect(&blurred);
+        let width = unsharp_width(&found.iter().collect::<Vec<_>>(), &blurred).unwrap();
+        assert!((width - 2.5).abs() < 0.2, "half of a 5 px cell: {width}");
+    }
+}
