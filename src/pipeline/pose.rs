@@ -105,12 +105,19 @@ pub fn trust(tag: &TagObservation) -> f64 {
 /// full residual: weighted down it would cost no more than a corner a few pixels off, and a
 /// solver could step a whole photo's camera behind its tags (a flat plateau it never leaves).
 pub fn weigh(residuals: &mut [f64], trust: f64) {
+    weigh_at_scale(residuals, trust, 1.0);
+}
+
+/// [`weigh`] with the weight's scale `scale` pixels instead of 1: w = trust / (1 + e²/scale²),
+/// so a corner's cost levels off at trust · scale² once it is a few `scale` off.
+pub fn weigh_at_scale(residuals: &mut [f64], trust: f64, scale: f64) {
+    let inverse_square = 1.0 / (scale * scale);
     for corner in residuals.chunks_exact_mut(2) {
         if corner[0] == BEHIND_CAMERA && corner[1] == BEHIND_CAMERA {
             continue;
         }
         let e2 = corner[0] * corner[0] + corner[1] * corner[1];
-        let w = (trust / (1.0 + e2)).sqrt();
+        let w = (trust / (1.0 + e2 * inverse_square)).sqrt();
         corner[0] *= w;
         corner[1] *= w;
     }

@@ -1223,6 +1223,56 @@ mod tests {
         assert!(refined.rms < 1e-3, "{}", refined.rms);
     }
 
+    /// A photo that shows one module, registered a little off (its tags some 45 px from where
+    /// the chain puts them), beside a photo with a little corner noise: the first solve at the
+    /// weight's 1 px scale alone gave that photo up (its corners cost as much 45 px off as a
+    /// thousand, so its camera went anywhere: a fit of 60 000 px). The graduated solve pulls it
+    /// into place.
+    #[test]
+    fn a_photo_registered_a_little_off_is_pulled_into_place() {
+        let catalog = catalog();
+        let (robot, angles, ..) = seen(&catalog, "I-T0-T90-A0-g0", 0.3, 0.9);
+        let all: Vec<usize> = (0..robot.modules.len()).collect();
+        let mut near = photo(&robot, &angles, 0.9, &all);
+        let far = photo(&robot, &angles, 2.4, &[4]);
+        let mut rng = ChaCha8Rng::seed_from_u64(5);
+        for m in &mut near.2 {
+            for link in m.links.values_mut() {
+                for t in &mut link.tags {
+                    for c in &mut t.observation.corners {
+                        c[0] += rng.random_range(-0.5..=0.5);
+                        c[1] += rng.random_range(-0.5..=0.5);
+                    }
+                }
+            }
+        }
+        let fused = fused(&[&near, &far]);
+        let mut views = fused.views.clone();
+        let v = fused.photos[1].view.unwrap();
+        // About 45 px: a turn of 0.025 rad of a camera whose focal length is about 1800 px.
+        let turn = Isometry3::rotation(Vector3::new(0.0, 0.024, 0.009));
+        views[v].from_reference = turn * views[v].from_reference;
+        let params = ChainParams::default();
+        let result = identify(
+            &views,
+            &fused.modules,
+            &catalog,
+            &params,
+            Some("I-000"),
+            None,
+        );
+        let refined = result.refined.as_ref().unwrap();
+        assert!(refined.rms < 0.5, "fit {} px", refined.rms);
+        let far_rms = refined.view_rms[v].unwrap();
+        assert!(far_rms < 0.01, "the far photo's tags {far_rms} px off");
+        assert_eq!(
+            result.status,
+            ChainStatus::Complete,
+            "{:?}",
+            result.warnings
+        );
+    }
+
     #[test]
     fn a_photo_of_the_robot_moved_is_left_out_and_one_misread_link_only_drops_that_sighting() {
         let catalog = catalog();

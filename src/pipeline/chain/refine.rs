@@ -3,6 +3,8 @@
 //! observed tag corner of every photo through the kinematic model, with a standard deviation
 //! per joint from the solution's covariance.
 
+use std::cell::Cell;
+
 use nalgebra::{Isometry3, UnitQuaternion, Vector3};
 
 use super::{LinkTag, ObservedModule, ViewCamera};
@@ -111,6 +113,10 @@ const CHAIN_SOLVER: least_squares::Settings = least_squares::Settings {
     }),
 };
 
+/// The weight's scale of the first solve, pixels: wider than the worst start a registration
+/// and the connections' first angles leave (a photo's tags a few pixels to a few tens off).
+const WIDE_SCALE: f64 = 10.0;
+
 /// One tag corner set placed on a robot link.
 struct Placed<'a> {
     module: usize,
@@ -154,6 +160,9 @@ struct ChainProblem<'a> {
     free_views: Vec<usize>,
     /// Modules whose joint angle moves some observed tag; the others stay out of the solve.
     free: Vec<usize>,
+    /// The scale of the residuals' weight, pixels (`pose::weigh_at_scale`): 1, but
+    /// [`WIDE_SCALE`] for the first solve (`solve_graduated`).
+    scale: Cell<f64>,
 }
 
 impl ChainProblem<'_> {
@@ -205,7 +214,7 @@ impl ChainProblem<'_> {
         let from = out.len();
         pose::push_residuals(out, camera, &link, p.tag);
         if weighted {
-            pose::weigh(&mut out[from..], p.trust);
+            pose::weigh_at_scale(&mut out[from..], p.trust, self.scale.get());
         }
     }
 
@@ -219,6 +228,19 @@ impl ChainProblem<'_> {
             .iter()
             .map(|v| v * v)
             .sum()
+    }
+
+    /// [`solve`](Self::solve) first with the weight's scale at [`WIDE_SCALE`], then at 1 px
+    /// from where that ends (graduated robustness). At 1 px a corner a few pixels off already
+    /// costs as much as one a thousand off, so from a start where one photo's tags are ten
+    /// pixels off (its registration, the first angles), the solver could move that photo's
+    /// camera anywhere at no cost and fit the rest without it: a fit of hundreds of pixels in
+    /// a chain whose every link fits to a pixel. At the wide scale those tags still pull.
+    fn solve_graduated(&self, start: ChainState, iterations: &mut usize) -> Solution<ChainState> {
+        self.scale.set(WIDE_SCALE);
+        let wide = self.solve(start, iterations);
+        self.scale.set(1.0);
+        self.solve(wide.point, iterations)
     }
 
     /// Levenberg–Marquardt from `start`, counting the iterations into `iterations`.
@@ -313,6 +335,7 @@ pub fn refine(
         placed,
         free_views: seen.iter().skip(1).copied().collect(),
         free,
+        scale: Cell::new(1.0),
     };
     let first = ChainState {
         base,
@@ -321,7 +344,7 @@ pub fn refine(
     };
     let mut iterations = 0;
     let first = settle_first_angles(&problem, anchor, first);
-    let mut best = problem.solve(first, &mut iterations);
+    let mut best = problem.solve_graduated(first, &mut iterations);
     let rivals = scan_for_other_valleys(&problem, anchor, &mut best, &mut iterations);
     let (sigma, ambiguous) = joint_uncertainty(&problem, &best, &rivals);
 
