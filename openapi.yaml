@@ -3284,8 +3284,7 @@ components:
         resolution is read again at decimate 1 in a window around it (the README's "Automatic
         decimation"). A first pass that finds nothing is followed by whole-image passes at 1.5
         and then 1 until one finds a tag. When the tags found read their bits faintly (blur),
-        a pass at decimate 1 over a sharpened copy of the robot's part of the image
-        (`sharpened`). With `decimate`, one pass at that decimation over the whole image.
+        a pass over a sharpened copy of the robot's part of the image (`sharpened`). With `decimate`, one pass at that decimation over the whole image.
       type: array
       items:
         type: object

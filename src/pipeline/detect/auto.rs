@@ -27,9 +27,9 @@
 //! and the detector reads a tag's bits fainter than its border: [`bit_clarity`](sharpen::bit_clarity) measures this
 //! on each tag found. When the least clear one is under [`CLEAR_BITS`](sharpen::CLEAR_BITS), a tag a little smaller
 //! or more blurred would not decode at all, so the robot's part of the image is read once more,
-//! at the decimation it was read at, sharpened by an unsharp mask half a cell of that tag wide
-//! (`sharpen`); the tags only that reading finds are added, their corners located on the
-//! unaltered image. A blur that leaves no tag decodable leaves nothing to measure: such a photo
+//! sharpened by an unsharp mask half a cell of that tag wide (`sharpen`), at the decimation it
+//! was read at; the tags only that reading finds are added with the sharpened copy's corners
+//! (see `sharpen`). A blur that leaves no tag decodable leaves nothing to measure: such a photo
 //! gets no sharpened pass.
 //!
 //! Tags farther from the camera than the farthest found, or seen more steeply than
@@ -292,48 +292,64 @@ pub fn detect(
     // Coarse to fine: every tag not read at full resolution is read again there, in a window
     // around it, so that its corners are those of a full-resolution pass.
     let coarse: Vec<usize> = (0..found.len()).filter(|&k| found[k].1 > 1.0).collect();
-    if !coarse.is_empty() {
-        detector.detector.set_decimation(1.0);
-        let windows: Vec<Region> = coarse.iter().map(|&k| window(&found[k].0, gray)).collect();
-        let mut read_again = 0;
-        for (&k, &region) in coarse.iter().zip(&windows) {
-            let again = detector.detect_region(gray, region);
-            if let Some(full) = again.into_iter().find(|f| same_tag(f, &found[k].0)) {
-                found[k] = (full, 1.0);
-                read_again += 1;
-            }
-        }
-        passes.push(DetectionPass {
-            decimate: 1.0,
-            regions: windows,
-            tags: read_again,
-            sharpened: None,
-        });
-    }
+    read_again(detector, gray, &mut found, &coarse, &mut passes);
     // Bits blurred at the scale of a cell: a tag a little smaller or more blurred than the
     // least clear one found (read at full resolution) would not decode, so the robot's part of
-    // the image is read again, sharpened, at the same decimation (see the module's text).
-    if let Some((region, decimate)) = blur_check {
+    // the image is read again, sharpened (see the module's text).
+    if let Some((region, read_at)) = blur_check {
         let tags: Vec<&Detection> = found.iter().map(|(d, _)| d).collect();
         if let Some(width) = sharpen::unsharp_width(&tags, gray) {
-            detector.detector.set_decimation(decimate);
+            detector.detector.set_decimation(read_at);
             let new: Vec<Detection> = sharpen::read(detector, gray, region, width)
                 .into_iter()
                 .filter(|s| !tags.iter().any(|f| same_tag(f, s)))
                 .collect();
             passes.push(DetectionPass {
-                decimate,
+                decimate: read_at,
                 regions: vec![region],
                 tags: new.len(),
                 sharpened: Some(width),
             });
-            found.extend(new.into_iter().map(|d| (d, decimate)));
+            // With the sharpened copy's corners: on a blurred image they are nearer the truth
+            // than a reading of the unaltered image's (see `sharpen`), so they are not read
+            // again there.
+            found.extend(new.into_iter().map(|d| (d, 1.0)));
         }
     }
     detector.detector.set_decimation(configured);
     let mut tags: Vec<Detection> = found.into_iter().map(|(d, _)| d).collect();
     sort_detections(&mut tags);
     (tags, passes)
+}
+
+/// Tags `which` of `found` read again at decimate 1 in a window around each; a tag the window
+/// reading finds takes its corners from there. Noted in `passes` when there are any.
+fn read_again(
+    detector: &mut AprilTagDetector,
+    gray: &GrayImage,
+    found: &mut [(Detection, f32)],
+    which: &[usize],
+    passes: &mut Vec<DetectionPass>,
+) {
+    if which.is_empty() {
+        return;
+    }
+    detector.detector.set_decimation(1.0);
+    let windows: Vec<Region> = which.iter().map(|&k| window(&found[k].0, gray)).collect();
+    let mut read_again = 0;
+    for (&k, &region) in which.iter().zip(&windows) {
+        let again = detector.detect_region(gray, region);
+        if let Some(full) = again.into_iter().find(|f| same_tag(f, &found[k].0)) {
+            found[k] = (full, 1.0);
+            read_again += 1;
+        }
+    }
+    passes.push(DetectionPass {
+        decimate: 1.0,
+        regions: windows,
+        tags: read_again,
+        sharpened: None,
+    });
 }
 
 /// Pixels a region's corner is moved up and left to, so that the detector's tiles (4 pixels

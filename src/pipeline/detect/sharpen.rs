@@ -122,15 +122,69 @@ pub(super) fn unsharp_width(found: &[&Detection], gray: &GrayImage) -> Option<f6
 }
 
 /// `image` sharpened in place by an unsharp mask: plus [`UNSHARP_AMOUNT`] times its difference
-/// from its blur `width` pixels wide. The blur is the `image` crate's `fast_blur` (three box
-/// blurs, close to a Gaussian, at a cost per pixel that does not grow with the width, in bytes:
-/// 2 a pixel beside the image). By hand around it because imageproc's `sharpen_gaussian` works
-/// on f32 copies (8 bytes a pixel) with a kernel as wide as the blur.
+/// from its blur `width` pixels wide (the standard deviation of two box blurs in a row).
 fn unsharp(image: &mut GrayImage, width: f64) {
-    let blurred = image::imageops::fast_blur(image, width as f32);
-    for (p, b) in image.pixels_mut().zip(blurred.pixels()) {
-        let (v, b) = (f32::from(p[0]), f32::from(b[0]));
-        p[0] = (v + UNSHARP_AMOUNT * (v - b)).round().clamp(0.0, 255.0) as u8;
+    // Two boxes of radius r blur with variance 2·r(r + 1)/3.
+    let radius = ((1.5 * width * width + 0.25).sqrt() - 0.5).round().max(1.0) as usize;
+    let (w, h) = (image.width() as usize, image.height() as usize);
+    let mut blurred = image.as_raw().clone();
+    let mut scratch = vec![0u8; w * h];
+    for _ in 0..2 {
+        box_rows(&blurred, &mut scratch, w, radius);
+        box_columns(&scratch, &mut blurred, w, h, radius);
+    }
+    for (p, &b) in image.iter_mut().zip(&blurred) {
+        let (v, b) = (f32::from(*p), f32::from(b));
+        *p = (v + UNSHARP_AMOUNT * (v - b)).round().clamp(0.0, 255.0) as u8;
+    }
+}
+
+// The box blurs by hand, as running sums of bytes: imageproc's `box_filter` and image's
+// `fast_blur` took 140 and 200 ms for one blur of a 10 MP photo here, where the whole unsharp
+// mask (two blurs and the difference) takes 115 ms; imageproc's `sharpen_gaussian` works on
+// f32 copies (8 bytes a pixel) with a kernel as wide as the blur. Edges repeat the border pixel.
+
+/// Each row of `src` (`w` wide) averaged over a window of `2 radius + 1` pixels into `dst`.
+fn box_rows(src: &[u8], dst: &mut [u8], w: usize, radius: usize) {
+    let n = (2 * radius + 1) as u32;
+    // The row with its end pixels repeated `radius + 1` times each way, so the window slides
+    // without bounds checks.
+    let mut padded = vec![0u8; w + 2 * radius + 2];
+    for (row, out) in src.chunks_exact(w).zip(dst.chunks_exact_mut(w)) {
+        padded[..=radius].fill(row[0]);
+        padded[radius + 1..radius + 1 + w].copy_from_slice(row);
+        padded[radius + 1 + w..].fill(row[w - 1]);
+        let mut sum: u32 = padded[1..=2 * radius + 1]
+            .iter()
+            .map(|&v| u32::from(v))
+            .sum();
+        for (x, o) in out.iter_mut().enumerate() {
+            *o = ((sum + n / 2) / n) as u8;
+            // The window of pixel x + 1: padded[x + 2 ..= x + 2 radius + 2].
+            sum = sum + u32::from(padded[x + 2 * radius + 2]) - u32::from(padded[x + 1]);
+        }
+    }
+}
+
+/// Each column of `src` (`w` × `h`) averaged over a window of `2 radius + 1` pixels into `dst`,
+/// a row at a time (the sums of all columns kept side by side).
+fn box_columns(src: &[u8], dst: &mut [u8], w: usize, h: usize, radius: usize) {
+    let n = (2 * radius + 1) as u32;
+    let row = |y: isize| &src[y.clamp(0, h as isize - 1) as usize * w..][..w];
+    let r = radius as isize;
+    let mut sums = vec![0u32; w];
+    for y in -r..=r {
+        for (s, &v) in sums.iter_mut().zip(row(y)) {
+            *s += u32::from(v);
+        }
+    }
+    for y in 0..h as isize {
+        for (o, &s) in dst[y as usize * w..][..w].iter_mut().zip(&sums) {
+            *o = ((s + n / 2) / n) as u8;
+        }
+        for ((s, &add), &sub) in sums.iter_mut().zip(row(y + r + 1)).zip(row(y - r)) {
+            *s = *s + u32::from(add) - u32::from(sub);
+        }
     }
 }
 
@@ -222,6 +276,27 @@ mod tests {
             copy <= as_is,
             "mean corner error {copy:.3} px on the copy, {as_is:.3} as is"
         );
+    }
+
+    #[test]
+    fn unsharp_is_a_symmetric_blur_subtracted() {
+        // A bright dot on grey: sharpened, it stays where it is, brighter, with a darker ring
+        // around it, and the grey far from it is untouched.
+        let mut image = GrayImage::from_pixel(41, 31, image::Luma([100]));
+        image.put_pixel(20, 15, image::Luma([200]));
+        unsharp(&mut image, 2.0);
+        let at = |x: u32, y: u32| image.get_pixel(x, y)[0];
+        assert!(at(20, 15) > 200);
+        assert_eq!(at(0, 0), 100);
+        assert_eq!(at(40, 30), 100);
+        for d in 1..4 {
+            // Symmetric: the same either side, across and along.
+            assert_eq!(at(20 - d, 15), at(20 + d, 15), "{d}");
+            assert_eq!(at(20, 15 - d), at(20, 15 + d), "{d}");
+            assert_eq!(at(20 - d, 15), at(20, 15 - d), "{d}");
+            assert!(at(20 + d, 15) <= 100, "{d}");
+        }
+        assert!(at(22, 15) < 100);
     }
 
     #[test]
