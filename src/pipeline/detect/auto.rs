@@ -28,8 +28,8 @@
 //! on each tag found. When the least clear one is under [`CLEAR_BITS`](sharpen::CLEAR_BITS), a tag a little smaller
 //! or more blurred would not decode at all, so the robot's part of the image is read once more,
 //! sharpened by an unsharp mask half a cell of that tag wide (`sharpen`), at the decimation it
-//! was read at; the tags only that reading finds are added with the sharpened copy's corners
-//! (see `sharpen`). A blur that leaves no tag decodable leaves nothing to measure: such a photo
+//! was read at or the coarser one the blur allows (2 for a mask of 2 px or more, 1.5 from 1.5);
+//! the tags only that reading finds are added with the sharpened copy's corners (see `sharpen`). A blur that leaves no tag decodable leaves nothing to measure: such a photo
 //! gets no sharpened pass.
 //!
 //! Tags farther from the camera than the farthest found, or seen more steeply than
@@ -299,13 +299,21 @@ pub fn detect(
     if let Some((region, read_at)) = blur_check {
         let tags: Vec<&Detection> = found.iter().map(|(d, _)| d).collect();
         if let Some(width) = sharpen::unsharp_width(&tags, gray) {
-            detector.detector.set_decimation(read_at);
+            // An image blurred over `width` pixels has no detail finer than that: quads are
+            // found as well with it decimated by up to `width` (the C library decodes from
+            // the full image whatever the decimation).
+            let decimate = [2.0, 1.5]
+                .into_iter()
+                .find(|&d| f64::from(d) <= width)
+                .unwrap_or(1.0f32)
+                .max(read_at);
+            detector.detector.set_decimation(decimate);
             let new: Vec<Detection> = sharpen::read(detector, gray, region, width)
                 .into_iter()
                 .filter(|s| !tags.iter().any(|f| same_tag(f, s)))
                 .collect();
             passes.push(DetectionPass {
-                decimate: read_at,
+                decimate,
                 regions: vec![region],
                 tags: new.len(),
                 sharpened: Some(width),
@@ -494,8 +502,11 @@ pub(super) mod tests {
         let ids: Vec<u32> = found.iter().map(|d| d.id).collect();
         assert_eq!(ids, vec![3, 5], "passes: {passes:?}");
         // Half a cell of the larger tag (40 px over 8 cells), the scale at which its bits mix.
-        let width = passes.iter().find_map(|p| p.sharpened).unwrap();
+        let sharpened = passes.iter().find(|p| p.sharpened.is_some()).unwrap();
+        let width = sharpened.sharpened.unwrap();
         assert!((width - 2.5).abs() < 0.2, "unsharp width {width}");
+        // Blurred over more than 2 px, the copy is read at decimate 2.
+        assert_eq!(sharpened.decimate, 2.0);
         // Where it was drawn: the centre of the second tile (140 px wide, the first 140).
         let centre = found[1].center;
         assert!(
