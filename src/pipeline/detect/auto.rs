@@ -23,14 +23,15 @@
 //! the tags the finer reading found (a robot far away shows only tags too small for the coarse
 //! pass, and its smallest ones may be too small for 1.5 as well).
 //!
-//! Blur. A defocused photo (or a tag only a few pixels per cell) mixes neighbouring cells,
-//! and the detector reads a tag's bits fainter than its border: [`bit_clarity`](sharpen::bit_clarity) measures this
-//! on each tag found. When the least clear one is under [`CLEAR_BITS`](sharpen::CLEAR_BITS), a tag a little smaller
-//! or more blurred would not decode at all, so the robot's part of the image is read once more,
-//! sharpened by an unsharp mask half a cell of that tag wide (`sharpen`), at the decimation it
-//! was read at or the coarser one the blur allows (2 for a mask of 2 px or more, 1.5 from 1.5);
-//! the tags only that reading finds are added with the sharpened copy's corners (see `sharpen`). A blur that leaves no tag decodable leaves nothing to measure: such a photo
-//! gets no sharpened pass.
+//! Blur. A defocused photo (or a tag only a few pixels per cell) mixes neighbouring cells, and
+//! the detector reads a tag's bits fainter than its border: [`sharpen::bit_clarity`] measures
+//! this on each tag found. When the least clear one is under [`sharpen::CLEAR_BITS`], a tag a
+//! little smaller or more blurred would not decode at all, so the robot's part of the image is
+//! read once more, sharpened by an unsharp mask half a cell of that tag wide, at the decimation
+//! it was read at or the coarser one the blur allows (2 for a mask of 2 px or more, 1.5 from
+//! 1.5); the tags only that reading finds are added with the sharpened copy's corners (see
+//! `sharpen`). A blur that leaves no tag decodable leaves nothing to measure: such a photo gets
+//! no sharpened pass.
 //!
 //! Tags farther from the camera than the farthest found, or seen more steeply than
 //! [`STEEPEST_VIEW_DEG`], may be missed; send `decimate` to read the whole image at one

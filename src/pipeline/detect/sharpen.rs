@@ -9,6 +9,7 @@
 use image::GrayImage;
 
 use super::{AprilTagDetector, Detection, Region};
+use crate::tagfamily::TagFamilyCodes;
 
 /// The shorter side of a detected quad, pixels.
 fn shorter_side(d: &Detection) -> f64 {
@@ -19,7 +20,6 @@ fn shorter_side(d: &Detection) -> f64 {
         })
         .fold(f64::MAX, f64::min)
 }
-use crate::tagfamily::TagFamilyCodes;
 
 /// The grey level at a point of the image (pixel centres at half pixels), bilinear.
 fn grey_at(gray: &GrayImage, p: [f64; 2]) -> Option<f64> {
@@ -42,10 +42,11 @@ fn grey_at(gray: &GrayImage, p: [f64; 2]) -> Option<f64> {
 
 /// How clearly a found tag's bits read: the detector's decision margin (the mean distance of
 /// its bits from the threshold) against half the contrast of the tag's two outer rings (the
-/// detected square's border and the quiet zone around it, each a band of one colour). About
-/// 1 when each bit is as dark or light as the border; blur at the scale of a cell (a defocused
-/// photo, a tag a few pixels per cell) mixes neighbouring bits and drives it towards 0. `None`
-/// where the rings fall outside the image or the family has no quiet zone.
+/// detected square's border and the quiet zone around it, each a band of one colour). 1 for
+/// bits as dark or light as the border, above that for a sharp tag (the decoder's own
+/// sharpening lifts isolated bits); blur at the scale of a cell (a defocused photo, a tag a few
+/// pixels per cell) mixes neighbouring bits and drives it towards 0. `None` where the rings
+/// fall outside the image or the family has no quiet zone.
 pub fn bit_clarity(tag: &Detection, gray: &GrayImage) -> Option<f64> {
     let codes = TagFamilyCodes::get(&tag.family)?;
     let bitmap = codes.bitmap(tag.id)?;
@@ -90,10 +91,10 @@ pub fn bit_clarity(tag: &Detection, gray: &GrayImage) -> Option<f64> {
     (contrast > 0.0).then(|| 2.0 * f64::from(tag.decision_margin) / contrast)
 }
 
-/// Bits read less clearly than this ([`bit_clarity`]) call for a sharpened reading: the
-/// detector, with its default decode sharpening, reads a sharp tag's bits at 1.6–1.9 (its
-/// sharpening lifts isolated bits above the border's contrast); below 1 its bits are fainter
-/// than the border, the mark of blur that mixes neighbouring cells.
+/// Bits read less clearly than this ([`bit_clarity`]) call for a sharpened reading: with the
+/// default decode sharpening a sharp tag reads at 1.6–1.9, and a synthetic tag blurred just
+/// short of failing to decode at about 1.2 (a test checks one of each side); under this, a tag
+/// a little smaller or more blurred than the one found would not decode.
 pub const CLEAR_BITS: f64 = 1.4;
 
 /// The unsharp mask's gain: the sharpened image is the image plus this many times its
