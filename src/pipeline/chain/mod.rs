@@ -1374,6 +1374,22 @@ mod tests {
             .collect()
     }
 
+    /// Module `i`'s refined joint, asserted within 1e-4 rad of its true angle.
+    fn joint_at_truth<'r>(
+        refined: &'r refine::Refined,
+        angles: &[f64],
+        i: usize,
+    ) -> &'r refine::JointEstimate {
+        let joint = refined.joints[i].as_ref().unwrap();
+        assert!(
+            (joint.angle - angles[i]).abs() < 1e-4,
+            "joint {i}: {} instead of {}",
+            joint.angle,
+            angles[i]
+        );
+        joint
+    }
+
     #[test]
     fn refinement_leaves_a_wrong_valley_for_the_angle_the_tags_show() {
         let catalog = catalog();
@@ -1384,13 +1400,7 @@ mod tests {
         assert_eq!(robot.modules[last].code(), "I");
         let start = start_off(&angles, &[(last, -2.5)]);
         let refined = refine::refine(&one(&camera), &robot, &observed, &of, &start, 0.15);
-        let joint = refined.joints[last].as_ref().unwrap();
-        assert!(
-            (joint.angle - angles[last]).abs() < 1e-4,
-            "{} instead of {}",
-            joint.angle,
-            angles[last]
-        );
+        let joint = joint_at_truth(&refined, &angles, last);
         assert!(joint.determined);
         assert!(refined.rms < 1e-3, "{}", refined.rms);
     }
@@ -1412,13 +1422,7 @@ mod tests {
         let start = start_off(&angles, &[(j, 2.0), (k, -2.0)]);
         let refined = refine::refine(&one(&camera), &robot, &observed, &of, &start, 0.15);
         for i in [j, k] {
-            let joint = refined.joints[i].as_ref().unwrap();
-            assert!(
-                (joint.angle - angles[i]).abs() < 1e-4,
-                "joint {i}: {} instead of {}",
-                joint.angle,
-                angles[i]
-            );
+            joint_at_truth(&refined, &angles, i);
         }
         assert!(refined.rms < 1e-3, "{}", refined.rms);
     }

@@ -148,6 +148,13 @@ fn longer_side(d: &Detection) -> f64 {
         .fold(0.0, f64::max)
 }
 
+/// The shorter side of a detected quad, pixels.
+pub(super) fn shorter_side(d: &Detection) -> f64 {
+    (0..4)
+        .map(|k| side(d.corners[k], d.corners[(k + 1) % 4]))
+        .fold(f64::MAX, f64::min)
+}
+
 /// A tag found and, when the inventory knows its ID, its side in metres.
 struct Scaled<'a> {
     tag: &'a Detection,

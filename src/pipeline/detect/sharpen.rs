@@ -8,18 +8,9 @@
 
 use image::GrayImage;
 
+use super::auto::shorter_side;
 use super::{AprilTagDetector, Detection, Region};
 use crate::tagfamily::TagFamilyCodes;
-
-/// The shorter side of a detected quad, pixels.
-fn shorter_side(d: &Detection) -> f64 {
-    (0..4)
-        .map(|k| {
-            let (a, b) = (d.corners[k], d.corners[(k + 1) % 4]);
-            (a[0] - b[0]).hypot(a[1] - b[1])
-        })
-        .fold(f64::MAX, f64::min)
-}
 
 /// The grey level at a point of the image (pixel centres at half pixels), bilinear.
 fn grey_at(gray: &GrayImage, p: [f64; 2]) -> Option<f64> {
