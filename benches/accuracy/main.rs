@@ -13,7 +13,7 @@
 //!
 //! `--per-level 20` (the default) makes 600 scenes; `--views N` photographs each robot from N
 //! positions around it and identifies them together; `--only INDEX` runs one scene and
-//! writes its photos, for looking into a failure.
+//! writes its photos and the answer (`scene-INDEX-answer.json`), for looking into a failure.
 //!
 //! Not a test: it asserts nothing, it measures.
 
@@ -83,8 +83,8 @@ pub struct Args {
         default_value = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf"
     )]
     pub font: PathBuf,
-    /// Run only the scene with this index, write its photo beside the report and print what
-    /// came of it (for looking into one failure).
+    /// Run only the scene with this index, write its photos and the answer's JSON beside the
+    /// report and print what came of it (for looking into one failure).
     #[arg(long)]
     pub only: Option<usize>,
     /// What each request says the robot is made of: nothing (the photo alone decides where it

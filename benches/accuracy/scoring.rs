@@ -165,6 +165,13 @@ pub fn run_scene(
     let built = &photographed.built;
     let photo = &identification.photos[0];
     if args.only.is_some() {
+        let answer = args.out.join(format!("scene-{}-answer.json", spec.index));
+        std::fs::write(
+            &answer,
+            serde_json::to_vec_pretty(&identification.answer).unwrap_or_default(),
+        )
+        .map_err(|e| e.to_string())?;
+        eprintln!("answer: {}", answer.display());
         for r in &identification.registrations {
             eprintln!("photo {}: {:?} {:?}", r.photo, r.registration, r.reason);
         }

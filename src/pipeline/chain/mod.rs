@@ -925,6 +925,7 @@ fn refine_tree(
         &tree.observed,
         &start,
         params.max_joint_sigma,
+        params.max_fit_rms,
     )
 }
 
@@ -961,7 +962,7 @@ fn refined_angles_unknown(r: &Refined) -> bool {
 mod tests {
     use super::*;
     use crate::catalog::DefaultCatalog;
-    use crate::pipeline::fuse;
+    use crate::pipeline::{fuse, pose};
     use crate::render::{View, place_camera, square_corners};
     use nalgebra::{Translation3, UnitQuaternion, Vector3};
     use rand::{Rng, SeedableRng};
@@ -1273,6 +1274,90 @@ mod tests {
         );
     }
 
+    /// A near photo of the whole robot and a far one that shows one tag on each of two
+    /// modules, fused; and the far photo's view with the mirror pose of the first of those
+    /// tags as its start (T_view_reference), as a lone tag seen edge-on can place a photo.
+    fn far_photo_in_a_mirror_valley(catalog: &Catalog) -> (fuse::Fused, usize, Isometry3<f64>) {
+        let (robot, angles, ..) = seen(catalog, "I-T0-T90-A0-g0", 0.3, 0.9);
+        let all: Vec<usize> = (0..robot.modules.len()).collect();
+        let near = photo(&robot, &angles, 0.9, &all);
+        let mut far = photo(&robot, &angles, 2.4, &[2, 4]);
+        for m in &mut far.2 {
+            let keep = m.links.keys().next().unwrap().clone();
+            m.links.retain(|name, _| *name == keep);
+            m.links.values_mut().for_each(|l| l.tags.truncate(1));
+        }
+        let fused = fused(&[&near, &far]);
+        let v = fused.photos[1].view.unwrap();
+        let view = &fused.views[v];
+        let tag = fused
+            .modules
+            .iter()
+            .flat_map(|m| m.links.values())
+            .flat_map(|l| &l.tags)
+            .find(|t| t.view == v)
+            .unwrap();
+        let two =
+            pose::tag_poses(&view.camera, &tag.observation.corners, tag.observation.size).unwrap();
+        let mirror = two.other * two.best.inverse() * view.from_reference;
+        (fused, v, mirror)
+    }
+
+    /// The fit of the chain identified from `views`, and that of photo `view` alone, pixels.
+    fn fits(
+        catalog: &Catalog,
+        views: &[ViewCamera],
+        modules: &[ObservedModule],
+        view: usize,
+    ) -> (f64, f64) {
+        let params = ChainParams::default();
+        let result = identify(views, modules, catalog, &params, Some("I-000"), None);
+        let refined = result.refined.as_ref().unwrap();
+        (refined.rms, refined.view_rms[view].unwrap())
+    }
+
+    #[test]
+    fn a_photo_stuck_in_a_lone_tags_mirror_valley_is_placed_again_from_its_own_tags() {
+        let catalog = catalog();
+        let (fused, v, mirror) = far_photo_in_a_mirror_valley(&catalog);
+        let mut views = fused.views.clone();
+        views[v].from_reference = mirror;
+        let (all, far) = fits(&catalog, &views, &fused.modules, v);
+        assert!(
+            all < 0.01 && far < 0.01,
+            "fit {all} px, the far photo's {far} px"
+        );
+    }
+
+    #[test]
+    fn the_photo_that_holds_the_frame_is_placed_again_by_moving_the_robot_and_the_rest() {
+        let catalog = catalog();
+        let (mut fused, v, mirror) = far_photo_in_a_mirror_valley(&catalog);
+        fused.views[v].from_reference = mirror;
+        // The far photo first, so that it is the one the refinement holds still.
+        fused.views.swap(0, v);
+        let swap = |view: &mut usize| {
+            *view = if *view == v {
+                0
+            } else if *view == 0 {
+                v
+            } else {
+                *view
+            }
+        };
+        for m in &mut fused.modules {
+            for link in m.links.values_mut() {
+                link.tags.iter_mut().for_each(|t| swap(&mut t.view));
+                link.seen.iter_mut().for_each(|s| swap(&mut s.view));
+            }
+        }
+        let (all, far) = fits(&catalog, &fused.views, &fused.modules, 0);
+        assert!(
+            all < 0.01 && far < 0.01,
+            "fit {all} px, the far photo's {far} px"
+        );
+    }
+
     #[test]
     fn a_photo_of_the_robot_moved_is_left_out_and_one_misread_link_only_drops_that_sighting() {
         let catalog = catalog();
@@ -1399,7 +1484,7 @@ mod tests {
         let last = 3;
         assert_eq!(robot.modules[last].code(), "I");
         let start = start_off(&angles, &[(last, -2.5)]);
-        let refined = refine::refine(&one(&camera), &robot, &observed, &of, &start, 0.15);
+        let refined = refine::refine(&one(&camera), &robot, &observed, &of, &start, 0.15, 3.0);
         let joint = joint_at_truth(&refined, &angles, last);
         assert!(joint.determined);
         assert!(refined.rms < 1e-3, "{}", refined.rms);
@@ -1420,7 +1505,7 @@ mod tests {
             ("I", "I")
         );
         let start = start_off(&angles, &[(j, 2.0), (k, -2.0)]);
-        let refined = refine::refine(&one(&camera), &robot, &observed, &of, &start, 0.15);
+        let refined = refine::refine(&one(&camera), &robot, &observed, &of, &start, 0.15, 3.0);
         for i in [j, k] {
             joint_at_truth(&refined, &angles, i);
         }

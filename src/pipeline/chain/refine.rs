@@ -318,6 +318,7 @@ pub fn refine(
     of: &[usize],
     start: &[(f64, AngleSource)],
     max_joint_sigma: f64,
+    max_view_rms: f64,
 ) -> Refined {
     let plan = KinematicPlan::new(robot);
     let placed = place_tags(&plan, observed, of);
@@ -345,6 +346,7 @@ pub fn refine(
     let mut iterations = 0;
     let first = settle_first_angles(&problem, anchor, first);
     let mut best = problem.solve_graduated(first, &mut iterations);
+    place_views_again(&problem, &mut best, max_view_rms, &mut iterations);
     let rivals = scan_for_other_valleys(&problem, anchor, &mut best, &mut iterations);
     let (sigma, ambiguous) = joint_uncertainty(&problem, &best, &rivals);
 
@@ -510,6 +512,97 @@ fn settle_first_angles(
         }
     }
     state
+}
+
+/// Every photo whose tags the solved chain fits worse than `max_view_rms` (RMS, pixels) gets
+/// its camera placed again from its own tags at that chain: from where it is and from each of
+/// its tags' two poses (a lone tag's mirror pose can have put the photo in the wrong valley,
+/// from which the solve, moving every photo at once, does not climb out). The chain is solved
+/// again from there and kept only if it costs less. The photo that holds the frame still is
+/// placed again by moving the base and every other camera with it.
+fn place_views_again(
+    problem: &ChainProblem,
+    best: &mut Solution<ChainState>,
+    max_view_rms: f64,
+    iterations: &mut usize,
+) {
+    let state = &best.point;
+    let plain = problem.corner_residuals(state, false);
+    let links = problem.plan.forward(&state.angles);
+    let held = problem.placed.iter().map(|p| p.view).min();
+    // Camera from base (T_view_base) per photo placed again.
+    let mut placed_again: Vec<(usize, Isometry3<f64>)> = Vec::new();
+    for view in 0..problem.views.len() {
+        let mine: Vec<usize> = (0..problem.placed.len())
+            .filter(|&k| problem.placed[k].view == view)
+            .collect();
+        let corners: Vec<f64> = mine
+            .iter()
+            .flat_map(|&k| plain[k * 8..k * 8 + 8].iter().copied())
+            .collect();
+        if corners.is_empty() || rms(&corners) <= max_view_rms {
+            continue;
+        }
+        let camera = &problem.views[view].camera;
+        // The photo's tags with their slots in the base frame (T_base_tag).
+        let in_base: Vec<TagObservation> = mine
+            .iter()
+            .map(|&k| {
+                let p = &problem.placed[k];
+                TagObservation {
+                    slot: links[p.link] * p.tag.slot,
+                    ..p.tag.clone()
+                }
+            })
+            .collect();
+        let tags: Vec<&TagObservation> = in_base.iter().collect();
+        let now = state.views[view] * state.base;
+        let starts = std::iter::once(now).chain(in_base.iter().flat_map(|t| {
+            pose::tag_poses(camera, &t.corners, t.size)
+                .map(|two| [two.best, two.other].map(|at| at * t.slot.inverse()))
+                .into_iter()
+                .flatten()
+        }));
+        let cost = |at: &Isometry3<f64>| -> f64 {
+            pose::weighted_residuals(camera, at, &tags)
+                .iter()
+                .map(|r| r * r)
+                .sum()
+        };
+        let here = cost(&now);
+        let Some((again, c)) = starts
+            .map(|start| pose::refine(camera, start, &tags).0)
+            .map(|at| (at, cost(&at)))
+            .min_by(|a, b| a.1.total_cmp(&b.1))
+        else {
+            continue;
+        };
+        if c < here {
+            placed_again.push((view, again));
+        }
+    }
+    if placed_again.is_empty() {
+        return;
+    }
+    let mut start = state.clone();
+    // The held photo first: base and every other camera move together, so each other photo
+    // keeps its camera relative to the robot.
+    if let Some(&(view, again)) = placed_again.iter().find(|(v, _)| Some(*v) == held) {
+        let shift = start.views[view].inverse() * again * start.base.inverse();
+        start.base = shift * start.base;
+        for (v, pose) in start.views.iter_mut().enumerate() {
+            if v != view {
+                *pose *= shift.inverse();
+            }
+        }
+    }
+    for &(view, again) in placed_again.iter().filter(|(v, _)| Some(*v) != held) {
+        start.views[view] = again * start.base.inverse();
+    }
+    let other = problem.solve_graduated(start, iterations);
+    if other.cost < best.cost {
+        *best = other;
+    }
 }
 
 /// A first angle from a tag seen at a grazing angle can start in the wrong valley (the tag's
