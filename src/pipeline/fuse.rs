@@ -11,6 +11,9 @@
 //!    averaged in. A single disagreeing link among two or more that agree is a badly seen link:
 //!    that sighting alone is left out
 //! 4. fuse — every link seen in several photos gets one pose from all its tags in all of them
+//! 5. identify — the chain of what they show; when it leaves modules unattached, read again
+//!    with every camera where the refined chain puts it (a camera registered through one
+//!    poorly seen link puts every link only it shows off by as much)
 //!
 //! With one photo this is the identity: the photo is the reference and its links stay as the
 //! pose stage found them.
@@ -20,10 +23,14 @@ use std::collections::BTreeMap;
 use nalgebra::Isometry3;
 use serde::Serialize;
 
-use super::chain::{ChainParams, LinkTag, ObservedLink, ObservedModule, SeenIn, ViewCamera};
+use super::chain::{
+    self, ChainParams, ChainResult, Expectation, LinkTag, ObservedLink, ObservedModule, SeenIn,
+    ViewCamera,
+};
 use super::pose::{self, TagObservation, perturb, pose_difference_step, weighted_residuals};
 use crate::camera::Camera;
 use crate::least_squares;
+use crate::model::Catalog;
 
 /// How a photo took part in the fused answer.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -348,6 +355,113 @@ pub fn fuse(photos: &[Option<(Camera, Vec<ObservedModule>)>], params: &ChainPara
     registrar.fused.modules = modules;
     registrar.fused.warnings.extend(warnings);
     registrar.fused
+}
+
+/// The chain of what the fused photos show. When it leaves modules unattached, read once
+/// more with every camera where the refined chain puts it ([`Fused::with_cameras`]), and
+/// that reading kept when it places more modules within the fit limit.
+pub fn identify(
+    fused: Fused,
+    catalog: &Catalog,
+    params: &ChainParams,
+    base: Option<&str>,
+    expect: Option<&Expectation>,
+) -> (Fused, ChainResult) {
+    let read = |fused: &Fused| {
+        chain::identify(&fused.views, &fused.modules, catalog, params, base, expect)
+    };
+    let first = read(&fused);
+    let Some(refined) = first
+        .refined
+        .as_ref()
+        .filter(|_| fused.views.len() > 1 && !first.unattached.is_empty())
+    else {
+        return (fused, first);
+    };
+    let again_fused = fused.with_cameras(&refined.view_poses);
+    let again = read(&again_fused);
+    let placed = |c: &ChainResult| c.tree.as_ref().map_or(0, |t| t.observed.len());
+    let fits = again
+        .refined
+        .as_ref()
+        .is_some_and(|r| r.rms <= params.max_fit_rms);
+    if fits && placed(&again) > placed(&first) {
+        (again_fused, again)
+    } else {
+        (fused, first)
+    }
+}
+
+impl Fused {
+    /// The same photos with each camera at `from_reference` (T_view_reference per view: the
+    /// refined chain's, which every tag on the chain placed), and every link placed again
+    /// through them: a link one photo shows moves with that photo's camera, one several show
+    /// is solved again from all its tags. A camera registered through one poorly seen link
+    /// puts every link only it shows off by as much; the chain's fit of that photo does not.
+    pub fn with_cameras(&self, from_reference: &[Isometry3<f64>]) -> Fused {
+        let views: Vec<ViewCamera> = self
+            .views
+            .iter()
+            .zip(from_reference)
+            .map(|(view, at)| ViewCamera {
+                camera: view.camera,
+                from_reference: *at,
+            })
+            .collect();
+        // Per view: T_new_old, the reference frame as the new camera sees it from the old.
+        let moved: Vec<Isometry3<f64>> = self
+            .views
+            .iter()
+            .zip(&views)
+            .map(|(old, new)| new.from_reference.inverse() * old.from_reference)
+            .collect();
+        let modules = self
+            .modules
+            .iter()
+            .map(|m| {
+                let mut m = m.clone();
+                for link in m.links.values_mut() {
+                    place_link_again(link, &views, &moved);
+                }
+                m
+            })
+            .collect();
+        Fused {
+            views,
+            photo_of_view: self.photo_of_view.clone(),
+            photos: self.photos.clone(),
+            modules,
+            warnings: self.warnings.clone(),
+        }
+    }
+}
+
+/// `link` through the cameras `views`, `moved` (T_new_old per view) taking each photo's own
+/// view of it along.
+fn place_link_again(link: &mut ObservedLink, views: &[ViewCamera], moved: &[Isometry3<f64>]) {
+    for s in &mut link.seen {
+        s.pose = moved[s.view] * s.pose;
+        s.alternative = s.alternative.map(|a| moved[s.view] * a);
+    }
+    let mut in_views: Vec<usize> = link.tags.iter().map(|t| t.view).collect();
+    in_views.sort_unstable();
+    in_views.dedup();
+    if let [only] = in_views.as_slice() {
+        link.pose = moved[*only] * link.pose;
+        link.alternative = link.alternative.map(|a| moved[*only] * a);
+        return;
+    }
+    let problem = LinkInViews {
+        views,
+        tags: &link.tags,
+    };
+    let starts = link.seen.iter().map(|s| s.pose).chain([link.pose]);
+    if let Some(best) = starts
+        .map(|start| least_squares::minimise(&problem, start, LINK_SOLVER))
+        .min_by(|a, b| a.cost.total_cmp(&b.cost))
+    {
+        link.pose = best.point;
+    }
 }
 
 /// Rounds of fusing links and placing cameras again after registration.

@@ -327,16 +327,18 @@ pub fn identify(
     timings.insert("fuse", ms(start));
 
     let start = Instant::now();
-    let chain = (!fused.views.is_empty()).then(|| {
-        chain::identify(
-            &fused.views,
-            &fused.modules,
+    let (fused, chain) = if fused.views.is_empty() {
+        (fused, None)
+    } else {
+        let (fused, chain) = fuse::identify(
+            fused,
             context.catalog,
             &params,
             options.base.as_deref(),
             expect.as_ref(),
-        )
-    });
+        );
+        (fused, Some(chain))
+    };
     timings.insert("chain", ms(start));
     context.cancel.check()?;
 

@@ -1359,6 +1359,46 @@ mod tests {
     }
 
     #[test]
+    fn a_module_only_a_poorly_registered_photo_shows_is_attached_once_the_chain_places_that_photo()
+    {
+        let catalog = catalog();
+        let (robot, angles, ..) = seen(&catalog, "I-T0-I0-A0-g0", 0.3, 0.9);
+        let mut near = photo(&robot, &angles, 0.9, &[0, 1, 2, 3]);
+        // The far photo shares one link with the near one, the second I's link beyond its
+        // joint, and shows the gripper, which only it shows.
+        let mut far = photo(&robot, &angles, 2.4, &[2, 4]);
+        let shared = robot.modules[2].spec.joint.as_ref().unwrap().child.clone();
+        far.2[0].links.retain(|name, _| *name == shared);
+        assert_eq!(far.2[0].links.len(), 1, "the far photo shows {shared}");
+        // That link read askew in the near photo: one edge of its tags 8 px out, which
+        // turns its pose, and with it the far camera placed through it. (The connection
+        // beyond it is still read, through the I's other link and its joint.)
+        let skewed = near.2[2].links.get_mut(&shared).unwrap();
+        for tag in &mut skewed.tags {
+            let c = &mut tag.observation.corners;
+            for k in [0, 1] {
+                c[k][1] += 8.0;
+            }
+        }
+        let observations: Vec<TagObservation> =
+            skewed.tags.iter().map(|t| t.observation.clone()).collect();
+        skewed.pose = pose::link_pose(&near.0, &observations).unwrap().pose;
+        let fused = fused(&[&near, &far]);
+        assert_eq!(fused.photos[1].registration, fuse::Registration::OneLink);
+        let params = ChainParams::default();
+        let base = Some("I-000");
+        let first = identify(&fused.views, &fused.modules, &catalog, &params, base, None);
+        assert!(
+            first.unattached.iter().any(|u| u.serial == "g-004"),
+            "{:?}",
+            first.unattached
+        );
+        let (_, again) = fuse::identify(fused, &catalog, &params, base, None);
+        assert!(again.unattached.is_empty(), "{:?}", again.unattached);
+        assert_eq!(again.tree.as_ref().unwrap().robot.chain(), robot.chain());
+    }
+
+    #[test]
     fn a_photo_of_the_robot_moved_is_left_out_and_one_misread_link_only_drops_that_sighting() {
         let catalog = catalog();
         let (robot, angles, ..) = seen(&catalog, "I-T0-T90-A0-g0", 0.3, 0.9);
