@@ -2977,7 +2977,8 @@ components:
           description: |
             Where to take the next photo from: one suggestion per item the photos leave open
             (an open end, an undetermined joint, a module of an ambiguous reading, an
-            unattached module, a gap), with the module and side it needs, a direction computed
+            unattached module, a gap, a fit too poor to be complete: `poor_fit`, the module whose
+            tags fit worst), with the module and side it needs, a direction computed
             from the model (the port's outward axis, or the least-seen tag slot's normal on
             the needed side), and that direction as a walk from the last photo. Empty when
             the answer is `complete`. Views the robot's own bodies hide are chosen only when no other is left.
@@ -2989,7 +2990,7 @@ components:
             properties:
               item:
                 type: string
-                enum: [open_end, undetermined_joint, ambiguous, unattached, gap]
+                enum: [open_end, undetermined_joint, ambiguous, unattached, gap, poor_fit]
               serial:
                 type: string
               side:
@@ -3092,12 +3093,15 @@ components:
             photos placed before it, and they agree. `one_link`: placed through a single shared
             link, which nothing checks. `one_ambiguous_link`: it shares a single link, whose lone
             tag fits its mirror pose too, so either pose would place the camera; left out.
+            `settled_by_chain`: as `one_ambiguous_link`, but placed each way only one way (or
+            ways that agree on every connection and joint) let the chain fit every photo within
+            the fit limit and place more modules than without it: placed that way.
             `moved`: two or more shared links do not fit where the
             other photos put them (or fewer than two fit): the robot moved between photos, or
             the photo is misread; it is left out. `unconnected`: it shares no link with the
             others; left out. `unused`: no camera for it, or no link pose in it.
           type: string
-          enum: [reference, registered, one_link, one_ambiguous_link, moved, unconnected, unused]
+          enum: [reference, registered, one_link, one_ambiguous_link, settled_by_chain, moved, unconnected, unused]
         shared_links:
           description: Links it shares with the photos placed before it.
           type: integer

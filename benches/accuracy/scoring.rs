@@ -38,6 +38,8 @@ pub struct SceneResult {
     pub connections_placed: usize,
     /// Joint-angle errors of determined joints in exact chains, degrees.
     pub joint_errors_deg: Vec<f64>,
+    /// The standard deviation each of those joints was reported with, degrees.
+    pub joint_sigmas_deg: Vec<f64>,
     /// Photos identified together for the final answer.
     pub photos_used: usize,
     pub visible_tags: usize,
@@ -68,6 +70,7 @@ impl SceneResult {
             connections_right: 0,
             connections_placed: 0,
             joint_errors_deg: Vec::new(),
+            joint_sigmas_deg: Vec::new(),
             photos_used: 0,
             visible_tags: 0,
             detected_tags: 0,
@@ -299,6 +302,9 @@ pub fn run_scene(
                 result
                     .joint_errors_deg
                     .push((joint.angle - angle).abs().to_degrees());
+                result
+                    .joint_sigmas_deg
+                    .push(joint.sigma.unwrap_or(f64::NAN).to_degrees());
             }
         }
     }

@@ -224,7 +224,10 @@ pub async fn add_photo(
     let placed = |r: &crate::pipeline::fuse::PhotoRegistration| {
         matches!(
             r.registration,
-            Registration::Reference | Registration::Registered | Registration::OneLink
+            Registration::Reference
+                | Registration::Registered
+                | Registration::OneLink
+                | Registration::SettledByChain
         )
     };
     let registration = &identified.registrations[index];

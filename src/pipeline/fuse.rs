@@ -47,6 +47,11 @@ pub enum Registration {
     /// tells which. Left out (a camera placed by a guess puts every link only it shows in the
     /// wrong place).
     OneAmbiguousLink,
+    /// It shares a single link seen as one tag that fits its mirror pose too (as
+    /// `OneAmbiguousLink`), and the chain settled which pose places it: the photo placed each
+    /// way, only one way (or ways that agree on every connection and joint) lets the chain fit
+    /// the photos within the fit limit and place more modules than without it.
+    SettledByChain,
     /// Two or more of its shared links disagree with the rest (or fewer than two agree): the
     /// robot moved, or the photo is misread. Left out.
     Moved,
@@ -126,6 +131,58 @@ struct Proposal {
     error: f64,
 }
 
+/// Every way one shared link can place the camera: its pose in this photo (its own or its
+/// mirror) against each pose the photos placed so far give it.
+fn pairings(
+    links: &BTreeMap<LinkKey, (&ObservedModule, &ObservedLink)>,
+    world: &World,
+    key: &LinkKey,
+) -> Vec<(Isometry3<f64>, Isometry3<f64>)> {
+    poses(links[key].1)
+        .into_iter()
+        .flat_map(|local| world[key].iter().map(move |known| (local, *known)))
+        .collect()
+}
+
+/// The camera at `reference_from_view`, judged by every shared link: which agree with where
+/// the others put them (each through whichever of its poses fits best) and which do not.
+fn proposal_at(
+    reference_from_view: Isometry3<f64>,
+    links: &BTreeMap<LinkKey, (&ObservedModule, &ObservedLink)>,
+    world: &World,
+    shared: &[&LinkKey],
+    params: &ChainParams,
+) -> Proposal {
+    let mut agreeing = BTreeMap::new();
+    let mut disagreeing = Vec::new();
+    let mut error = 0.0;
+    for other in shared {
+        let link = links[*other].1;
+        let fit = poses(link)
+            .into_iter()
+            .flat_map(|pose| world[*other].iter().map(move |w| (pose, *w)))
+            .filter(|(pose, w)| agrees(&(reference_from_view * pose), w, link.depth, params))
+            .map(|(pose, w)| {
+                let e = (reference_from_view * pose).rotation.angle_to(&w.rotation);
+                (pose, w, e)
+            })
+            .min_by(|a, b| a.2.total_cmp(&b.2));
+        match fit {
+            Some((pose, w, e)) => {
+                error += e;
+                agreeing.insert((*other).clone(), (pose, w));
+            }
+            None => disagreeing.push((*other).clone()),
+        }
+    }
+    Proposal {
+        reference_from_view,
+        agreeing,
+        disagreeing,
+        error,
+    }
+}
+
 /// Tries every shared link's poses as the one that places the camera; keeps the proposal the
 /// most shared links agree with (the smallest summed rotation error among equals).
 fn propose(
@@ -136,45 +193,14 @@ fn propose(
     let shared: Vec<&LinkKey> = links.keys().filter(|k| world.contains_key(*k)).collect();
     let mut best: Option<Proposal> = None;
     for key in &shared {
-        for local in poses(links[*key].1) {
-            for known in &world[*key] {
-                let reference_from_view = known * local.inverse();
-                let mut agreeing = BTreeMap::new();
-                let mut disagreeing = Vec::new();
-                let mut error = 0.0;
-                for other in &shared {
-                    let link = links[*other].1;
-                    let fit = poses(link)
-                        .into_iter()
-                        .flat_map(|pose| world[*other].iter().map(move |w| (pose, *w)))
-                        .filter(|(pose, w)| {
-                            agrees(&(reference_from_view * pose), w, link.depth, params)
-                        })
-                        .map(|(pose, w)| {
-                            let e = (reference_from_view * pose).rotation.angle_to(&w.rotation);
-                            (pose, w, e)
-                        })
-                        .min_by(|a, b| a.2.total_cmp(&b.2));
-                    match fit {
-                        Some((pose, w, e)) => {
-                            error += e;
-                            agreeing.insert((*other).clone(), (pose, w));
-                        }
-                        None => disagreeing.push((*other).clone()),
-                    }
-                }
-                let better = best.as_ref().is_none_or(|b| {
-                    agreeing.len() > b.agreeing.len()
-                        || (agreeing.len() == b.agreeing.len() && error < b.error)
-                });
-                if better {
-                    best = Some(Proposal {
-                        reference_from_view,
-                        agreeing,
-                        disagreeing,
-                        error,
-                    });
-                }
+        for (local, known) in pairings(links, world, key) {
+            let proposal = proposal_at(known * local.inverse(), links, world, &shared, params);
+            let better = best.as_ref().is_none_or(|b| {
+                proposal.agreeing.len() > b.agreeing.len()
+                    || (proposal.agreeing.len() == b.agreeing.len() && proposal.error < b.error)
+            });
+            if better {
+                best = Some(proposal);
             }
         }
     }
@@ -322,6 +348,26 @@ impl<'p> Registrar<'p, '_> {
 /// then the first), so a photo of another robot, or of the robot moved, cannot take the
 /// others out by showing more links than any of them.
 pub fn fuse(photos: &[Option<(Camera, Vec<ObservedModule>)>], params: &ChainParams) -> Fused {
+    fuse_trying(photos, params, &[])
+}
+
+/// A photo that only a single ambiguous link would place, placed on trial through one of its
+/// [`pairings`] (`pair`, an index into them).
+#[derive(Debug, Clone, Copy)]
+struct Trial {
+    photo: usize,
+    pair: usize,
+}
+
+/// Pairings of one link: its own pose or its mirror, against one or two where the others put it.
+const MAX_PAIRINGS: usize = 4;
+
+/// [`fuse`], with the photos of `trials` placed the way each names.
+fn fuse_trying(
+    photos: &[Option<(Camera, Vec<ObservedModule>)>],
+    params: &ChainParams,
+    trials: &[Trial],
+) -> Fused {
     let links: Vec<Option<PhotoLinks>> = photos
         .iter()
         .map(|p| p.as_ref().map(|(_, modules)| links_of(modules)))
@@ -332,7 +378,7 @@ pub fn fuse(photos: &[Option<(Camera, Vec<ObservedModule>)>], params: &ChainPara
     let link_count = |p: usize| links[p].as_ref().map_or(0, |l| l.len());
     let best = usable
         .iter()
-        .map(|&reference| register(photos, &links, &usable, reference, params))
+        .map(|&reference| register(photos, &links, &usable, reference, params, trials))
         .max_by_key(|r| {
             let reference = r.fused.photo_of_view[0];
             (
@@ -357,10 +403,14 @@ pub fn fuse(photos: &[Option<(Camera, Vec<ObservedModule>)>], params: &ChainPara
     registrar.fused
 }
 
-/// The chain of what the fused photos show. When it leaves modules unattached, read once
-/// more with every camera where the refined chain puts it ([`Fused::with_cameras`]), and
-/// that reading kept when it places more modules within the fit limit.
+/// The chain of what the fused photos show (`fused`, of `photos`). When it leaves modules
+/// unattached, read once more with every camera where the refined chain puts it
+/// ([`Fused::with_cameras`]), kept when that places more modules within the fit limit. Then
+/// every photo left out as [`Registration::OneAmbiguousLink`] is placed each way its link
+/// allows and the chain read again: kept when the ways that fit within the limit and place
+/// more modules agree on every connection and joint ([`Registration::SettledByChain`]).
 pub fn identify(
+    photos: &[Option<(Camera, Vec<ObservedModule>)>],
     fused: Fused,
     catalog: &Catalog,
     params: &ChainParams,
@@ -370,26 +420,116 @@ pub fn identify(
     let read = |fused: &Fused| {
         chain::identify(&fused.views, &fused.modules, catalog, params, base, expect)
     };
+    let placed = |c: &ChainResult| c.tree.as_ref().map_or(0, |t| t.observed.len());
+    let fits = |c: &ChainResult| {
+        c.refined
+            .as_ref()
+            .is_some_and(|r| r.rms <= params.max_fit_rms)
+    };
     let first = read(&fused);
-    let Some(refined) = first
+    let (mut fused, mut chain) = match first
         .refined
         .as_ref()
         .filter(|_| fused.views.len() > 1 && !first.unattached.is_empty())
-    else {
-        return (fused, first);
+    {
+        Some(refined) => {
+            let again_fused = fused.with_cameras(&refined.view_poses);
+            let again = read(&again_fused);
+            if fits(&again) && placed(&again) > placed(&first) {
+                (again_fused, again)
+            } else {
+                (fused, first)
+            }
+        }
+        None => (fused, first),
     };
-    let again_fused = fused.with_cameras(&refined.view_poses);
-    let again = read(&again_fused);
-    let placed = |c: &ChainResult| c.tree.as_ref().map_or(0, |t| t.observed.len());
-    let fits = again
-        .refined
-        .as_ref()
-        .is_some_and(|r| r.rms <= params.max_fit_rms);
-    if fits && placed(&again) > placed(&first) {
-        (again_fused, again)
-    } else {
-        (fused, first)
+    let left_out: Vec<usize> = fused
+        .photos
+        .iter()
+        .filter(|p| p.registration == Registration::OneAmbiguousLink)
+        .map(|p| p.photo)
+        .collect();
+    let mut settled: Vec<Trial> = Vec::new();
+    for photo in left_out {
+        let tried: Vec<(Trial, Fused, ChainResult)> = (0..MAX_PAIRINGS)
+            .filter_map(|pair| {
+                let trial = Trial { photo, pair };
+                let trials: Vec<Trial> = settled.iter().copied().chain([trial]).collect();
+                let on_trial = fuse_trying(photos, params, &trials);
+                (on_trial.photos[photo].registration == Registration::SettledByChain).then(|| {
+                    let reading = read(&on_trial);
+                    (trial, on_trial, reading)
+                })
+            })
+            .filter(|(_, on_trial, reading)| {
+                fits(reading)
+                    && placed(reading) > placed(&chain)
+                    && keeps_fit((&fused, &chain), (on_trial, reading))
+            })
+            .collect();
+        let agree = tried
+            .iter()
+            .all(|(_, _, reading)| same_reading(reading, &tried[0].2));
+        let best = tried.into_iter().min_by(|a, b| {
+            let cost = |c: &ChainResult| c.refined.as_ref().map_or(f64::INFINITY, |r| r.cost);
+            cost(&a.2).total_cmp(&cost(&b.2))
+        });
+        if let Some((trial, on_trial, reading)) = best.filter(|_| agree) {
+            settled.push(trial);
+            (fused, chain) = (on_trial, reading);
+        }
     }
+    (fused, chain)
+}
+
+/// Whether the photos placed `before` fit the chain `after` (with one more photo placed) about
+/// as well as they did: each within two corner standard deviations of `before` of its fit
+/// there. A photo placed the wrong way can still be fit within the limit by bending the chain
+/// (joints a few degrees off) at the cost of the others' fit; a photo placed right costs them
+/// next to nothing.
+fn keeps_fit(before: (&Fused, &ChainResult), after: (&Fused, &ChainResult)) -> bool {
+    let (Some(was), Some(now)) = (&before.1.refined, &after.1.refined) else {
+        return false;
+    };
+    let margin = 2.0 * was.corner_variance.sqrt();
+    let view_of = |fused: &Fused, photo: usize| fused.photos[photo].view;
+    before
+        .0
+        .photo_of_view
+        .iter()
+        .enumerate()
+        .all(|(v, &photo)| {
+            let old = was.view_rms.get(v).copied().flatten();
+            let new = view_of(after.0, photo).and_then(|w| now.view_rms.get(w).copied().flatten());
+            match (old, new) {
+                (Some(old), Some(new)) => new <= old + margin,
+                _ => true,
+            }
+        })
+}
+
+/// Whether two readings give the same chain and joint angles (each determined joint within
+/// three standard deviations of the two).
+fn same_reading(a: &ChainResult, b: &ChainResult) -> bool {
+    let (Some(ta), Some(tb)) = (&a.tree, &b.tree) else {
+        return false;
+    };
+    if ta.robot.chain() != tb.robot.chain() {
+        return false;
+    }
+    let (Some(ra), Some(rb)) = (&a.refined, &b.refined) else {
+        return false;
+    };
+    ra.joints.iter().zip(&rb.joints).all(|pair| match pair {
+        (Some(x), Some(y)) if x.determined && y.determined => {
+            let apart = (x.angle - y.angle + std::f64::consts::PI)
+                .rem_euclid(std::f64::consts::TAU)
+                - std::f64::consts::PI;
+            let sigma = x.sigma.unwrap_or(0.0).hypot(y.sigma.unwrap_or(0.0));
+            apart.abs() <= 3.0 * sigma
+        }
+        _ => true,
+    })
 }
 
 impl Fused {
@@ -530,6 +670,7 @@ fn register<'p, 'l>(
     usable: &[usize],
     reference: usize,
     params: &ChainParams,
+    trials: &[Trial],
 ) -> Registrar<'p, 'l> {
     let mut registrar = Registrar {
         photos,
@@ -552,17 +693,25 @@ fn register<'p, 'l>(
             .filter_map(|(k, p)| {
                 let links = registrar.links[*p].as_ref()?;
                 let proposal = propose(links, &registrar.world, params)?;
-                (!one_ambiguous_link(&proposal, links, &registrar.world))
-                    .then_some((k, *p, proposal))
+                if !one_ambiguous_link(&proposal, links, &registrar.world) {
+                    return Some((k, *p, proposal, false));
+                }
+                // On trial: placed through the pairing of its one link that the trial names.
+                let pair = trials.iter().find(|t| t.photo == *p)?.pair;
+                let key = proposal.agreeing.keys().next()?;
+                let (local, known) = *pairings(links, &registrar.world, key).get(pair)?;
+                let at = known * local.inverse();
+                let on_trial = proposal_at(at, links, &registrar.world, &[key], params);
+                Some((k, *p, on_trial, true))
             })
-            .max_by_key(|(_, p, proposal)| {
+            .max_by_key(|(_, p, proposal, _)| {
                 (
                     proposal.agreeing.len(),
                     std::cmp::Reverse(proposal.disagreeing.len()),
                     std::cmp::Reverse(*p),
                 )
             });
-        let Some((k, photo, proposal)) = next else {
+        let Some((k, photo, proposal, on_trial)) = next else {
             break;
         };
         pending.remove(k);
@@ -587,7 +736,12 @@ fn register<'p, 'l>(
             ));
             continue;
         }
-        (entry.registration, entry.reason) = if shared == 1 {
+        (entry.registration, entry.reason) = if on_trial {
+            (
+                Registration::SettledByChain,
+                Some("it shares a single link with the other photos, whose lone tag fits its mirror pose too; placed the way that lets the chain fit every photo".to_string()),
+            )
+        } else if shared == 1 {
             (
                 Registration::OneLink,
                 Some("placed through a single shared link: nothing checks it".to_string()),

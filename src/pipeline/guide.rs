@@ -26,7 +26,8 @@ const SMALL_DEG: f64 = 15.0;
 /// One suggested photo.
 #[derive(Debug, Clone, Serialize)]
 pub struct Suggestion {
-    /// What it settles: `open_end`, `undetermined_joint`, `ambiguous`, `unattached` or `gap`.
+    /// What it settles: `open_end`, `undetermined_joint`, `ambiguous`, `unattached`, `gap` or
+    /// `poor_fit`.
     pub item: &'static str,
     pub serial: String,
     /// The side of it the photo must show.
@@ -65,6 +66,8 @@ pub struct Scene<'a> {
     /// T_base_view of every photo used, in the order they were given (the last is "the last
     /// photo").
     pub cameras: Vec<Isometry3<f64>>,
+    /// The fit (RMS, pixels) past which the answer is never complete (`max_fit_rms`).
+    pub max_fit_rms: f64,
 }
 
 /// The suggestions for everything `scene` leaves open; none when the answer is complete.
@@ -243,6 +246,22 @@ pub fn suggest(scene: &Scene) -> Vec<Suggestion> {
             gap.between[1].clone(),
             format!("the space between it and {}", gap.between[0]),
             Some(across(a, b)),
+        );
+    }
+    // A fit too poor to be complete with nothing else open: some tag or pose is misread, and
+    // the module whose tags fit worst, seen from a side the photos have not, tells which.
+    if refined.rms > scene.max_fit_rms
+        && let Some(worst) = refined
+            .tag_rms
+            .iter()
+            .max_by(|a, b| a.rms.total_cmp(&b.rms))
+    {
+        let i = worst.module;
+        push(
+            "poor_fit",
+            serial_of(i),
+            "its tags, from a side the photos have not shown".into(),
+            least_seen(slot_normals(robot, &kinematics, i, None)),
         );
     }
     out

@@ -316,7 +316,6 @@ pub fn identify(
         })
         .collect();
     let fused = fuse::fuse(&seen, &params);
-    warnings.extend(fused.warnings.iter().cloned());
     // Stage times over all photos, then the whole job's.
     let mut timings = Timings::new();
     for photo in &photos {
@@ -331,6 +330,7 @@ pub fn identify(
         (fused, None)
     } else {
         let (fused, chain) = fuse::identify(
+            &seen,
             fused,
             context.catalog,
             &params,
@@ -339,6 +339,8 @@ pub fn identify(
         );
         (fused, Some(chain))
     };
+    // Fusion's warnings as the chain stage left it (a photo it settled is no longer left out).
+    warnings.extend(fused.warnings.iter().cloned());
     timings.insert("chain", ms(start));
     context.cancel.check()?;
 
@@ -359,6 +361,7 @@ pub fn identify(
             result,
             observed: &fused.modules,
             cameras,
+            max_fit_rms: params.max_fit_rms,
         })
     });
     timings.insert("guide", ms(start));

@@ -47,7 +47,8 @@ pub struct ChainParams {
     /// (on top of the position error a connection within `max_edge_cost` may have).
     pub neighbour_slack: f64,
     /// A joint angle whose standard deviation after refinement is above this is reported as
-    /// not determined by the image, radians.
+    /// not determined by the image, radians. By default 2°/3: a determined joint is one an MES
+    /// may act on, known to 2° at three standard deviations.
     pub max_joint_sigma: f64,
     /// Nodes the tree search may visit before it settles for the best trees found so far.
     pub search_budget: usize,
@@ -81,7 +82,7 @@ impl Default for ChainParams {
             max_edge_cost: 12.0,
             ambiguity_margin: 3.0,
             neighbour_slack: 0.05,
-            max_joint_sigma: 0.15,
+            max_joint_sigma: (2.0f64 / 3.0).to_radians(),
             search_budget: 200_000,
             forests_kept: 6,
             tag_warning_rms: 4.0,
@@ -1171,12 +1172,19 @@ mod tests {
         (camera, camera_pose, observed)
     }
 
-    fn fused(photos: &[&(Camera, Isometry3<f64>, Vec<ObservedModule>)]) -> fuse::Fused {
-        let seen: Vec<_> = photos
+    /// The photos as fusion takes them: each one's camera and the modules it shows.
+    fn seen_by(photos: &[&Photo]) -> Vec<Option<(Camera, Vec<ObservedModule>)>> {
+        photos
             .iter()
             .map(|(camera, _, observed)| Some((*camera, observed.clone())))
-            .collect();
-        fuse::fuse(&seen, &ChainParams::default())
+            .collect()
+    }
+
+    /// A test photo: its camera, T_base_camera, the modules it shows.
+    type Photo = (Camera, Isometry3<f64>, Vec<ObservedModule>);
+
+    fn fused(photos: &[&Photo]) -> fuse::Fused {
+        fuse::fuse(&seen_by(photos), &ChainParams::default())
     }
 
     #[test]
@@ -1383,7 +1391,8 @@ mod tests {
         let observations: Vec<TagObservation> =
             skewed.tags.iter().map(|t| t.observation.clone()).collect();
         skewed.pose = pose::link_pose(&near.0, &observations).unwrap().pose;
-        let fused = fused(&[&near, &far]);
+        let photos = seen_by(&[&near, &far]);
+        let fused = fuse::fuse(&photos, &ChainParams::default());
         assert_eq!(fused.photos[1].registration, fuse::Registration::OneLink);
         let params = ChainParams::default();
         let base = Some("I-000");
@@ -1393,7 +1402,7 @@ mod tests {
             "{:?}",
             first.unattached
         );
-        let (_, again) = fuse::identify(fused, &catalog, &params, base, None);
+        let (_, again) = fuse::identify(&photos, fused, &catalog, &params, base, None);
         assert!(again.unattached.is_empty(), "{:?}", again.unattached);
         assert_eq!(again.tree.as_ref().unwrap().robot.chain(), robot.chain());
     }
@@ -1483,6 +1492,94 @@ mod tests {
                 .is_some_and(|r| r.contains("mirror")),
             "{:?}",
             guessed.photos[1].reason
+        );
+    }
+
+    #[test]
+    fn a_photo_left_out_for_a_lone_tags_mirror_is_placed_when_the_chain_settles_which_pose() {
+        let catalog = catalog();
+        let (robot, angles, ..) = seen(&catalog, "I-T0-T90-A0-g0", 0.3, 0.9);
+        let first = photo(&robot, &angles, 0.9, &[0, 1, 2, 3]);
+        // As in the test above: the second photo shares only the adapter, whose lone tag fits
+        // a mirror pose too; and it alone shows the gripper.
+        let mut second = photo(&robot, &angles, 2.4, &[3, 4]);
+        let adapter = second.2.iter_mut().find(|m| m.spec.code == "A").unwrap();
+        let link = adapter.links.values_mut().next().unwrap();
+        link.alternative =
+            Some(link.pose * UnitQuaternion::from_axis_angle(&Vector3::y_axis(), 0.6));
+        let photos = seen_by(&[&first, &second]);
+        let params = ChainParams::default();
+        let fused = fuse::fuse(&photos, &params);
+        let left_out = identify(
+            &fused.views,
+            &fused.modules,
+            &catalog,
+            &params,
+            Some("I-000"),
+            None,
+        );
+        assert_eq!(
+            left_out.status,
+            ChainStatus::Partial,
+            "the gripper is not seen"
+        );
+
+        let (fused, result) =
+            fuse::identify(&photos, fused, &catalog, &params, Some("I-000"), None);
+        assert_eq!(
+            fused.photos[1].registration,
+            fuse::Registration::SettledByChain
+        );
+        assert_eq!(
+            result.status,
+            ChainStatus::Complete,
+            "{:?}",
+            result.warnings
+        );
+        assert_eq!(result.tree.as_ref().unwrap().robot.chain(), robot.chain());
+        let refined = result.refined.as_ref().unwrap();
+        assert!(refined.rms < 0.01, "fit {} px", refined.rms);
+    }
+
+    #[test]
+    fn a_fit_too_poor_to_be_complete_asks_for_a_photo_of_the_module_that_fits_worst() {
+        let catalog = catalog();
+        let (robot, _, camera, mut observed) = seen(&catalog, "I-T0-T90-A0-g0", 0.3, 0.9);
+        // One of the gripper's tags read 30 px off: the chain is found (its link pose is
+        // right), but its corners cannot be fit.
+        let gripper = observed.iter_mut().find(|m| m.spec.code == "g").unwrap();
+        let tag = &mut gripper.links.values_mut().next().unwrap().tags[0];
+        tag.observation
+            .corners
+            .iter_mut()
+            .for_each(|c| c[0] += 30.0);
+        let params = ChainParams::default();
+        let expect = Expectation::Modules(robot.modules.len());
+        let views = one(&camera);
+        let result = identify(
+            &views,
+            &observed,
+            &catalog,
+            &params,
+            Some("I-000"),
+            Some(&expect),
+        );
+        assert_eq!(result.tree.as_ref().unwrap().robot.chain(), robot.chain());
+        let refined = result.refined.as_ref().unwrap();
+        assert!(refined.rms > params.max_fit_rms, "fit {} px", refined.rms);
+        assert_eq!(result.status, ChainStatus::Partial);
+        let camera_in_base = (refined.view_poses[0] * refined.base_pose).inverse();
+        let suggestions = crate::pipeline::guide::suggest(&crate::pipeline::guide::Scene {
+            result: &result,
+            observed: &observed,
+            cameras: vec![camera_in_base],
+            max_fit_rms: params.max_fit_rms,
+        });
+        let poor = suggestions.iter().find(|s| s.item == "poor_fit");
+        assert_eq!(
+            poor.map(|s| s.serial.as_str()),
+            Some("g-004"),
+            "{suggestions:?}"
         );
     }
 
