@@ -2534,6 +2534,10 @@ components:
                   description: Standard deviation, radians.
                   type: [number, "null"]
                 determined:
+                  description: |
+                    Whether an MES may act on the value: the image fixes it (no second valley
+                    or reading that fits as well) with σ at most 2°/3, so it is known to 2° at
+                    three standard deviations.
                   type: boolean
                 source:
                   description: What the first estimate came from.
