@@ -13,7 +13,8 @@
 //! 4. fuse — every link seen in several photos gets one pose from all its tags in all of them
 //! 5. identify — the chain of what they show; when it leaves modules unattached, read again
 //!    with every camera where the refined chain puts it (a camera registered through one
-//!    poorly seen link puts every link only it shows off by as much)
+//!    poorly seen link puts every link only it shows off by as much); a photo left out for one
+//!    ambiguous link is placed each way on trial, and kept where the chain settles which
 //!
 //! With one photo this is the identity: the photo is the reference and its links stay as the
 //! pose stage found them.
@@ -50,7 +51,8 @@ pub enum Registration {
     /// It shares a single link seen as one tag that fits its mirror pose too (as
     /// `OneAmbiguousLink`), and the chain settled which pose places it: the photo placed each
     /// way, only one way (or ways that agree on every connection and joint) lets the chain fit
-    /// the photos within the fit limit and place more modules than without it.
+    /// the photos within the fit limit, with the others' fit kept, and place more modules than
+    /// without it.
     SettledByChain,
     /// Two or more of its shared links disagree with the rest (or fewer than two agree): the
     /// robot moved, or the photo is misread. Left out.
@@ -522,11 +524,8 @@ fn same_reading(a: &ChainResult, b: &ChainResult) -> bool {
     };
     ra.joints.iter().zip(&rb.joints).all(|pair| match pair {
         (Some(x), Some(y)) if x.determined && y.determined => {
-            let apart = (x.angle - y.angle + std::f64::consts::PI)
-                .rem_euclid(std::f64::consts::TAU)
-                - std::f64::consts::PI;
             let sigma = x.sigma.unwrap_or(0.0).hypot(y.sigma.unwrap_or(0.0));
-            apart.abs() <= 3.0 * sigma
+            chain::refine::wrap(x.angle - y.angle).abs() <= 3.0 * sigma
         }
         _ => true,
     })

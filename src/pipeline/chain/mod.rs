@@ -1172,6 +1172,17 @@ mod tests {
         (camera, camera_pose, observed)
     }
 
+    /// `result` is `complete` and the chain of `robot`.
+    fn assert_complete_and_exact(result: &ChainResult, robot: &Robot) {
+        assert_eq!(
+            result.status,
+            ChainStatus::Complete,
+            "{:?}",
+            result.warnings
+        );
+        assert_eq!(result.tree.as_ref().unwrap().robot.chain(), robot.chain());
+    }
+
     /// The photos as fusion takes them: each one's camera and the modules it shows.
     fn seen_by(photos: &[&Photo]) -> Vec<Option<(Camera, Vec<ObservedModule>)>> {
         photos
@@ -1210,13 +1221,7 @@ mod tests {
             "as many links: the first is the reference"
         );
         let result = identify(&fused.views, &fused.modules, &catalog, &params, base, None);
-        assert_eq!(
-            result.status,
-            ChainStatus::Complete,
-            "{:?}",
-            result.warnings
-        );
-        assert_eq!(result.tree.as_ref().unwrap().robot.chain(), robot.chain());
+        assert_complete_and_exact(&result, &robot);
         let refined = result.refined.as_ref().unwrap();
         for (i, joint) in refined.joints.iter().enumerate() {
             let Some(joint) = joint else { continue };
@@ -1462,13 +1467,29 @@ mod tests {
         }
     }
 
+    /// An arm, a photo of all but its gripper and one of the adapter and the gripper: the
+    /// second shares only the adapter (one link) with the first.
+    fn a_photo_and_one_sharing_only_the_adapter(catalog: &Catalog) -> (Robot, Photo, Photo) {
+        let (robot, angles, ..) = seen(catalog, "I-T0-T90-A0-g0", 0.3, 0.9);
+        let first = photo(&robot, &angles, 0.9, &[0, 1, 2, 3]);
+        let second = photo(&robot, &angles, 2.4, &[3, 4]);
+        (robot, first, second)
+    }
+
+    /// The adapter of `photo`, seen on its one link, given a second pose that fits its lone
+    /// tag (as a small tag seen face-on has).
+    fn give_the_adapter_a_mirror_pose(photo: &mut Photo) {
+        let adapter = photo.2.iter_mut().find(|m| m.spec.code == "A").unwrap();
+        assert_eq!(adapter.links.len(), 1);
+        let link = adapter.links.values_mut().next().unwrap();
+        link.alternative =
+            Some(link.pose * UnitQuaternion::from_axis_angle(&Vector3::y_axis(), 0.6));
+    }
+
     #[test]
     fn a_photo_placed_only_through_a_lone_tag_that_fits_its_mirror_is_left_out() {
         let catalog = catalog();
-        let (robot, angles, ..) = seen(&catalog, "I-T0-T90-A0-g0", 0.3, 0.9);
-        let first = photo(&robot, &angles, 0.9, &[0, 1, 2, 3]);
-        // The second photo shares only the adapter (one link) with the first.
-        let mut second = photo(&robot, &angles, 2.4, &[3, 4]);
+        let (_, first, mut second) = a_photo_and_one_sharing_only_the_adapter(&catalog);
         use fuse::Registration::{OneAmbiguousLink, OneLink, Reference};
         let how = |f: &fuse::Fused| f.photos.iter().map(|p| p.registration).collect::<Vec<_>>();
         let placed = fused(&[&first, &second]);
@@ -1476,11 +1497,7 @@ mod tests {
         assert_eq!(placed.views.len(), 2);
 
         // Its lone tag also fits a mirror pose there: which pose places the camera is a guess.
-        let adapter = second.2.iter_mut().find(|m| m.spec.code == "A").unwrap();
-        assert_eq!(adapter.links.len(), 1);
-        let link = adapter.links.values_mut().next().unwrap();
-        link.alternative =
-            Some(link.pose * UnitQuaternion::from_axis_angle(&Vector3::y_axis(), 0.6));
+        give_the_adapter_a_mirror_pose(&mut second);
         let guessed = fused(&[&first, &second]);
         assert_eq!(how(&guessed), [Reference, OneAmbiguousLink]);
         assert_eq!(guessed.views.len(), 1, "the second photo is not used");
@@ -1498,15 +1515,10 @@ mod tests {
     #[test]
     fn a_photo_left_out_for_a_lone_tags_mirror_is_placed_when_the_chain_settles_which_pose() {
         let catalog = catalog();
-        let (robot, angles, ..) = seen(&catalog, "I-T0-T90-A0-g0", 0.3, 0.9);
-        let first = photo(&robot, &angles, 0.9, &[0, 1, 2, 3]);
-        // As in the test above: the second photo shares only the adapter, whose lone tag fits
-        // a mirror pose too; and it alone shows the gripper.
-        let mut second = photo(&robot, &angles, 2.4, &[3, 4]);
-        let adapter = second.2.iter_mut().find(|m| m.spec.code == "A").unwrap();
-        let link = adapter.links.values_mut().next().unwrap();
-        link.alternative =
-            Some(link.pose * UnitQuaternion::from_axis_angle(&Vector3::y_axis(), 0.6));
+        let (robot, first, mut second) = a_photo_and_one_sharing_only_the_adapter(&catalog);
+        // As in the test above, the adapter's lone tag fits a mirror pose too; and only the
+        // second photo shows the gripper.
+        give_the_adapter_a_mirror_pose(&mut second);
         let photos = seen_by(&[&first, &second]);
         let params = ChainParams::default();
         let fused = fuse::fuse(&photos, &params);
@@ -1530,13 +1542,7 @@ mod tests {
             fused.photos[1].registration,
             fuse::Registration::SettledByChain
         );
-        assert_eq!(
-            result.status,
-            ChainStatus::Complete,
-            "{:?}",
-            result.warnings
-        );
-        assert_eq!(result.tree.as_ref().unwrap().robot.chain(), robot.chain());
+        assert_complete_and_exact(&result, &robot);
         let refined = result.refined.as_ref().unwrap();
         assert!(refined.rms < 0.01, "fit {} px", refined.rms);
     }

@@ -87,7 +87,8 @@ fn twist(rotation: &UnitQuaternion<f64>, axis: &Vector3<f64>) -> f64 {
     2.0 * q.imag().dot(&axis).atan2(q.w)
 }
 
-fn wrap(angle: f64) -> f64 {
+/// `angle` in (−π, π], radians.
+pub fn wrap(angle: f64) -> f64 {
     let tau = std::f64::consts::TAU;
     let a = angle.rem_euclid(tau);
     if a > std::f64::consts::PI { a - tau } else { a }
