@@ -510,24 +510,28 @@ fn keeps_fit(before: (&Fused, &ChainResult), after: (&Fused, &ChainResult)) -> b
         })
 }
 
-/// Whether two readings give the same chain and joint angles (each determined joint within
-/// three standard deviations of the two).
+/// Whether two readings give the same chain (every module on the same mount and installed the
+/// same way: `chain::differing_modules`, by serial) and joint angles (each joint determined in
+/// both within three standard deviations of the two).
 fn same_reading(a: &ChainResult, b: &ChainResult) -> bool {
-    let (Some(ta), Some(tb)) = (&a.tree, &b.tree) else {
+    let (Some(ta), Some(tb), Some(ra), Some(rb)) = (&a.tree, &b.tree, &a.refined, &b.refined)
+    else {
         return false;
     };
-    if ta.robot.chain() != tb.robot.chain() {
+    if ta.robot.modules.len() != tb.robot.modules.len()
+        || !chain::differing_modules(ta, tb).is_empty()
+    {
         return false;
     }
-    let (Some(ra), Some(rb)) = (&a.refined, &b.refined) else {
-        return false;
-    };
-    ra.joints.iter().zip(&rb.joints).all(|pair| match pair {
-        (Some(x), Some(y)) if x.determined && y.determined => {
-            let sigma = x.sigma.unwrap_or(0.0).hypot(y.sigma.unwrap_or(0.0));
-            chain::refine::wrap(x.angle - y.angle).abs() <= 3.0 * sigma
+    ta.robot.modules.iter().enumerate().all(|(i, m)| {
+        let k = tb.robot.modules.iter().position(|o| o.serial == m.serial);
+        match (&ra.joints[i], k.and_then(|k| rb.joints[k].as_ref())) {
+            (Some(x), Some(y)) if x.determined && y.determined => {
+                let sigma = x.sigma.unwrap_or(0.0).hypot(y.sigma.unwrap_or(0.0));
+                chain::refine::wrap(x.angle - y.angle).abs() <= 3.0 * sigma
+            }
+            _ => true,
         }
-        _ => true,
     })
 }
 
