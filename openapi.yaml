@@ -3287,9 +3287,12 @@ components:
     DetectionPasses:
       description: |
         How the detector read the photo. Without `decimate`, the decimation is chosen from the
-        tags found: a pass at decimate 2 over the whole image; then, when the tags found say
-        that a smaller tag of the robot could have been missed, a pass at 1.5 or 1 over the
-        part of the image where the robot can be; and every tag not yet read at full
+        tags found: a pass at decimate 2 over the whole image, skipping parts whose grey levels
+        differ by less than 20 (`contrast`); then, when the tags found say that a smaller tag of
+        the robot could have been missed, a pass at 1.5 or 1 over the part of the image where
+        the robot can be, and when they say that a fainter one could have been (the faintest
+        found under 4 × 20 grey levels from border to quiet zone), a pass there at the library's
+        contrast, 5; and every tag not yet read at full
         resolution is read again at decimate 1 in a window around it (the README's "Automatic
         decimation"). A first pass that finds nothing is followed by whole-image passes at 1.5
         and then 1 until one finds a tag. When the tags found read their bits faintly (blur),
@@ -3298,10 +3301,18 @@ components:
       items:
         type: object
         additionalProperties: false
-        required: [decimate, regions, tags]
+        required: [decimate, contrast, regions, tags]
         properties:
           decimate:
             type: number
+          contrast:
+            description: |
+              Grey levels (of 255) a tag's border and quiet zone had to differ by for this pass
+              to find it: the detector skips parts of the image whose levels differ by less
+              within a few pixels. 5 (the C library's own) with `decimate`.
+            type: integer
+            minimum: 0
+            maximum: 255
           regions:
             description: The parts of the image read, each `[x0, y0, x1, y1]` pixels (x1, y1 exclusive).
             type: array

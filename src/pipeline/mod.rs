@@ -197,6 +197,7 @@ pub fn examine(
             let found = detector.detect(&intake.gray);
             let pass = DetectionPass {
                 decimate,
+                contrast: detect::LIBRARY_CONTRAST,
                 regions: vec![Region::whole(&intake.gray)],
                 tags: found.len(),
                 sharpened: None,

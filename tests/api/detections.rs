@@ -728,7 +728,7 @@ async fn automatic_decimation_reads_the_tags_of_a_full_resolution_pass() {
         let (a, f) = (all_tags(&auto.body), all_tags(&full.body));
         assert_eq!(
             full.body["detection_passes"],
-            serde_json::json!([{"decimate": 1.0, "regions": [[0, 0, width, height]], "tags": f.len()}])
+            serde_json::json!([{"decimate": 1.0, "contrast": 5, "regions": [[0, 0, width, height]], "tags": f.len()}])
         );
         assert!(a.len() >= 5, "seed {seed}: {} tags", a.len());
         // The rule provides for tags up to 60° from facing the camera: a tag the full pass

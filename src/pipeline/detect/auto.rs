@@ -23,6 +23,15 @@
 //! the tags the finer reading found (a robot far away shows only tags too small for the coarse
 //! pass, and its smallest ones may be too small for 1.5 as well).
 //!
+//! Contrast. The first pass skips the parts of the image whose grey levels differ by less than
+//! [`CLEAR_CONTRAST`] within a few pixels (a smooth background, faint texture: most of the
+//! detector's work on such a photo), and so finds only tags whose border and quiet zone differ
+//! by more. The robot's tags found say how faint its others can be: when the faintest of them
+//! is at least [`FAINTER`] times that floor, every later pass keeps it; when it is fainter (dim
+//! light, a shaded face), the robot's part of the image is read again at the library's own
+//! floor, at the decimation the scale calls for, and so are the windows. The whole-image passes
+//! after a first pass that found nothing read at the library's floor too.
+//!
 //! Blur. A defocused photo (or a tag only a few pixels per cell) mixes neighbouring cells, and
 //! the detector reads a tag's bits fainter than its border: [`sharpen::bit_clarity`] measures
 //! this on each tag found. When the least clear one is under [`sharpen::CLEAR_BITS`], a tag a
@@ -42,7 +51,7 @@ use std::collections::HashMap;
 use image::GrayImage;
 use serde::Serialize;
 
-use super::{AprilTagDetector, Detection, sharpen, sort_detections};
+use super::{AprilTagDetector, Detection, LIBRARY_CONTRAST, sharpen, sort_detections};
 use crate::model::Catalog;
 
 /// The coarse pass's decimation (the C library decimates by whole factors or by 1.5).
@@ -54,6 +63,19 @@ const FINER_DECIMATIONS: [f32; 2] = [1.5, 1.0];
 
 /// Shorter side, in pixels of the decimated image, at which the detector still finds a tag.
 pub const LIMIT_PX: f64 = 12.0;
+
+/// The floor of [`AprilTagDetector::set_min_contrast`] for the first pass, and for every
+/// later one when the tags found allow it (grey levels of 255). A floor skips the parts of
+/// the image whose levels differ by less within a few pixels: a smooth background or faint
+/// texture, where the library's own floor ([`LIBRARY_CONTRAST`]) spends most of its time
+/// following the noise (a rendered 1 MP photo: 15–20 ms at 5, 3–5 ms at this).
+pub const CLEAR_CONTRAST: u8 = 20;
+
+/// How much fainter than the faintest of the robot's tags found another of its tags is
+/// provided for: a face turned from the light, in shadow, or a tag printed paler. Tags found
+/// at least this many times [`CLEAR_CONTRAST`] apart (border against quiet zone) let the
+/// robot's other tags be read at that floor; fainter ones call for the library's.
+pub const FAINTER: f64 = 4.0;
 
 /// The steepest view of a tag the rule provides for, degrees from facing the camera.
 pub const STEEPEST_VIEW_DEG: f64 = 60.0;
@@ -85,6 +107,9 @@ impl Region {
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct DetectionPass {
     pub decimate: f32,
+    /// The grey levels a tag's border and quiet zone had to differ by to be found
+    /// ([`AprilTagDetector::set_min_contrast`]).
+    pub contrast: u8,
     /// The parts of the image read (one, or a window around each tag read again).
     pub regions: Vec<Region>,
     pub tags: usize,
@@ -190,6 +215,21 @@ fn needed_decimation(robot: &[Scaled], scale: Option<TagScale>) -> f64 {
     smallest * STEEPEST_VIEW_DEG.to_radians().cos() / LIMIT_PX
 }
 
+/// The floor the robot's other tags can be read at (see [`FAINTER`]): [`CLEAR_CONTRAST`] when
+/// the faintest of its tags found, of those whose rings lie in the image, has border and
+/// quiet zone at least [`FAINTER`] times that apart; the library's floor when it is fainter or
+/// no tag's rings can be read.
+fn needed_contrast(robot: &[Scaled], gray: &GrayImage) -> u8 {
+    let faintest = robot
+        .iter()
+        .filter_map(|t| sharpen::ring_contrast(t.tag, gray))
+        .min_by(f64::total_cmp);
+    match faintest {
+        Some(c) if c >= FAINTER * f64::from(CLEAR_CONTRAST) => CLEAR_CONTRAST,
+        _ => LIBRARY_CONTRAST,
+    }
+}
+
 /// Where the robot's other tags can be: around each of its tags found, two modules' extent at
 /// that tag's scale (a module none of whose tags were found is attached to one whose tags
 /// were: its tags lie within that module's extent and its own of a tag found); the bounding
@@ -227,16 +267,17 @@ fn same_tag(a: &Detection, b: &Detection) -> bool {
     a.id == b.id && a.family == b.family && side(a.center, b.center) < longer_side(a) / 4.0
 }
 
-/// The detector's reading at `decimate` over `regions` (each aligned), noted in `passes`;
-/// each tag with the decimation it was read at.
+/// The detector's reading at `decimate` and `contrast` over `regions` (each aligned), noted in
+/// `passes`; each tag with the decimation it was read at.
 fn pass(
     detector: &mut AprilTagDetector,
     gray: &GrayImage,
-    decimate: f32,
+    (decimate, contrast): (f32, u8),
     regions: Vec<Region>,
     passes: &mut Vec<DetectionPass>,
 ) -> Vec<(Detection, f32)> {
     detector.detector.set_decimation(decimate);
+    detector.set_min_contrast(contrast);
     let mut found = Vec::new();
     for &region in &regions {
         found.extend(
@@ -248,6 +289,7 @@ fn pass(
     }
     passes.push(DetectionPass {
         decimate,
+        contrast,
         regions,
         tags: found.len(),
         sharpened: None,
@@ -268,29 +310,37 @@ pub fn detect(
     let whole = Region::whole(gray);
     let mut passes = Vec::new();
     // Each tag with the decimation it was read at.
-    let mut found = pass(detector, gray, COARSE_DECIMATE, vec![whole], &mut passes);
-    // Nothing found leaves nothing to scale from: the whole image is read finer in turn until
-    // a reading finds a tag, and the rule then scales from what that reading found.
-    let mut read_at = COARSE_DECIMATE;
-    // Where and at what decimation the robot's part of the image was read.
-    let mut blur_check = None;
+    let mut read_at = (COARSE_DECIMATE, CLEAR_CONTRAST);
+    let mut found = pass(detector, gray, read_at, vec![whole], &mut passes);
+    // Nothing found leaves nothing to scale from: the whole image is read finer, at the
+    // library's floor, in turn until a reading finds a tag, and the rule then scales from what
+    // that reading found.
     for finer in FINER_DECIMATIONS {
         if !found.is_empty() {
             break;
         }
-        found = pass(detector, gray, finer, vec![whole], &mut passes);
-        read_at = finer;
+        read_at = (finer, LIBRARY_CONTRAST);
+        found = pass(detector, gray, read_at, vec![whole], &mut passes);
     }
+    // The floor the robot's tags are read at after the first readings, and where and how its
+    // part of the image was read (for the blur check).
+    let mut contrast = LIBRARY_CONTRAST;
+    let mut blur_check = None;
     if !found.is_empty() {
         let tags: Vec<Detection> = found.iter().map(|(d, _)| d.clone()).collect();
         let ids: Vec<u32> = tags.iter().map(|d| d.id).collect();
         let robot = robot_tags(&tags, &sizes(&ids));
         let needed = needed_decimation(&robot, scale);
+        contrast = needed_contrast(&robot, gray);
         let region = robot_region(&robot, scale, gray).aligned();
-        let mut region_read_at = read_at;
-        if needed < f64::from(read_at) {
-            let fine = if needed >= 1.5 { 1.5 } else { 1.0 };
-            let finer = pass(detector, gray, fine, vec![region], &mut passes);
+        let mut region_read_at = read_at.0;
+        if needed < f64::from(read_at.0) || contrast < read_at.1 {
+            let fine = match needed {
+                n if n >= f64::from(read_at.0) => read_at.0,
+                n if n >= 1.5 => 1.5,
+                _ => 1.0,
+            };
+            let finer = pass(detector, gray, (fine, contrast), vec![region], &mut passes);
             found.retain(|(c, _)| !finer.iter().any(|(f, _)| same_tag(f, c)));
             found.extend(finer);
             region_read_at = fine;
@@ -300,7 +350,7 @@ pub fn detect(
     // Coarse to fine: every tag not read at full resolution is read again there, in a window
     // around it, so that its corners are those of a full-resolution pass.
     let coarse: Vec<usize> = (0..found.len()).filter(|&k| found[k].1 > 1.0).collect();
-    read_again(detector, gray, &mut found, &coarse, &mut passes);
+    read_again(detector, gray, &mut found, &coarse, contrast, &mut passes);
     // Bits blurred at the scale of a cell: a tag a little smaller or more blurred than the
     // least clear one found (read at full resolution) would not decode, so the robot's part of
     // the image is read again, sharpened (see the module's text).
@@ -316,12 +366,16 @@ pub fn detect(
                 .unwrap_or(1.0f32)
                 .max(read_at);
             detector.detector.set_decimation(decimate);
+            // Sharpening steepens a tag's edges and leaves its border and quiet zone as far
+            // apart as they were: the floor the tags found allow still holds.
+            detector.set_min_contrast(contrast);
             let new: Vec<Detection> = sharpen::read(detector, gray, region, width)
                 .into_iter()
                 .filter(|s| !tags.iter().any(|f| same_tag(f, s)))
                 .collect();
             passes.push(DetectionPass {
                 decimate,
+                contrast,
                 regions: vec![region],
                 tags: new.len(),
                 sharpened: Some(width),
@@ -333,24 +387,28 @@ pub fn detect(
         }
     }
     detector.detector.set_decimation(configured);
+    detector.set_min_contrast(LIBRARY_CONTRAST);
     let mut tags: Vec<Detection> = found.into_iter().map(|(d, _)| d).collect();
     sort_detections(&mut tags);
     (tags, passes)
 }
 
-/// Tags `which` of `found` read again at decimate 1 in a window around each; a tag the window
-/// reading finds takes its corners from there. Noted in `passes` when there are any.
+/// Tags `which` of `found` read again at decimate 1 and `contrast` in a window around each; a
+/// tag the window reading finds takes its corners from there. Noted in `passes` when there
+/// are any.
 fn read_again(
     detector: &mut AprilTagDetector,
     gray: &GrayImage,
     found: &mut [(Detection, f32)],
     which: &[usize],
+    contrast: u8,
     passes: &mut Vec<DetectionPass>,
 ) {
     if which.is_empty() {
         return;
     }
     detector.detector.set_decimation(1.0);
+    detector.set_min_contrast(contrast);
     let windows: Vec<Region> = which.iter().map(|&k| window(&found[k].0, gray)).collect();
     let mut read_again = 0;
     for (&k, &region) in which.iter().zip(&windows) {
@@ -362,6 +420,7 @@ fn read_again(
     }
     passes.push(DetectionPass {
         decimate: 1.0,
+        contrast,
         regions: windows,
         tags: read_again,
         sharpened: None,
@@ -405,6 +464,17 @@ pub(super) mod tests {
         angle: f64,
         squash: f64,
     ) -> GrayImage {
+        drawn_tag_in(id, side, angle, squash, [25.0, 230.0])
+    }
+
+    /// [`drawn_tag`] with its dark and light cells at the grey levels `[dark, light]`.
+    fn drawn_tag_in(
+        id: u32,
+        side: f64,
+        angle: f64,
+        squash: f64,
+        [dark, light]: [f64; 2],
+    ) -> GrayImage {
         let bitmap = TagFamilyCodes::get("tag36h11").unwrap().bitmap(id).unwrap();
         let cells = f64::from(bitmap.width);
         let cell = side / f64::from(bitmap.width_at_border);
@@ -420,9 +490,9 @@ pub(super) mod tests {
                 let v = (-sin * px + cos * py) / cell + cells / 2.0;
                 sum += if (0.0..cells).contains(&u) && (0.0..cells).contains(&v) {
                     if bitmap.is_white(u as u32, v as u32) {
-                        230.0
+                        light
                     } else {
-                        25.0
+                        dark
                     }
                 } else {
                     140.0
@@ -526,6 +596,48 @@ pub(super) mod tests {
         assert_eq!(found.len(), 2);
         assert!(
             passes.iter().all(|p| p.sharpened.is_none()),
+            "passes: {passes:?}"
+        );
+    }
+
+    #[test]
+    fn a_robot_in_dim_light_is_read_at_the_librarys_contrast() {
+        // Two tags in dim light, large enough for decimate 2: the first's border and quiet
+        // zone 60 grey levels apart (clear of the first pass's floor, but fainter than FAINTER
+        // times it), the second's 14 (under that floor).
+        let faint = side_by_side(&[
+            drawn_tag_in(3, 60.0, 0.2, 1.0, [110.0, 170.0]),
+            drawn_tag_in(5, 60.0, 0.2, 1.0, [134.0, 148.0]),
+        ]);
+        let mut detector = AprilTagDetector::new(DetectorConfig::default()).unwrap();
+        detector.detector.set_decimation(2.0);
+        let ids_at = |detector: &mut AprilTagDetector, contrast: u8| {
+            detector.set_min_contrast(contrast);
+            let mut ids: Vec<u32> = detector.detect(&faint).iter().map(|d| d.id).collect();
+            ids.sort();
+            ids
+        };
+        // The scene is what it is meant to be: the floor hides the fainter tag.
+        assert_eq!(ids_at(&mut detector, CLEAR_CONTRAST), vec![3]);
+        assert_eq!(ids_at(&mut detector, LIBRARY_CONTRAST), vec![3, 5]);
+        let (found, passes) = detect(&mut detector, &faint, None, &mut |_| HashMap::new());
+        let ids: Vec<u32> = found.iter().map(|d| d.id).collect();
+        assert_eq!(ids, vec![3, 5], "passes: {passes:?}");
+        let read: Vec<(f32, u8)> = passes.iter().map(|p| (p.decimate, p.contrast)).collect();
+        assert_eq!(
+            read,
+            [
+                (2.0, CLEAR_CONTRAST),
+                (2.0, LIBRARY_CONTRAST),
+                (1.0, LIBRARY_CONTRAST)
+            ]
+        );
+        // The same tags in good light are read at the floor throughout.
+        let clear = side_by_side(&[drawn_tag(3, 60.0, 0.2, 1.0), drawn_tag(5, 60.0, 0.2, 1.0)]);
+        let (found, passes) = detect(&mut detector, &clear, None, &mut |_| HashMap::new());
+        assert_eq!(found.len(), 2, "passes: {passes:?}");
+        assert!(
+            passes.iter().all(|p| p.contrast == CLEAR_CONTRAST),
             "passes: {passes:?}"
         );
     }

@@ -242,6 +242,10 @@ impl std::str::FromStr for FamilyLimits {
     }
 }
 
+/// The C library's own [`AprilTagDetector::set_min_contrast`], which every reading uses
+/// unless the automatic decimation chooses a higher one (see `auto`).
+pub const LIBRARY_CONTRAST: u8 = 5;
+
 /// Images narrower or lower than this have no room for a tag.
 pub const MIN_SIDE: usize = 16;
 
@@ -288,7 +292,23 @@ impl AprilTagDetector {
         self.detector.set_sigma(config.sigma);
         self.detector.set_refine_edges(config.refine_edges);
         self.detector.set_shapening(config.sharpening);
+        self.set_min_contrast(LIBRARY_CONTRAST);
         self.config = config.clone();
+    }
+
+    /// Grey levels by which the pixels around a point must differ for the quad search to read
+    /// it (the C library's `min_white_black_diff`): it skips the parts of the image whose
+    /// levels within three of its 4-pixel tiles (of the decimated image) differ by less, so it
+    /// finds only tags whose border and quiet zone differ by at least about this much.
+    pub fn set_min_contrast(&mut self, levels: u8) {
+        // apriltag 0.4 sets this field only through `set_thresholds`, which writes its
+        // opposite-angle setting in radians where the C field holds a cosine (so it would
+        // change the corner check): the one field is written through the raw pointer.
+        // SAFETY: `ptr::read` copies the detector's handle and `into_raw` keeps that copy from
+        // being dropped, so the C detector stays owned by `self.detector` alone, which `&mut
+        // self` borrows exclusively while the field is written.
+        let raw = unsafe { std::ptr::read(&self.detector) }.into_raw();
+        unsafe { (*raw.as_ptr()).qtp.min_white_black_diff = std::os::raw::c_int::from(levels) };
     }
 
     pub fn config(&self) -> &DetectorConfig {

@@ -31,14 +31,11 @@ fn grey_at(gray: &GrayImage, p: [f64; 2]) -> Option<f64> {
     )
 }
 
-/// How clearly a found tag's bits read: the detector's decision margin (the mean distance of
-/// its bits from the threshold) against half the contrast of the tag's two outer rings (the
-/// detected square's border and the quiet zone around it, each a band of one colour). 1 for
-/// bits as dark or light as the border, above that for a sharp tag (the decoder's own
-/// sharpening lifts isolated bits); blur at the scale of a cell (a defocused photo, a tag a few
-/// pixels per cell) mixes neighbouring bits and drives it towards 0. `None` where the rings
-/// fall outside the image or the family has no quiet zone.
-pub fn bit_clarity(tag: &Detection, gray: &GrayImage) -> Option<f64> {
+/// How far apart a found tag's two outer rings read, grey levels: the detected square's
+/// border and the quiet zone around it, each a band of one colour (the median of each ring's
+/// cells, sampled at their centres). `None` where the rings fall outside the image or the
+/// family has no quiet zone.
+pub(super) fn ring_contrast(tag: &Detection, gray: &GrayImage) -> Option<f64> {
     let codes = TagFamilyCodes::get(&tag.family)?;
     let bitmap = codes.bitmap(tag.id)?;
     let (start, cells) = (bitmap.border_start, f64::from(bitmap.width_at_border));
@@ -78,7 +75,17 @@ pub fn bit_clarity(tag: &Detection, gray: &GrayImage) -> Option<f64> {
         v.sort_by(f64::total_cmp);
         v.get(v.len() / 2).copied()
     };
-    let contrast = (median(&mut light)? - median(&mut dark)?).abs();
+    Some((median(&mut light)? - median(&mut dark)?).abs())
+}
+
+/// How clearly a found tag's bits read: the detector's decision margin (the mean distance of
+/// its bits from the threshold) against half the [`ring_contrast`]. 1 for bits as dark or
+/// light as the border, above that for a sharp tag (the decoder's own sharpening lifts
+/// isolated bits); blur at the scale of a cell (a defocused photo, a tag a few pixels per
+/// cell) mixes neighbouring bits and drives it towards 0. `None` where the rings cannot be
+/// read.
+pub fn bit_clarity(tag: &Detection, gray: &GrayImage) -> Option<f64> {
+    let contrast = ring_contrast(tag, gray)?;
     (contrast > 0.0).then(|| 2.0 * f64::from(tag.decision_margin) / contrast)
 }
 
