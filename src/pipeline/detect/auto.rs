@@ -309,7 +309,8 @@ pub fn detect(
     let configured = detector.config.decimate;
     let whole = Region::whole(gray);
     let mut passes = Vec::new();
-    // Each tag with the decimation it was read at.
+    // The decimation and contrast floor of the last whole-image pass, and each tag found with
+    // the decimation it was read at.
     let mut read_at = (COARSE_DECIMATE, CLEAR_CONTRAST);
     let mut found = pass(detector, gray, read_at, vec![whole], &mut passes);
     // Nothing found leaves nothing to scale from: the whole image is read finer, at the
