@@ -355,7 +355,7 @@ pub fn detect(
     // Bits blurred at the scale of a cell: a tag a little smaller or more blurred than the
     // least clear one found (read at full resolution) would not decode, so the robot's part of
     // the image is read again, sharpened (see the module's text).
-    if let Some((region, read_at)) = blur_check {
+    if let Some((region, region_read_at)) = blur_check {
         let tags: Vec<&Detection> = found.iter().map(|(d, _)| d).collect();
         if let Some(width) = sharpen::unsharp_width(&tags, gray) {
             // An image blurred over `width` pixels has no detail finer than that: quads are
@@ -365,7 +365,7 @@ pub fn detect(
                 .into_iter()
                 .find(|&d| f64::from(d) <= width)
                 .unwrap_or(1.0f32)
-                .max(read_at);
+                .max(region_read_at);
             detector.detector.set_decimation(decimate);
             // Sharpening steepens a tag's edges and leaves its border and quiet zone as far
             // apart as they were: the floor the tags found allow still holds.
