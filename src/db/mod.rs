@@ -13,8 +13,9 @@ use std::path::Path;
 use std::str::FromStr;
 use std::time::Duration;
 
+use sqlx::migrate::{Migration, MigrationType, Migrator};
 use sqlx::sqlite::{SqliteConnectOptions, SqliteJournalMode, SqlitePoolOptions, SqliteSynchronous};
-use sqlx::{Sqlite, SqlitePool, Transaction};
+use sqlx::{SqlSafeStr, Sqlite, SqlitePool, Transaction};
 
 use crate::catalog::{DefaultCatalog, DemoInventory, FieldError};
 
@@ -44,6 +45,37 @@ pub async fn begin_write(pool: &SqlitePool) -> sqlx::Result<Transaction<'static,
     pool.begin_with("BEGIN IMMEDIATE").await
 }
 
+/// Files of `migrations/` (version, file name without `.sql`) as migrations, with the
+/// description `migrate!` gives them: the name after the version, `_` read as a space.
+macro_rules! migrations {
+    ($($version:literal $name:literal),* $(,)?) => {
+        vec![$(Migration::new(
+            $version,
+            $name.split_once('_').map_or($name, |(_, d)| d).replace('_', " ").into(),
+            MigrationType::Simple,
+            include_str!(concat!("../../migrations/", $name, ".sql")).into_sql_str(),
+            false,
+        )),*]
+    };
+}
+
+/// The schema's migrations. Listed here rather than found by `sqlx::migrate!`: that macro
+/// needs sqlx's `macros` feature, which builds a second SQLite and sqlx for the compiler
+/// (minutes of every clean build). Versions and descriptions are what `migrate!` reads from
+/// the file names, so a database migrated before keeps its checksums; a test checks the
+/// list against the folder.
+pub fn migrator() -> Migrator {
+    Migrator::with_migrations(migrations![
+        1 "0001_inventory",
+        2 "0002_pin_holes",
+        3 "0003_cameras",
+        4 "0004_identifications",
+        5 "0005_several_photos",
+        6 "0006_scans",
+        7 "0007_api_keys",
+    ])
+}
+
 /// Opens (creating if missing) and migrates the database at `path`.
 pub async fn connect(path: &Path) -> anyhow::Result<SqlitePool> {
     let options = SqliteConnectOptions::from_str("sqlite://")?
@@ -57,7 +89,7 @@ pub async fn connect(path: &Path) -> anyhow::Result<SqlitePool> {
         .max_connections(8)
         .connect_with(options)
         .await?;
-    sqlx::migrate!("./migrations").run(&pool).await?;
+    migrator().run(&pool).await?;
     Ok(pool)
 }
 
@@ -199,4 +231,32 @@ pub async fn load_catalog(pool: &SqlitePool) -> Result<crate::model::Catalog> {
         },
     );
     Ok(crate::model::Catalog::new(types, sizes))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The migrations listed in [`migrator`] are the folder's, as sqlx itself reads them from
+    /// there (what `migrate!` embeds): same versions, descriptions and checksums, so a new file
+    /// cannot be forgotten and a database migrated before still validates.
+    #[tokio::test]
+    async fn the_listed_migrations_are_the_folders() {
+        let folder = Path::new(env!("CARGO_MANIFEST_DIR")).join("migrations");
+        let read = Migrator::new(folder.as_path()).await.unwrap();
+        let listed = migrator();
+        let key = |m: &Migration| {
+            (
+                m.version,
+                m.description.to_string(),
+                m.migration_type,
+                m.checksum.to_vec(),
+                m.no_tx,
+            )
+        };
+        let read: Vec<_> = read.iter().map(key).collect();
+        let listed: Vec<_> = listed.iter().map(key).collect();
+        assert_eq!(read.len(), 7);
+        assert_eq!(listed, read);
+    }
 }
