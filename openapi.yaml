@@ -2982,7 +2982,9 @@ components:
             Where to take the next photo from: one suggestion per item the photos leave open
             (an open end, an undetermined joint, a module of an ambiguous reading, an
             unattached module, a gap, a fit too poor to be complete: `poor_fit`, the module whose
-            tags fit worst), with the module and side it needs, a direction computed
+            tags fit worst; a module `expect` names that no photo shows: `missing`, looked for
+            from the way round the robot the photos have covered least, at the last photo's
+            height), with the module and side it needs, a direction computed
             from the model (the port's outward axis, or the least-seen tag slot's normal on
             the needed side), and that direction as a walk from the last photo. Empty when
             the answer is `complete`. Views the robot's own bodies hide are chosen only when no other is left.
@@ -2994,7 +2996,7 @@ components:
             properties:
               item:
                 type: string
-                enum: [open_end, undetermined_joint, ambiguous, unattached, gap, poor_fit]
+                enum: [open_end, undetermined_joint, ambiguous, unattached, gap, poor_fit, missing]
               serial:
                 type: string
               side:

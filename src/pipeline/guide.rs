@@ -3,7 +3,8 @@
 //! attached, a probable gap) it names the module and the side that would settle it, and a
 //! camera direction computed from the model: 45° off the outward axis of the port, or the
 //! normal of the tag slot on the needed side, whichever of those the photos so far have seen
-//! least. The direction is
+//! least. A module `expect` names that no photo shows is looked for from the way round the
+//! robot the photos have covered least. The direction is
 //! given in the robot's base frame (z up from the base flange) and as a walk from the last
 //! photo's camera, in words a person can follow. Nothing open, nothing suggested.
 //! A view the robot's own bodies hide (a ray from the slot or port to a camera at the last
@@ -26,8 +27,8 @@ const SMALL_DEG: f64 = 15.0;
 /// One suggested photo.
 #[derive(Debug, Clone, Serialize)]
 pub struct Suggestion {
-    /// What it settles: `open_end`, `undetermined_joint`, `ambiguous`, `unattached`, `gap` or
-    /// `poor_fit`.
+    /// What it settles: `open_end`, `undetermined_joint`, `ambiguous`, `unattached`, `gap`,
+    /// `poor_fit` or `missing` (a module `expect` names that no photo shows).
     pub item: &'static str,
     pub serial: String,
     /// The side of it the photo must show.
@@ -157,7 +158,8 @@ pub fn suggest(scene: &Scene) -> Vec<Suggestion> {
             .iter()
             .any(|s: &Suggestion| s.item == item && s.serial == serial);
         if let Some(d) = d.filter(|d| d.norm() > 1e-9 && !repeated) {
-            out.push(suggestion(item, serial, side, d.normalize(), last));
+            let goal = format!("so that {side} of {serial} faces the camera");
+            out.push(suggestion(item, serial, side, d.normalize(), last, &goal));
         }
     };
 
@@ -264,8 +266,48 @@ pub fn suggest(scene: &Scene) -> Vec<Suggestion> {
             least_seen(slot_normals(robot, &kinematics, i, None)),
         );
     }
+    // Modules `expect` names that no photo has shown: where they are is unknown, so the view
+    // asked for is the way round the robot the photos have covered least, at the last photo's
+    // height (a module hidden behind the robot shows from the far side).
+    if let Some(check) = &result.expectation {
+        let height = last.map_or(DEFAULT_ELEVATION, |l| angles(&l).1.clamp(LOWEST, HIGHEST));
+        let around = (0..36).map(|k| {
+            let azimuth = f64::from(k) * 10f64.to_radians();
+            Vector3::new(
+                azimuth.cos() * height.cos(),
+                azimuth.sin() * height.cos(),
+                height.sin(),
+            )
+        });
+        let cover = |d: &Vector3<f64>| {
+            seen_from
+                .iter()
+                .map(|s| s.dot(d))
+                .fold(f64::NEG_INFINITY, f64::max)
+        };
+        let least_covered = around.min_by(|a, b| cover(a).total_cmp(&cover(b)));
+        for serial in &check.missing {
+            if let Some(d) = least_covered {
+                let goal = format!(
+                    "where the photos have seen the robot least: no photo has shown {serial}"
+                );
+                out.push(suggestion(
+                    "missing",
+                    serial.clone(),
+                    "any side".into(),
+                    d,
+                    last,
+                    &goal,
+                ));
+            }
+        }
+    }
     out
 }
+
+/// The height a first suggestion for a module no photo has shown is asked from, radians above
+/// the base's horizon (the usual standing view of a robot on a bench).
+const DEFAULT_ELEVATION: f64 = 20.0 * std::f64::consts::PI / 180.0;
 
 /// Centres and normals (base frame) of module `i`'s tag slots, those on `link` only when given.
 fn slot_normals(
@@ -313,13 +355,15 @@ fn slots_beyond(
     Vec::new()
 }
 
-/// The suggestion for looking from `direction`, in words relative to the last photo.
+/// The suggestion for looking from `direction`, in words relative to the last photo, ending
+/// with what the photo is for (`goal`).
 fn suggestion(
     item: &'static str,
     serial: String,
     side: String,
     direction: Vector3<f64>,
     last: Option<Vector3<f64>>,
+    goal: &str,
 ) -> Suggestion {
     let (azimuth, elevation) = angles(&direction);
     let elevation = elevation.clamp(LOWEST, HIGHEST);
@@ -351,7 +395,7 @@ fn suggestion(
         _ => format!("hold the camera lower, about {el:.0}° above level"),
     };
     Suggestion {
-        say: format!("{walking} and {height}, so that {side} of {serial} faces the camera"),
+        say: format!("{walking} and {height}, {goal}"),
         item,
         serial,
         side,

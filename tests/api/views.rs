@@ -318,6 +318,70 @@ async fn the_suggested_next_photo_names_the_hidden_side_and_settles_it() {
     assert_eq!(both.body["next_photo"], json!([]));
 }
 
+/// The arm with its gripper's tags hidden and `expect` naming every serial: the gripper is
+/// `missing`, and the next photo asked for it is from the way round the robot the one photo
+/// has not covered (the far side, at its height). A photo from there, sent with the first,
+/// gives the whole arm.
+#[tokio::test]
+async fn a_module_expected_but_never_seen_is_looked_for_where_the_photos_have_not_been() {
+    let app = spawn_app().await;
+    let dir = tempfile::tempdir().unwrap();
+    let (photos, truths) = views(&app, dir.path(), ARM, 2, &[camera(0.4, 0.5)], None).await;
+    let truth = &truths[0];
+    let serials = serials_of(truth);
+    let gripper = serials.len() - 1;
+    let first = hide_modules(&photos[0], truth, &[gripper]);
+    let mut options = options(truth);
+    options["expect"] = json!(serials.join(","));
+
+    let alone = app
+        .send_photos(
+            "/v1/identify",
+            std::slice::from_ref(&first),
+            Some(options.clone()),
+        )
+        .await;
+    assert_eq!(alone.status, 200, "{}", alone.body);
+    assert_eq!(alone.body["status"], "partial", "{}", summary(&alone.body));
+    assert_eq!(
+        alone.body["expectation"]["missing"],
+        json!([serials[gripper]])
+    );
+    let suggestions = alone.body["next_photo"].as_array().unwrap();
+    let missing = suggestions
+        .iter()
+        .find(|s| s["item"] == "missing" && s["serial"] == serials[gripper])
+        .unwrap_or_else(|| panic!("nothing asks for {}: {suggestions:?}", serials[gripper]));
+    assert!(
+        missing["say"].as_str().unwrap().contains(serials[gripper]),
+        "{missing}"
+    );
+    let walk = missing["walk_deg"].as_f64().unwrap();
+    assert!(walk.abs() >= 170.0, "{missing}");
+    assert!(
+        missing["raise_deg"].as_f64().unwrap().abs() < 1.0,
+        "{missing}"
+    );
+
+    let there = json!({
+        "width": 1600, "height": 1200, "hfov": 0.9,
+        "azimuth": missing["azimuth_deg"].as_f64().unwrap().to_radians(),
+        "elevation": missing["elevation_deg"].as_f64().unwrap().to_radians(),
+    })
+    .to_string();
+    let mut args = render_args(dir.path(), Some(ARM), 2, &there);
+    args.out = dir.path().join("far-side.png");
+    same_robot_as(&mut args, truth);
+    let (second, _) = render(&app, &args).await;
+    let both = app
+        .send_photos("/v1/identify", &[first, second], Some(options))
+        .await;
+    assert_eq!(both.status, 200, "{}", both.body);
+    assert_eq!(both.body["chain"], ARM, "{}", summary(&both.body));
+    assert_eq!(both.body["status"], "complete", "{}", summary(&both.body));
+    assert_eq!(both.body["expectation"]["met"], true);
+}
+
 /// A scan of the biped, photo by photo: each answer from all photos so far, guidance until it
 /// is complete, idempotent uploads, a photo of another robot refused, the photo limit, and the
 /// closed scan an identification like any other.
