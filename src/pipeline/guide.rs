@@ -286,7 +286,12 @@ pub fn suggest(scene: &Scene) -> Vec<Suggestion> {
                 .fold(f64::NEG_INFINITY, f64::max)
         };
         let least_covered = around.min_by(|a, b| cover(a).total_cmp(&cover(b)));
-        for serial in &check.missing {
+        // Expected serials that were seen but not placed are `unattached` above.
+        let unseen = check
+            .missing
+            .iter()
+            .filter(|serial| !scene.observed.iter().any(|m| &m.serial == *serial));
+        for serial in unseen {
             if let Some(d) = least_covered {
                 let goal = format!(
                     "where the photos have seen the robot least: no photo has shown {serial}"
