@@ -14,6 +14,7 @@
 //! `--per-level 20` (the default) makes 600 scenes; `--views N` photographs each robot from N
 //! positions around it and identifies them together; `--only INDEX` runs one scene and
 //! writes its photos and the answer (`scene-INDEX-answer.json`), for looking into a failure.
+//! `--plot-views DIR…` plots the exact-chain rate of earlier runs against their photos.
 //!
 //! Not a test: it asserts nothing, it measures.
 
@@ -52,8 +53,9 @@ pub enum Capture {
     All,
     /// The seeded photos one more at a time, until the answer is complete.
     Incremental,
-    /// The first photo seeded, each next one where the last answer's `next_photo` says,
-    /// until the answer is complete.
+    /// The first photo seeded, each next one where the last answer's `next_photo` says
+    /// (when it says nothing, the next of `--views` even steps round the robot), until the
+    /// answer is complete.
     Guided,
 }
 
@@ -99,6 +101,11 @@ pub struct Args {
     /// (`incremental`) or where the guidance says (`guided`); `--views` is then the most.
     #[arg(long, value_enum, default_value = "all")]
     pub capture: Capture,
+    /// Instead of running scenes: the exact-chain rate of the runs written to these folders
+    /// (each an earlier `--out`) against their number of photos, as `views.png` and
+    /// `views.md` under `--out`.
+    #[arg(long, num_args = 1..)]
+    pub plot_views: Vec<PathBuf>,
     /// Passed by `cargo bench`; ignored.
     #[arg(long, hide = true)]
     pub bench: bool,
@@ -106,6 +113,9 @@ pub struct Args {
 
 fn main() -> anyhow::Result<()> {
     let args = Args::parse();
+    if !args.plot_views.is_empty() {
+        return report::views(&args);
+    }
     let jobs = args
         .jobs
         .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()))

@@ -10,15 +10,8 @@ pub fn plot(
     font: &std::path::Path,
 ) -> Result<(), String> {
     use plotters::prelude::*;
-    let bytes = std::fs::read(font).map_err(|e| format!("font {}: {e}", font.display()))?;
-    plotters::style::register_font(
-        "sans-serif",
-        FontStyle::Normal,
-        Box::leak(bytes.into_boxed_slice()),
-    )
-    .map_err(|_| "not a TrueType font".to_string())?;
+    register_font(font)?;
     let (width, height) = (1800u32, 700u32);
-    // Drawn into a buffer and saved with `image`, so plotters needs no image crate of its own.
     let mut buffer = vec![0u8; (width * height * 3) as usize];
     {
         let root = BitMapBackend::with_buffer(&mut buffer, (width, height)).into_drawing_area();
@@ -135,6 +128,23 @@ pub fn plot(
         }
         root.present().map_err(|e| e.to_string())?;
     }
+    save_png(&buffer, width, height, path)
+}
+
+/// `font` as plotters' sans-serif.
+fn register_font(font: &std::path::Path) -> Result<(), String> {
+    let bytes = std::fs::read(font).map_err(|e| format!("font {}: {e}", font.display()))?;
+    plotters::style::register_font(
+        "sans-serif",
+        plotters::style::FontStyle::Normal,
+        Box::leak(bytes.into_boxed_slice()),
+    )
+    .map_err(|_| "not a TrueType font".to_string())
+}
+
+/// An RGB buffer drawn by plotters, saved with `image` (so plotters needs no image crate of
+/// its own).
+fn save_png(buffer: &[u8], width: u32, height: u32, path: &std::path::Path) -> Result<(), String> {
     let file = std::fs::File::create(path).map_err(|e| e.to_string())?;
     let encoder = image::codecs::png::PngEncoder::new_with_quality(
         std::io::BufWriter::new(file),
@@ -143,10 +153,95 @@ pub fn plot(
     );
     image::ImageEncoder::write_image(
         encoder,
-        &buffer,
+        buffer,
         width,
         height,
         image::ExtendedColorType::Rgb8,
     )
     .map_err(|e| e.to_string())
+}
+
+/// One accuracy run, a point of the plot against the number of photos.
+pub struct ViewsRun {
+    /// The series it belongs to (what the requests said, how the photos were taken).
+    pub series: String,
+    /// Photos per identification (the mean, where they were taken one at a time).
+    pub photos: f64,
+    pub exact: f64,
+    /// On the clean level of every nuisance.
+    pub exact_clean: f64,
+}
+
+/// Exact-chain rate against the number of photos, over all levels (left) and on the clean
+/// levels (right), one line per series.
+pub fn plot_views(
+    runs: &[ViewsRun],
+    path: &std::path::Path,
+    font: &std::path::Path,
+) -> Result<(), String> {
+    use plotters::prelude::*;
+    register_font(font)?;
+    let (width, height) = (1200u32, 500u32);
+    let mut buffer = vec![0u8; (width * height * 3) as usize];
+    let mut series: Vec<&str> = Vec::new();
+    for r in runs {
+        if !series.contains(&r.series.as_str()) {
+            series.push(&r.series);
+        }
+    }
+    let most = runs.iter().map(|r| r.photos).fold(1.0, f64::max);
+    {
+        let root = BitMapBackend::with_buffer(&mut buffer, (width, height)).into_drawing_area();
+        root.fill(&WHITE).map_err(|e| e.to_string())?;
+        let panels = root.split_evenly((1, 2));
+        let colours = [BLUE, RED, GREEN, MAGENTA, CYAN, BLACK];
+        for (panel, (caption, pick)) in panels.iter().zip([
+            (
+                "every nuisance level",
+                (|r: &ViewsRun| r.exact) as fn(&ViewsRun) -> f64,
+            ),
+            ("clean levels", |r: &ViewsRun| r.exact_clean),
+        ]) {
+            let mut chart = ChartBuilder::on(panel)
+                .caption(caption, ("sans-serif", 18))
+                .margin(10)
+                .x_label_area_size(32)
+                .y_label_area_size(48)
+                .build_cartesian_2d(0.5..most + 0.5, 0.0..1.05)
+                .map_err(|e| e.to_string())?;
+            chart
+                .configure_mesh()
+                .light_line_style(WHITE)
+                .x_desc("photos of the robot")
+                .y_desc("exact chain rate")
+                .draw()
+                .map_err(|e| e.to_string())?;
+            for (k, name) in series.iter().enumerate() {
+                let colour = colours[k % colours.len()];
+                let mut points: Vec<(f64, f64)> = runs
+                    .iter()
+                    .filter(|r| r.series == *name)
+                    .map(|r| (r.photos, pick(r)))
+                    .collect();
+                points.sort_by(|a, b| a.0.total_cmp(&b.0));
+                chart
+                    .draw_series(LineSeries::new(points.clone(), colour.stroke_width(2)))
+                    .map_err(|e| e.to_string())?
+                    .label(*name)
+                    .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 16, y)], colour));
+                chart
+                    .draw_series(points.iter().map(|p| Circle::new(*p, 4, colour.filled())))
+                    .map_err(|e| e.to_string())?;
+            }
+            chart
+                .configure_series_labels()
+                .position(SeriesLabelPosition::LowerRight)
+                .background_style(WHITE.mix(0.8))
+                .border_style(BLACK)
+                .draw()
+                .map_err(|e| e.to_string())?;
+        }
+        root.present().map_err(|e| e.to_string())?;
+    }
+    save_png(&buffer, width, height, path)
 }

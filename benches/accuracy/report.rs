@@ -97,3 +97,60 @@ pub fn json(
         "scenes": results,
     })
 }
+
+/// `--plot-views`: the runs written to the given folders, one row and one point each, by the
+/// series of what their requests said and how their photos were taken.
+pub fn views(args: &Args) -> anyhow::Result<()> {
+    let mut runs = Vec::new();
+    let mut md = String::from(
+        "| photos | `expect` | capture | exact chain | exact, clean levels | wrong `complete` | \
+         joint error median / p95 (°) | run |\n|---|---|---|---|---|---|---|---|\n",
+    );
+    for dir in &args.plot_views {
+        let path = dir.join("accuracy.json");
+        let report: Value = serde_json::from_slice(&std::fs::read(&path)?)?;
+        let (settings, overall) = (&report["settings"], &report["overall"]);
+        let number = |v: &Value| {
+            v.as_f64()
+                .ok_or_else(|| anyhow::anyhow!("{}: a number is missing", path.display()))
+        };
+        let photos = number(&overall["photos_used_mean"])?;
+        let exact = number(&overall["exact_chain_rate"])?;
+        // The clean level of every nuisance, weighted by its scenes.
+        let (mut clean_exact, mut clean_scenes) = (0.0, 0.0);
+        for level in report["levels"].as_array().into_iter().flatten() {
+            if level["level"] == json!(0) {
+                let scenes = number(&level["scenes"])?;
+                clean_exact += number(&level["exact_chain_rate"])? * scenes;
+                clean_scenes += scenes;
+            }
+        }
+        let exact_clean = clean_exact / f64::max(clean_scenes, 1.0);
+        let (expect, capture) = (
+            settings["expect"].as_str().unwrap_or("?"),
+            settings["capture"].as_str().unwrap_or("?"),
+        );
+        md += &format!(
+            "| {photos:.2} | {expect} | {capture} | {:.1} % | {:.1} % | {} | {} / {} | `{}` |\n",
+            exact * 100.0,
+            exact_clean * 100.0,
+            overall["wrong_complete"],
+            fmt(overall["joint_error_median_deg"].as_f64(), 3),
+            fmt(overall["joint_error_p95_deg"].as_f64(), 3),
+            dir.display()
+        );
+        runs.push(crate::plot::ViewsRun {
+            series: format!("expect {expect}, {capture}"),
+            photos,
+            exact,
+            exact_clean,
+        });
+    }
+    std::fs::create_dir_all(&args.out)?;
+    std::fs::write(args.out.join("views.md"), &md)?;
+    println!("{md}");
+    crate::plot::plot_views(&runs, &args.out.join("views.png"), &args.font)
+        .map_err(|e| anyhow::anyhow!("no plot: {e}"))?;
+    println!("written to {}", args.out.display());
+    Ok(())
+}

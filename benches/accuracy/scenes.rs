@@ -154,6 +154,9 @@ fn occlude(
 pub struct Shot {
     pub jpeg: Vec<u8>,
     pub truth: render::GroundTruth,
+    /// Where the camera stood: azimuth and elevation about the robot's base, radians.
+    pub azimuth: f64,
+    pub elevation: f64,
 }
 
 /// A scene's photos (one per `--views`, the robot standing still) with what they show.
@@ -240,9 +243,10 @@ fn shoot(
     let (_, radius) = render::bounding_sphere(&built.robot, &built.angles);
     let fov = 2.0 * (f64::from(args.height) / 2.0 / camera.fy).atan();
     let fill = radius / (fov / 2.0).sin() * 1.1;
+    let elevation = elevation.unwrap_or_else(|| rng.random_range(0.25..0.8));
     let view = View {
         azimuth,
-        elevation: elevation.unwrap_or_else(|| rng.random_range(0.25..0.8)),
+        elevation,
         distance: Some(
             fill * if spec.axis == Axis::Distance {
                 value
@@ -303,5 +307,7 @@ fn shoot(
     Ok(Shot {
         jpeg,
         truth: rendered.truth,
+        azimuth,
+        elevation,
     })
 }

@@ -127,7 +127,8 @@ pub fn run_scene(
     };
     // `all`: every photo at once. `incremental` and `guided`: one photo more at a time until
     // the answer is complete or `--views` are taken; the next photo is the next seeded one,
-    // or taken where the last answer's first `next_photo` says.
+    // or taken where the last answer's first `next_photo` says (walking on round the robot
+    // when it says nothing).
     let start = Instant::now();
     let mut used = match args.capture {
         Capture::All => photographed.shots.len(),
@@ -148,18 +149,23 @@ pub fn run_scene(
             break identification;
         }
         if args.capture == Capture::Guided {
-            let Some(next) = identification.answer.next_photo.first() else {
-                break identification;
+            // An answer with nothing to suggest (no module found, so no frame to give a
+            // direction in) leaves the person to walk on round the robot, as the seeded
+            // photos are spread: the next of `--views` even steps from the first photo.
+            let first = &photographed.shots[0];
+            let (azimuth, elevation) = match identification.answer.next_photo.first() {
+                Some(next) => (
+                    next.azimuth_deg.to_radians(),
+                    next.elevation_deg.to_radians(),
+                ),
+                None => (
+                    first.azimuth + std::f64::consts::TAU * used as f64 / args.views as f64,
+                    first.elevation,
+                ),
             };
             let rendering = Instant::now();
-            let shot = crate::scenes::shoot_at(
-                spec,
-                args,
-                &photographed,
-                next.azimuth_deg.to_radians(),
-                next.elevation_deg.to_radians(),
-                used,
-            )?;
+            let shot =
+                crate::scenes::shoot_at(spec, args, &photographed, azimuth, elevation, used)?;
             render_ms += rendering.elapsed().as_secs_f64() * 1000.0;
             photographed.shots.push(shot);
         }
