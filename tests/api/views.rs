@@ -263,6 +263,25 @@ async fn photo_sets_that_cannot_be_identified_together_are_refused() {
     );
 }
 
+/// A photo of the arm of `truth` (seed 2) from where `suggestion`, a `next_photo` entry, says.
+async fn arm_photo_from(
+    app: &TestApp,
+    dir: &std::path::Path,
+    truth: &Value,
+    suggestion: &Value,
+) -> Vec<u8> {
+    let there = json!({
+        "width": 1600, "height": 1200, "hfov": 0.9,
+        "azimuth": suggestion["azimuth_deg"].as_f64().unwrap().to_radians(),
+        "elevation": suggestion["elevation_deg"].as_f64().unwrap().to_radians(),
+    })
+    .to_string();
+    let mut args = render_args(dir, Some(ARM), 2, &there);
+    args.out = dir.join(format!("{}.png", suggestion["item"].as_str().unwrap()));
+    same_robot_as(&mut args, truth);
+    render(app, &args).await.0
+}
+
 /// The arm with its gripper's tags hidden: the answer is `partial` with an open end, and the
 /// next photo it suggests names the module before the gripper and the port it lacks. A photo
 /// from the suggested direction, sent with the first, gives the whole arm; then nothing more
@@ -299,16 +318,7 @@ async fn the_suggested_next_photo_names_the_hidden_side_and_settles_it() {
     );
     assert!(open["walk_deg"].is_number());
 
-    let there = json!({
-        "width": 1600, "height": 1200, "hfov": 0.9,
-        "azimuth": open["azimuth_deg"].as_f64().unwrap().to_radians(),
-        "elevation": open["elevation_deg"].as_f64().unwrap().to_radians(),
-    })
-    .to_string();
-    let mut args = render_args(dir.path(), Some(ARM), 2, &there);
-    args.out = dir.path().join("suggested.png");
-    same_robot_as(&mut args, truth);
-    let (second, _) = render(&app, &args).await;
+    let second = arm_photo_from(&app, dir.path(), truth, open).await;
     let both = app
         .send_photos("/v1/identify", &[first, second], Some(options))
         .await;
@@ -363,16 +373,7 @@ async fn a_module_expected_but_never_seen_is_looked_for_where_the_photos_have_no
         "{missing}"
     );
 
-    let there = json!({
-        "width": 1600, "height": 1200, "hfov": 0.9,
-        "azimuth": missing["azimuth_deg"].as_f64().unwrap().to_radians(),
-        "elevation": missing["elevation_deg"].as_f64().unwrap().to_radians(),
-    })
-    .to_string();
-    let mut args = render_args(dir.path(), Some(ARM), 2, &there);
-    args.out = dir.path().join("far-side.png");
-    same_robot_as(&mut args, truth);
-    let (second, _) = render(&app, &args).await;
+    let second = arm_photo_from(&app, dir.path(), truth, missing).await;
     let both = app
         .send_photos("/v1/identify", &[first, second], Some(options))
         .await;
