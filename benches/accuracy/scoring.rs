@@ -149,8 +149,8 @@ pub fn run_scene(
             break identification;
         }
         if args.capture == Capture::Guided {
-            // An answer with nothing to suggest (no module found, so no frame to give a
-            // direction in) leaves the person to walk on round the robot, as the seeded
+            // An answer with nothing to suggest (mostly no module found, so no frame to give
+            // a direction in) leaves the person to walk on round the robot, as the seeded
             // photos are spread: the next of `--views` even steps from the first photo.
             let first = &photographed.shots[0];
             let (azimuth, elevation) = match identification.answer.next_photo.first() {

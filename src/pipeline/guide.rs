@@ -123,6 +123,13 @@ pub fn suggest(scene: &Scene) -> Vec<Suggestion> {
     // Of several views (a point and the direction to see it from), the one the photos so far
     // have seen least, among those a person can take (not from under the floor) that no body
     // hides, when there are any; else among those a person can take.
+    // How near a photo so far came to looking from `direction` (the largest cosine).
+    let cover = |direction: &Vector3<f64>| {
+        seen_from
+            .iter()
+            .map(|s| s.dot(direction))
+            .fold(f64::NEG_INFINITY, f64::max)
+    };
     let least_seen = |views: Vec<(Vector3<f64>, Vector3<f64>)>| {
         let takeable =
             |(_, n): &(Vector3<f64>, Vector3<f64>)| (LOWEST..=HIGHEST).contains(&angles(n).1);
@@ -142,15 +149,9 @@ pub fn suggest(scene: &Scene) -> Vec<Suggestion> {
         .into_iter()
         .map(|(_, n)| n)
         .collect();
-        normals.into_iter().max_by(|a, b| {
-            let cover = |n: &Vector3<f64>| {
-                seen_from
-                    .iter()
-                    .map(|s| s.dot(n))
-                    .fold(f64::NEG_INFINITY, f64::max)
-            };
-            cover(b).total_cmp(&cover(a))
-        })
+        normals
+            .into_iter()
+            .max_by(|a, b| cover(b).total_cmp(&cover(a)))
     };
     let mut out = Vec::new();
     let mut push = |item: &'static str, serial: String, side: String, d: Option<Vector3<f64>>| {
@@ -279,12 +280,6 @@ pub fn suggest(scene: &Scene) -> Vec<Suggestion> {
                 height.sin(),
             )
         });
-        let cover = |d: &Vector3<f64>| {
-            seen_from
-                .iter()
-                .map(|s| s.dot(d))
-                .fold(f64::NEG_INFINITY, f64::max)
-        };
         let least_covered = around.min_by(|a, b| cover(a).total_cmp(&cover(b)));
         // Expected serials that were seen but not placed are `unattached` above.
         let unseen = check
