@@ -159,13 +159,14 @@ impl Spread {
 }
 
 /// The covariance of `link`'s pose `at` (T_reference_link) from the corners of its tags in
-/// `photo` (all photos when `None`), each through its own photo's camera.
+/// `photo` (all photos when `None`), each through its own photo's camera, for corner errors
+/// of the detector's σ or, where wider, of the corners' own scatter about `at`.
 fn link_covariance(
     cameras: &[ViewCamera],
     link: &ObservedLink,
     photo: Option<usize>,
     at: &Isometry3<f64>,
-    corner_sigma: f64,
+    params: &ChainParams,
 ) -> Option<Matrix6<f64>> {
     let tags: Vec<_> = link
         .tags
@@ -191,7 +192,22 @@ fn link_covariance(
         }
         out
     };
-    pose::covariance(residuals, at, corner_sigma)
+    // The corners' own scatter about the pose where it is wider than the detector's error: a
+    // tag partly hidden behind the next module, or smeared, has corners pixels off, and the
+    // pose is only as sure as they are (σ² estimated from the residuals, n − 6 degrees of
+    // freedom). With the detector's σ alone such a link's flange counted as fixed to a degree
+    // or two, and its true connection was refused. Never wider than `max_fit_rms`: corners
+    // that far from their pose mean it is misread (or the tag moved), and no tolerance should
+    // let such a link connect anywhere.
+    let fitted = residuals(at);
+    let freedom = fitted.len().saturating_sub(6);
+    let scatter = if freedom == 0 {
+        0.0
+    } else {
+        (fitted.iter().map(|r| r * r).sum::<f64>() / freedom as f64).sqrt()
+    };
+    let sigma = params.corner_sigma.max(scatter.min(params.max_fit_rms));
+    pose::covariance(residuals, at, sigma)
 }
 
 impl FlangeView {
@@ -272,14 +288,14 @@ type Covariances<'a> = HashMap<(&'a str, Option<usize>, bool), Matrix6<f64>>;
 fn covariances<'a>(
     cameras: &[ViewCamera],
     module: &'a ObservedModule,
-    corner_sigma: f64,
+    params: &ChainParams,
 ) -> Covariances<'a> {
     let mut out = HashMap::new();
     for (name, link) in &module.links {
         for photo in photos_of(module) {
             for alternative in [false, true] {
                 let covariance = pose_in(link, photo, alternative)
-                    .and_then(|at| link_covariance(cameras, link, photo, &at, corner_sigma));
+                    .and_then(|at| link_covariance(cameras, link, photo, &at, params));
                 if let Some(c) = covariance {
                     out.insert((name.as_str(), photo, alternative), c);
                 }
@@ -493,7 +509,7 @@ pub fn candidates(
     let all_flanges: Vec<Vec<Flange>> = modules.iter().map(|m| flanges(&m.spec)).collect();
     let all_covariances: Vec<Covariances> = modules
         .iter()
-        .map(|m| covariances(cameras, m, params.corner_sigma))
+        .map(|m| covariances(cameras, m, params))
         .collect();
     // Per module and flange: its views as a parent's port and as a child's attach frame.
     let flange_views = |as_port: bool| -> Vec<Vec<Vec<FlangeView>>> {

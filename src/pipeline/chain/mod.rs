@@ -36,7 +36,9 @@ pub struct ChainParams {
     pub min_translation_tolerance: f64,
     /// The detector's corner error, pixels (one standard deviation). With it each link's pose
     /// covariance says how far its corners fix it; where that is looser than the tolerances
-    /// above (a small tag far away, one seen edge-on), Eq. 3 takes the looser.
+    /// above (a small tag far away, one seen edge-on), Eq. 3 takes the looser. Where a
+    /// link's corners scatter more about its pose than this (a tag partly hidden or smeared),
+    /// their scatter is taken instead, up to `max_fit_rms`.
     pub corner_sigma: f64,
     /// Matches costing more than this (Eq. 3, in tolerance units squared) are not connections.
     pub max_edge_cost: f64,
@@ -61,7 +63,8 @@ pub struct ChainParams {
     pub tag_warning_rms: f64,
     /// A refined chain whose corners are further than this from the detected ones overall
     /// (RMS, pixels) is never `complete`: detected corners sit within a pixel or so, so a fit
-    /// this bad means a connection, an install direction or a pose was misread.
+    /// this bad means a connection, an install direction or a pose was misread. It also caps
+    /// the corner scatter a link's pose spread is judged by (`corner_sigma` is the floor).
     pub max_fit_rms: f64,
     /// Two photos' views of one link agree (the robot has not moved between them) when their
     /// rotations differ by at most this, radians.
@@ -1702,6 +1705,49 @@ mod tests {
             nearest.is_some_and(|c| c > exact.max_edge_cost),
             "{nearest:?}"
         );
+    }
+
+    /// A tag partly hidden behind the next module, or smeared, gives corners that no pose of
+    /// a square fits, and the pose they give is degrees off. The link's spread then comes from
+    /// how far its corners scatter about that pose, not only from the detector's σ, so the true
+    /// connection stays a candidate; the same pose with corners that fit it exactly is refused.
+    #[test]
+    fn a_link_whose_corners_scatter_about_its_pose_is_judged_by_that_scatter() {
+        let catalog = catalog();
+        let (_, _, camera, observed) = seen(&catalog, "I-T0-A0-g0", 0.4, 0.8);
+        let params = ChainParams::default();
+        let (a, g) = (2, 3);
+        // The gripper seen through one tag, its pose 15° off about the tag's centre.
+        let misread = |corners_fit_the_pose: bool| {
+            let mut observed = observed.clone();
+            let link = observed[g].links.values_mut().next().unwrap();
+            link.tags.truncate(1);
+            let tag = &mut link.tags[0].observation;
+            let centre = link.pose * tag.slot;
+            let tilt = Isometry3::from_parts(
+                Translation3::identity(),
+                UnitQuaternion::from_axis_angle(&Vector3::x_axis(), 15f64.to_radians()),
+            );
+            link.pose = centre * tilt * centre.inverse() * link.pose;
+            if corners_fit_the_pose {
+                let at = link.pose * tag.slot;
+                tag.corners = square_corners(tag.size).map(|c| {
+                    let p = camera.project(&(at * c)).unwrap();
+                    [p.x, p.y]
+                });
+            }
+            let (candidates, _) =
+                matings::candidates(&one(&camera), &observed, &catalog.sizes, &params);
+            candidates
+                .iter()
+                .filter(|m| (m.a, m.b) == (a, g))
+                .map(|m| m.cost)
+                .fold(f64::INFINITY, f64::min)
+        };
+        let scattered = misread(false);
+        assert!(scattered <= params.max_edge_cost, "cost {scattered}");
+        let fitting = misread(true);
+        assert!(fitting > params.max_edge_cost, "cost {fitting}");
     }
 
     #[test]
