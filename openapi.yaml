@@ -2987,7 +2987,8 @@ components:
             height), with the module and side it needs, a direction computed
             from the model (the port's outward axis, or the least-seen tag slot's normal on
             the needed side), and that direction as a walk from the last photo. Empty when
-            the answer is `complete`. Views the robot's own bodies hide are chosen only when no other is left.
+            the answer is `complete`. Views the robot's own bodies hide are chosen only when no other is left;
+            suggestions from a direction a photo was already taken from (within 15°) come after the others.
           type: array
           items:
             type: object

@@ -9,7 +9,7 @@
 //! photo's camera, in words a person can follow. Nothing open, nothing suggested.
 //! A view the robot's own bodies hide (a ray from the slot or port to a camera at the last
 //! photo's distance meets a body at the refined joint angles) is taken only when no other is
-//! left.
+//! left; a view a photo was already taken from comes after those none was.
 
 use nalgebra::{Isometry3, Point3, Vector3};
 use serde::Serialize;
@@ -302,7 +302,20 @@ pub fn suggest(scene: &Scene) -> Vec<Suggestion> {
             }
         }
     }
+    tried_last(&mut out, &seen_from);
     out
+}
+
+/// Puts the suggestions whose direction some photo was already taken from (within
+/// `SMALL_DEG`; `seen_from`: unit vectors from the robot to each photo's camera) after the
+/// others, keeping the order otherwise: that photo left the item open, and the same photo
+/// again would settle nothing.
+fn tried_last(suggestions: &mut [Suggestion], seen_from: &[Vector3<f64>]) {
+    let near = SMALL_DEG.to_radians().cos();
+    suggestions.sort_by_key(|s| {
+        let d = Vector3::from(s.direction);
+        seen_from.iter().any(|c| c.dot(&d) >= near)
+    });
 }
 
 /// The height a first suggestion for a module no photo has shown is asked from, radians above
@@ -404,5 +417,42 @@ fn suggestion(
         elevation_deg: el,
         walk_deg: walk,
         raise_deg: raise,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_suggestion_from_where_a_photo_was_taken_comes_after_the_others() {
+        let at = |azimuth_deg: f64| {
+            let a = azimuth_deg.to_radians();
+            Vector3::new(a.cos(), a.sin(), 0.0)
+        };
+        let suggestion = |serial: &str, azimuth_deg: f64| {
+            suggestion(
+                "open_end",
+                serial.into(),
+                "port".into(),
+                at(azimuth_deg),
+                None,
+                "",
+            )
+        };
+        let order = |s: &[Suggestion]| s.iter().map(|s| s.serial.clone()).collect::<Vec<_>>();
+        let mut out = vec![
+            suggestion("a", 90.0),
+            suggestion("b", 180.0),
+            suggestion("c", 10.0),
+            suggestion("d", 30.0),
+        ];
+        // Photos from 0° and 95°: a (5° off the second) and c (10° off the first) were tried.
+        tried_last(&mut out, &[at(0.0), at(95.0)]);
+        assert_eq!(order(&out), ["b", "d", "a", "c"]);
+        // No photo near any: the order stays.
+        let mut out = vec![suggestion("a", 90.0), suggestion("b", 180.0)];
+        tried_last(&mut out, &[at(-90.0)]);
+        assert_eq!(order(&out), ["a", "b"]);
     }
 }
