@@ -149,14 +149,18 @@ pub fn run_scene(
             break identification;
         }
         if args.capture == Capture::Guided {
-            // An answer with nothing to suggest (mostly no module found, so no frame to give
-            // a direction in) leaves the person to walk on round the robot, as the seeded
-            // photos are spread: the next of `--views` even steps from the first photo.
-            let first = &photographed.shots[0];
-            let (azimuth, elevation) = match identification.answer.next_photo.first() {
-                Some(next) => (
-                    next.azimuth_deg.to_radians(),
-                    next.elevation_deg.to_radians(),
+            // The person follows the words: walk round the robot and raise the camera by what
+            // the suggestion says, from where the last photo was taken (its base frame is the
+            // answer's, which need not be the truth's: another base module, or one read upside
+            // down). An answer with nothing to suggest (mostly no module found, so no frame to
+            // give a direction in) leaves the person to walk on round the robot, as the
+            // seeded photos are spread: the next of `--views` even steps from the first photo.
+            let (first, last) = (&photographed.shots[0], &photographed.shots[used - 1]);
+            let next = identification.answer.next_photo.first();
+            let (azimuth, elevation) = match next.and_then(|n| n.walk_deg.zip(n.raise_deg)) {
+                Some((walk, raise)) => (
+                    last.azimuth + walk.to_radians(),
+                    last.elevation + raise.to_radians(),
                 ),
                 None => (
                     first.azimuth + std::f64::consts::TAU * used as f64 / args.views as f64,
