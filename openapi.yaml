@@ -2980,7 +2980,7 @@ components:
         next_photo:
           description: |
             Where to take the next photo from: one suggestion per item the photos leave open
-            (an open end, an undetermined joint, a module of an ambiguous reading, an
+            (an open end, unless `expect` is met, an undetermined joint, a module of an ambiguous reading, an
             unattached module, a gap, a fit too poor to be complete: `poor_fit`, the module whose
             tags fit worst; a module `expect` names that no photo shows: `missing`, looked for
             from the way round the robot the photos have covered least, at the last photo's

@@ -1,5 +1,5 @@
 //! Guide: where to take the next photo from. For every item the photos leave open (a free port
-//! at an end, a joint nothing seen depends on, two readings within the margin, a module not
+//! at an end, unless `expect` is met, a joint nothing seen depends on, two readings within the margin, a module not
 //! attached, a probable gap) it names the module and the side that would settle it, and a
 //! camera direction computed from the model: 45° off the outward axis of the port, or the
 //! normal of the tag slot on the needed side, whichever of those the photos so far have seen
@@ -164,7 +164,10 @@ pub fn suggest(scene: &Scene) -> Vec<Suggestion> {
         }
     };
 
-    for end in &result.open_ends {
+    // Where `expect` is met the robot is known to end at its free ports: nothing to look for
+    // there.
+    let ends_known = result.expectation.as_ref().is_some_and(|check| check.met);
+    for end in result.open_ends.iter().filter(|_| !ends_known) {
         let Some(i) = index_of(&end.serial) else {
             continue;
         };

@@ -576,3 +576,54 @@ async fn a_scan_left_idle_is_closed_and_its_photos_deleted() {
         .await;
     assert_eq!(late.status, 409, "{}", late.body);
 }
+
+/// One module alone, with `expect` naming it: the photo cannot tell which way up it is
+/// installed (`ambiguous`), but the robot is known to end at its free port, so the guidance
+/// asks for what settles the install direction and not for what might sit on that port;
+/// without `expect` it asks for the port too.
+#[tokio::test]
+async fn with_the_expectation_met_no_photo_is_asked_of_the_free_ports() {
+    let app = spawn_app().await;
+    let dir = tempfile::tempdir().unwrap();
+    let (photos, truths) = views(&app, dir.path(), "I", 3, &[camera(0.4, 0.5)], None).await;
+    let truth = &truths[0];
+    let mut options = options(truth);
+    let items = |reply: &Value| -> Vec<String> {
+        reply["next_photo"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|s| s["item"].as_str().unwrap().to_string())
+            .collect()
+    };
+
+    let plain = app
+        .send_photos("/v1/identify", &photos, Some(options.clone()))
+        .await;
+    assert_eq!(plain.status, 200, "{}", plain.body);
+    assert!(
+        items(&plain.body).contains(&"open_end".to_string()),
+        "{}",
+        plain.body["next_photo"]
+    );
+
+    options["expect"] = json!(serials_of(truth).join(","));
+    let expected = app
+        .send_photos("/v1/identify", &photos, Some(options))
+        .await;
+    assert_eq!(expected.status, 200, "{}", expected.body);
+    assert_eq!(expected.body["expectation"]["met"], true);
+    assert_eq!(
+        expected.body["status"],
+        "ambiguous",
+        "{}",
+        summary(&expected.body)
+    );
+    let asked = items(&expected.body);
+    assert!(!asked.is_empty(), "{}", expected.body);
+    assert!(
+        !asked.contains(&"open_end".to_string()),
+        "{}",
+        expected.body["next_photo"]
+    );
+}
