@@ -157,6 +157,14 @@ pub fn run_scene(
             // seeded photos are spread: the next of `--views` even steps from the first photo.
             let (first, last) = (&photographed.shots[0], &photographed.shots[used - 1]);
             let next = identification.answer.next_photo.first();
+            if args.only.is_some() {
+                eprintln!(
+                    "after {used} photos: {} {}; next: {}",
+                    identification.answer.status.as_str(),
+                    identification.answer.chain.as_deref().unwrap_or("–"),
+                    next.map_or("nothing suggested", |n| n.say.as_str())
+                );
+            }
             let (azimuth, elevation) = match next.and_then(|n| n.walk_deg.zip(n.raise_deg)) {
                 Some((walk, raise)) => (
                     last.azimuth + walk.to_radians(),
