@@ -2988,7 +2988,8 @@ components:
             from the model (the port's outward axis, or the least-seen tag slot's normal on
             the needed side), and that direction as a walk from the last photo. Empty when
             the answer is `complete`. Views the robot's own bodies hide are chosen only when no other is left;
-            suggestions from a direction a photo was already taken from (within 15°) come after the others.
+            suggestions whose view serves the most items (others within 30°) come first, and those
+            from a direction a photo was already taken from (within 15°) after all the others.
           type: array
           items:
             type: object

@@ -9,7 +9,8 @@
 //! photo's camera, in words a person can follow. Nothing open, nothing suggested.
 //! A view the robot's own bodies hide (a ray from the slot or port to a camera at the last
 //! photo's distance meets a body at the refined joint angles) is taken only when no other is
-//! left; a view a photo was already taken from comes after those none was.
+//! left. A view that serves several items (within 30° of theirs) comes first, and one a photo
+//! was already taken from after those none was.
 
 use nalgebra::{Isometry3, Point3, Vector3};
 use serde::Serialize;
@@ -305,21 +306,35 @@ pub fn suggest(scene: &Scene) -> Vec<Suggestion> {
             }
         }
     }
-    tried_last(&mut out, &seen_from);
+    in_order(&mut out, &seen_from);
     out
 }
 
-/// Puts the suggestions whose direction some photo was already taken from (within
-/// `SMALL_DEG`; `seen_from`: unit vectors from the robot to each photo's camera) after the
-/// others, keeping the order otherwise: that photo left the item open, and the same photo
-/// again would settle nothing.
-fn tried_last(suggestions: &mut [Suggestion], seen_from: &[Vector3<f64>]) {
+/// Orders the suggestions (stable otherwise): first those whose view serves the most items
+/// (other suggestions within `SHARED_VIEW_DEG`, its own included), so that one photo settles
+/// as much as it can; and those whose direction some photo was already taken from (within
+/// `SMALL_DEG`; `seen_from`: unit vectors from the robot to each photo's camera) after all the
+/// others: that photo left the item open, and the same photo again would settle nothing.
+fn in_order(suggestions: &mut Vec<Suggestion>, seen_from: &[Vector3<f64>]) {
     let near = SMALL_DEG.to_radians().cos();
-    suggestions.sort_by_key(|s| {
-        let d = Vector3::from(s.direction);
-        seen_from.iter().any(|c| c.dot(&d) >= near)
+    let shared = SHARED_VIEW_DEG.to_radians().cos();
+    let directions: Vec<Vector3<f64>> = suggestions
+        .iter()
+        .map(|s| Vector3::from(s.direction))
+        .collect();
+    let keys = directions.iter().map(|d| {
+        let tried = seen_from.iter().any(|c| c.dot(d) >= near);
+        let serves = directions.iter().filter(|o| o.dot(d) >= shared).count();
+        (tried, std::cmp::Reverse(serves))
     });
+    let mut keyed: Vec<_> = keys.zip(std::mem::take(suggestions)).collect();
+    keyed.sort_by_key(|(key, _)| *key);
+    *suggestions = keyed.into_iter().map(|(_, s)| s).collect();
 }
+
+/// Two suggested views this close serve each other's items, degrees: a tag seen within 30°
+/// of its normal is seen nearly square on.
+const SHARED_VIEW_DEG: f64 = 30.0;
 
 /// The height a first suggestion for a module no photo has shown is asked from, radians above
 /// the base's horizon (the usual standing view of a robot on a bench).
@@ -428,7 +443,7 @@ mod tests {
     use super::*;
 
     #[test]
-    fn a_suggestion_from_where_a_photo_was_taken_comes_after_the_others() {
+    fn views_that_serve_more_items_come_first_and_those_a_photo_was_taken_from_last() {
         let at = |azimuth_deg: f64| {
             let a = azimuth_deg.to_radians();
             Vector3::new(a.cos(), a.sin(), 0.0)
@@ -450,12 +465,18 @@ mod tests {
             suggestion("c", 10.0),
             suggestion("d", 30.0),
         ];
-        // Photos from 0° and 95°: a (5° off the second) and c (10° off the first) were tried.
-        tried_last(&mut out, &[at(0.0), at(95.0)]);
-        assert_eq!(order(&out), ["b", "d", "a", "c"]);
-        // No photo near any: the order stays.
-        let mut out = vec![suggestion("a", 90.0), suggestion("b", 180.0)];
-        tried_last(&mut out, &[at(-90.0)]);
-        assert_eq!(order(&out), ["a", "b"]);
+        // Photos from 0° and 95°: a (5° off the second) and c (10° off the first) were tried;
+        // b and d serve one item each, c and d two (20° apart).
+        in_order(&mut out, &[at(0.0), at(95.0)]);
+        assert_eq!(order(&out), ["d", "b", "c", "a"]);
+        // No photo near any: the two views 20° apart first, in their order, then the rest.
+        let mut out = vec![
+            suggestion("a", 90.0),
+            suggestion("b", 180.0),
+            suggestion("c", 200.0),
+            suggestion("d", 300.0),
+        ];
+        in_order(&mut out, &[at(-20.0)]);
+        assert_eq!(order(&out), ["b", "c", "a", "d"]);
     }
 }
