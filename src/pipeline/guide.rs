@@ -1,6 +1,6 @@
 //! Guide: where to take the next photo from. For every item the photos leave open (a free port
-//! at an end, unless `expect` is met, a joint nothing seen depends on, two readings within the margin, a module not
-//! attached, a probable gap) it names the module and the side that would settle it, and a
+//! at an end, unless `expect` is met; a joint nothing seen depends on, two readings within the
+//! margin, a module not attached, a probable gap) it names the module and the side that would settle it, and a
 //! camera direction computed from the model: 45° off the outward axis of the port, or the
 //! normal of the tag slot on the needed side, whichever of those the photos so far have seen
 //! least. A module `expect` names that no photo shows is looked for from the way round the
@@ -466,7 +466,7 @@ mod tests {
             suggestion("d", 30.0),
         ];
         // Photos from 0° and 95°: a (5° off the second) and c (10° off the first) were tried;
-        // b and d serve one item each, c and d two (20° apart).
+        // a and b serve one item each, c and d two each (20° apart).
         in_order(&mut out, &[at(0.0), at(95.0)]);
         assert_eq!(order(&out), ["d", "b", "c", "a"]);
         // No photo near any: the two views 20° apart first, in their order, then the rest.
