@@ -1,12 +1,12 @@
-//! Guide: where to take the next photo from. For every item the photos leave open (a free port
-//! at an end, unless `expect` is met; a joint nothing seen depends on, two readings within the
-//! margin, a module not attached, a probable gap) it names the module and the side that would settle it, and a
-//! camera direction computed from the model: 45° off the outward axis of the port, or the
-//! normal of the tag slot on the needed side, whichever of those the photos so far have seen
-//! least. A module `expect` names that no photo shows is looked for from the way round the
-//! robot the photos have covered least. The direction is
-//! given in the robot's base frame (z up from the base flange) and as a walk from the last
-//! photo's camera, in words a person can follow. Nothing open, nothing suggested.
+//! Guide: where to take the next photo from. For every item the photos leave open (a free
+//! port at an end, unless `expect` is met; a joint nothing seen depends on, two readings
+//! within the margin, a module not attached, a probable gap) it names the module and the side
+//! that would settle it, and a camera direction computed from the model: 45° off the outward
+//! axis of the port, or the normal of the tag slot on the needed side, whichever of those the
+//! photos so far have seen least. A module `expect` names that no photo shows is looked for
+//! from the way round the robot the photos have covered least. The direction is given in the
+//! robot's base frame (z up from the base flange) and as a walk from the last photo's camera,
+//! in words a person can follow. Nothing open, nothing suggested.
 //! A view the robot's own bodies hide (a ray from the slot or port to a camera at the last
 //! photo's distance meets a body at the refined joint angles) is taken only when no other is
 //! left. A view that serves several items (within 30° of theirs) comes first, and one a photo
