@@ -41,7 +41,8 @@ pub struct Suggestion {
     pub azimuth_deg: f64,
     pub elevation_deg: f64,
     /// From the last photo's camera: how far to walk around the robot (positive to your right,
-    /// as you face it) and how much higher to look from, degrees.
+    /// as you face it) and how much higher to look from, degrees, about the vertical two level
+    /// photos at least 30° apart show (else the base's z).
     pub walk_deg: Option<f64>,
     pub raise_deg: Option<f64>,
     pub say: String,
@@ -59,6 +60,73 @@ fn wrap_deg(v: f64) -> f64 {
 /// Azimuth and elevation of a direction in the base frame, radians.
 fn angles(d: &Vector3<f64>) -> (f64, f64) {
     (d.y.atan2(d.x), d.z.atan2(d.x.hypot(d.y)))
+}
+
+/// Which way is up for the person taking the photos, and two level axes to measure turns
+/// about it with. The robot's base z, unless the photos tell: a phone photo is taken level (no
+/// roll), so each camera's x axis is horizontal, and two cameras whose x axes are far from
+/// parallel fix the vertical as their cross product, whatever the answer's base frame is (a
+/// lone module read upside down, a chain based on another module, a robot on a wall).
+struct Vertical {
+    up: Vector3<f64>,
+    ahead: Vector3<f64>,
+    left: Vector3<f64>,
+}
+
+/// Two cameras' x axes at least this far from parallel fix the vertical, degrees.
+const LEVEL_AXES_APART_DEG: f64 = 30.0;
+
+impl Vertical {
+    fn base() -> Self {
+        Vertical {
+            up: Vector3::z(),
+            ahead: Vector3::x(),
+            left: Vector3::y(),
+        }
+    }
+
+    /// From the cameras (T_base_view), up the way the last photo's image up points.
+    fn of(cameras: &[Isometry3<f64>]) -> Self {
+        let level: Vec<Vector3<f64>> = cameras.iter().map(|c| c.rotation * Vector3::x()).collect();
+        let widest = level
+            .iter()
+            .enumerate()
+            .flat_map(|(i, a)| level[i + 1..].iter().map(move |b| a.cross(b)))
+            .max_by(|a, b| a.norm().total_cmp(&b.norm()));
+        let (Some(normal), Some(last)) = (widest, cameras.last()) else {
+            return Self::base();
+        };
+        if normal.norm() < LEVEL_AXES_APART_DEG.to_radians().sin() {
+            return Self::base();
+        }
+        let mut up = normal.normalize();
+        if up.dot(&(last.rotation * -Vector3::y())) < 0.0 {
+            up = -up;
+        }
+        // The base's x made level (its y where x is nearly vertical) to measure azimuths from.
+        let ahead = [Vector3::x(), Vector3::y()]
+            .into_iter()
+            .map(|a| a - up * up.dot(&a))
+            .max_by(|a, b| a.norm().total_cmp(&b.norm()))
+            .unwrap_or_else(Vector3::x)
+            .normalize();
+        Vertical {
+            up,
+            ahead,
+            left: up.cross(&ahead),
+        }
+    }
+
+    /// Azimuth about `up` and elevation above level of a direction, radians.
+    fn angles(&self, d: &Vector3<f64>) -> (f64, f64) {
+        let (x, y, z) = (d.dot(&self.ahead), d.dot(&self.left), d.dot(&self.up));
+        (y.atan2(x), z.atan2(x.hypot(y)))
+    }
+
+    fn direction(&self, azimuth: f64, elevation: f64) -> Vector3<f64> {
+        (self.ahead * azimuth.cos() + self.left * azimuth.sin()) * elevation.cos()
+            + self.up * elevation.sin()
+    }
 }
 
 /// What the guide needs of the answer: the tree, its refined state and the cameras.
@@ -99,6 +167,7 @@ pub fn suggest(scene: &Scene) -> Vec<Suggestion> {
         .map(|c| (c.translation.vector - centre).normalize())
         .collect();
     let last = seen_from.last().copied();
+    let vertical = Vertical::of(&scene.cameras);
     let serial_of = |i: usize| robot.modules[i].serial.clone().unwrap_or_default();
     let index_of = |serial: &str| {
         robot
@@ -132,8 +201,9 @@ pub fn suggest(scene: &Scene) -> Vec<Suggestion> {
             .fold(f64::NEG_INFINITY, f64::max)
     };
     let least_seen = |views: Vec<(Vector3<f64>, Vector3<f64>)>| {
-        let takeable =
-            |(_, n): &(Vector3<f64>, Vector3<f64>)| (LOWEST..=HIGHEST).contains(&angles(n).1);
+        let takeable = |(_, n): &(Vector3<f64>, Vector3<f64>)| {
+            (LOWEST..=HIGHEST).contains(&vertical.angles(n).1)
+        };
         let clear: Vec<_> = views
             .iter()
             .copied()
@@ -161,7 +231,15 @@ pub fn suggest(scene: &Scene) -> Vec<Suggestion> {
             .any(|s: &Suggestion| s.item == item && s.serial == serial);
         if let Some(d) = d.filter(|d| d.norm() > 1e-9 && !repeated) {
             let goal = format!("so that {side} of {serial} faces the camera");
-            out.push(suggestion(item, serial, side, d.normalize(), last, &goal));
+            out.push(suggestion(
+                item,
+                serial,
+                side,
+                d.normalize(),
+                last,
+                &vertical,
+                &goal,
+            ));
         }
     };
 
@@ -229,7 +307,7 @@ pub fn suggest(scene: &Scene) -> Vec<Suggestion> {
     };
     let across = |from: Vector3<f64>, to: Vector3<f64>| {
         let line = to - from;
-        let side = Vector3::new(-line.y, line.x, 0.0);
+        let side = vertical.up.cross(&line);
         match last {
             Some(l) if side.dot(&l) < 0.0 => -side,
             _ => side,
@@ -275,15 +353,10 @@ pub fn suggest(scene: &Scene) -> Vec<Suggestion> {
     // asked for is the way round the robot the photos have covered least, at the last photo's
     // height (a module hidden behind the robot shows from the far side).
     if let Some(check) = &result.expectation {
-        let height = last.map_or(DEFAULT_ELEVATION, |l| angles(&l).1.clamp(LOWEST, HIGHEST));
-        let around = (0..36).map(|k| {
-            let azimuth = f64::from(k) * 10f64.to_radians();
-            Vector3::new(
-                azimuth.cos() * height.cos(),
-                azimuth.sin() * height.cos(),
-                height.sin(),
-            )
+        let height = last.map_or(DEFAULT_ELEVATION, |l| {
+            vertical.angles(&l).1.clamp(LOWEST, HIGHEST)
         });
+        let around = (0..36).map(|k| vertical.direction(f64::from(k) * 10f64.to_radians(), height));
         let least_covered = around.min_by(|a, b| cover(a).total_cmp(&cover(b)));
         // Expected serials that were seen but not placed are `unattached` above.
         let unseen = check
@@ -301,6 +374,7 @@ pub fn suggest(scene: &Scene) -> Vec<Suggestion> {
                     "any side".into(),
                     d,
                     last,
+                    &vertical,
                     &goal,
                 ));
             }
@@ -386,29 +460,32 @@ fn slots_beyond(
     Vec::new()
 }
 
-/// The suggestion for looking from `direction`, in words relative to the last photo, ending
-/// with what the photo is for (`goal`).
+/// The suggestion for looking from `direction`, in words relative to the last photo (turns
+/// and heights about `vertical`), ending with what the photo is for (`goal`).
 fn suggestion(
     item: &'static str,
     serial: String,
     side: String,
     direction: Vector3<f64>,
     last: Option<Vector3<f64>>,
+    vertical: &Vertical,
     goal: &str,
 ) -> Suggestion {
     let (azimuth, elevation) = angles(&direction);
-    let elevation = elevation.clamp(LOWEST, HIGHEST);
-    let (az, el) = (degrees(azimuth), degrees(elevation));
+    let (az, el) = (degrees(azimuth), degrees(elevation.clamp(LOWEST, HIGHEST)));
+    let (turn, height) = vertical.angles(&direction);
+    let height = height.clamp(LOWEST, HIGHEST);
     let (walk, raise) = match last {
         Some(l) => {
-            let (a, e) = angles(&l);
+            let (a, e) = vertical.angles(&l);
             (
-                Some(wrap_deg(az - degrees(a))),
-                Some(degrees(elevation - e.clamp(LOWEST, HIGHEST))),
+                Some(wrap_deg(degrees(turn) - degrees(a))),
+                Some(degrees(height - e.clamp(LOWEST, HIGHEST))),
             )
         }
         None => (None, None),
     };
+    let el_words = degrees(height);
     let walking = match walk {
         Some(w) if w.abs() < SMALL_DEG => "stay about where the last photo was taken".to_string(),
         Some(w) => format!(
@@ -420,10 +497,12 @@ fn suggestion(
     };
     let height = match raise {
         Some(r) if r.abs() < SMALL_DEG => "keep the camera at the same height".to_string(),
-        _ if el >= 45.0 => format!("hold the camera high, looking down at about {el:.0}°"),
-        _ if el <= 5.0 => "hold the camera low, level with the base".to_string(),
-        Some(r) if r > 0.0 => format!("hold the camera higher, about {el:.0}° above level"),
-        _ => format!("hold the camera lower, about {el:.0}° above level"),
+        _ if el_words >= 45.0 => {
+            format!("hold the camera high, looking down at about {el_words:.0}°")
+        }
+        _ if el_words <= 5.0 => "hold the camera low, level with the base".to_string(),
+        Some(r) if r > 0.0 => format!("hold the camera higher, about {el_words:.0}° above level"),
+        _ => format!("hold the camera lower, about {el_words:.0}° above level"),
     };
     Suggestion {
         say: format!("{walking} and {height}, {goal}"),
@@ -455,6 +534,7 @@ mod tests {
                 "port".into(),
                 at(azimuth_deg),
                 None,
+                &Vertical::base(),
                 "",
             )
         };
@@ -478,5 +558,59 @@ mod tests {
         ];
         in_order(&mut out, &[at(-20.0)]);
         assert_eq!(order(&out), ["b", "c", "a", "d"]);
+    }
+
+    /// Two level photos of a robot whose answer's base frame is upside down: the vertical comes
+    /// from the cameras, so "walk to your right" is to the right in the world; photos from one
+    /// azimuth (x axes parallel) leave the base's z.
+    #[test]
+    fn walks_are_about_the_vertical_the_photos_show_not_the_base_frame() {
+        let from = |azimuth_deg: f64, elevation_deg: f64| {
+            let (a, e) = (azimuth_deg.to_radians(), elevation_deg.to_radians());
+            Vector3::new(a.cos() * e.cos(), a.sin() * e.cos(), e.sin())
+        };
+        let camera = |azimuth_deg: f64, elevation_deg: f64| {
+            let eye = Point3::from(from(azimuth_deg, elevation_deg) * 2.0);
+            crate::render::look_at(eye, Point3::origin())
+        };
+        // T_base_world of a base read upside down (half a turn about x).
+        let flipped = Isometry3::rotation(Vector3::x() * std::f64::consts::PI);
+        let cameras = [flipped * camera(0.0, 30.0), flipped * camera(70.0, 20.0)];
+        let vertical = Vertical::of(&cameras);
+        assert!(
+            (vertical.up - flipped * Vector3::z()).norm() < 1e-9,
+            "{}",
+            vertical.up
+        );
+        // Next: 60° further round (counter-clockwise seen from above, to the right as one
+        // faces the robot), 10° higher.
+        let last = (flipped * from(70.0, 20.0)).normalize();
+        let target = flipped * from(130.0, 30.0);
+        let next = suggestion(
+            "gap",
+            "x".into(),
+            "side".into(),
+            target,
+            Some(last),
+            &vertical,
+            "",
+        );
+        assert!((next.walk_deg.unwrap() - 60.0).abs() < 0.2, "{next:?}");
+        assert!((next.raise_deg.unwrap() - 10.0).abs() < 0.2, "{next:?}");
+        assert!(next.say.contains("to your right"), "{}", next.say);
+        // About the flipped base's z the same walk reads as to the left.
+        let naive = suggestion(
+            "gap",
+            "x".into(),
+            "side".into(),
+            target,
+            Some(last),
+            &Vertical::base(),
+            "",
+        );
+        assert!((naive.walk_deg.unwrap() + 60.0).abs() < 0.2, "{naive:?}");
+        // Photos from one azimuth at two heights do not fix the vertical.
+        let stacked = Vertical::of(&[camera(0.0, 10.0), camera(0.0, 60.0)]);
+        assert_eq!(stacked.up, Vector3::z());
     }
 }
