@@ -103,7 +103,7 @@ impl Vertical {
         if up.dot(&(last.rotation * -Vector3::y())) < 0.0 {
             up = -up;
         }
-        // The base's x made level (its y where x is nearly vertical) to measure azimuths from.
+        // Azimuths are measured from the base's x or y, whichever is nearer level, made level.
         let ahead = [Vector3::x(), Vector3::y()]
             .into_iter()
             .map(|a| a - up * up.dot(&a))
