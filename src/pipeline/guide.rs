@@ -57,9 +57,13 @@ fn wrap_deg(v: f64) -> f64 {
     if a == -180.0 { 180.0 } else { a }
 }
 
-/// Azimuth and elevation of a direction in the base frame, radians.
-fn angles(d: &Vector3<f64>) -> (f64, f64) {
-    (d.y.atan2(d.x), d.z.atan2(d.x.hypot(d.y)))
+/// How near a photo so far came to looking from `direction`: the largest cosine between it and
+/// `seen_from` (unit vectors from the robot to each photo's camera).
+fn cover(seen_from: &[Vector3<f64>], direction: &Vector3<f64>) -> f64 {
+    seen_from
+        .iter()
+        .map(|s| s.dot(direction))
+        .fold(f64::NEG_INFINITY, f64::max)
 }
 
 /// Which way is up for the person taking the photos, and two level axes to measure turns
@@ -194,12 +198,7 @@ pub fn suggest(scene: &Scene) -> Vec<Suggestion> {
     // have seen least, among those a person can take (not from under the floor) that no body
     // hides, when there are any; else among those a person can take.
     // How near a photo so far came to looking from `direction` (the largest cosine).
-    let cover = |direction: &Vector3<f64>| {
-        seen_from
-            .iter()
-            .map(|s| s.dot(direction))
-            .fold(f64::NEG_INFINITY, f64::max)
-    };
+    let cover = |direction: &Vector3<f64>| cover(&seen_from, direction);
     let least_seen = |views: Vec<(Vector3<f64>, Vector3<f64>)>| {
         let takeable = |(_, n): &(Vector3<f64>, Vector3<f64>)| {
             (LOWEST..=HIGHEST).contains(&vertical.angles(n).1)
@@ -397,7 +396,7 @@ fn in_order(suggestions: &mut Vec<Suggestion>, seen_from: &[Vector3<f64>]) {
         .map(|s| Vector3::from(s.direction))
         .collect();
     let keys = directions.iter().map(|d| {
-        let tried = seen_from.iter().any(|c| c.dot(d) >= near);
+        let tried = cover(seen_from, d) >= near;
         let serves = directions.iter().filter(|o| o.dot(d) >= shared).count();
         (tried, std::cmp::Reverse(serves))
     });
@@ -471,21 +470,22 @@ fn suggestion(
     vertical: &Vertical,
     goal: &str,
 ) -> Suggestion {
-    let (azimuth, elevation) = angles(&direction);
+    // In the base frame for `azimuth_deg`/`elevation_deg`; about `vertical` for the walk.
+    let (azimuth, elevation) = Vertical::base().angles(&direction);
     let (az, el) = (degrees(azimuth), degrees(elevation.clamp(LOWEST, HIGHEST)));
-    let (turn, height) = vertical.angles(&direction);
-    let height = height.clamp(LOWEST, HIGHEST);
+    let (turn, rise) = vertical.angles(&direction);
+    let rise = rise.clamp(LOWEST, HIGHEST);
     let (walk, raise) = match last {
         Some(l) => {
             let (a, e) = vertical.angles(&l);
             (
                 Some(wrap_deg(degrees(turn) - degrees(a))),
-                Some(degrees(height - e.clamp(LOWEST, HIGHEST))),
+                Some(degrees(rise - e.clamp(LOWEST, HIGHEST))),
             )
         }
         None => (None, None),
     };
-    let el_words = degrees(height);
+    let el_words = degrees(rise);
     let walking = match walk {
         Some(w) if w.abs() < SMALL_DEG => "stay about where the last photo was taken".to_string(),
         Some(w) => format!(
