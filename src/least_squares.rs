@@ -40,6 +40,11 @@ pub struct Settings {
     pub max_iterations: usize,
     /// A step that lowers the cost by less than this fraction of it is the last one.
     pub relative_tolerance: f64,
+    /// A step that lowers the cost by less than this, in the cost's own units, is the last one
+    /// (0: no such floor). Near a minimum a step lowers the cost by about the square of how
+    /// far it moves the residuals, so for residuals in pixels 1e-6 stops once a step moves
+    /// them by about a thousandth of a pixel in all, however large the cost.
+    pub absolute_tolerance: f64,
     /// Stop on a plateau: when this many steps in a row each lower the cost by less than this
     /// fraction of it. Near a minimum the gains fall off quadratically, so this only ends a
     /// crawl (Gauss–Newton steps on a saddle or ridge, where JᵀJ misses the curvature), which
@@ -165,8 +170,10 @@ pub fn minimise<P: Problem>(
                 let stalled = settings
                     .stall
                     .is_some_and(|stall| slow_steps >= stall.steps);
-                let converged =
-                    gain < settings.relative_tolerance || step.norm() < 1e-12 || stalled;
+                let converged = gain < settings.relative_tolerance
+                    || cost - c < settings.absolute_tolerance
+                    || step.norm() < 1e-12
+                    || stalled;
                 point = candidate;
                 r = rc;
                 cost = c;
@@ -228,6 +235,7 @@ mod tests {
         let settings = Settings {
             max_iterations: 100,
             relative_tolerance: 1e-14,
+            absolute_tolerance: 0.0,
             stall: Some(Stall {
                 relative_gain: 1e-6,
                 steps: 3,
@@ -275,6 +283,7 @@ mod tests {
         let settings = |stall| Settings {
             max_iterations: 40,
             relative_tolerance: 1e-14,
+            absolute_tolerance: 0.0,
             stall,
         };
         let stalled = minimise(
@@ -308,6 +317,7 @@ mod tests {
         let settings = Settings {
             max_iterations: 10,
             relative_tolerance: 1e-12,
+            absolute_tolerance: 0.0,
             stall: None,
         };
         let solution = minimise(&problem, [1.0, 2.0], settings);

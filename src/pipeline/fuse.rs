@@ -279,6 +279,7 @@ impl least_squares::Problem for LinkInViews<'_> {
 const LINK_SOLVER: least_squares::Settings = least_squares::Settings {
     max_iterations: 60,
     relative_tolerance: 1e-12,
+    absolute_tolerance: 1e-6,
     stall: None,
 };
 

@@ -3,8 +3,8 @@
 //! every corner through the full camera model, distortion included).
 
 use nalgebra::{
-    Isometry3, Matrix3, Matrix6, Point2, Point3, Rotation3, SMatrix, SVector, Translation3,
-    UnitQuaternion, Vector3,
+    Isometry3, Matrix2, Matrix3, Matrix6, Point2, Point3, Rotation3, SMatrix, SVector,
+    Translation3, UnitQuaternion, Vector2, Vector3,
 };
 
 use crate::camera::Camera;
@@ -86,11 +86,22 @@ pub fn weighted_residuals(
     pose: &Isometry3<f64>,
     tags: &[&TagObservation],
 ) -> Vec<f64> {
+    let trusts: Vec<f64> = tags.iter().map(|t| trust(t)).collect();
+    residuals_weighted_by(camera, pose, tags, &trusts)
+}
+
+/// [`weighted_residuals`] with each tag's [`trust`] given.
+fn residuals_weighted_by(
+    camera: &Camera,
+    pose: &Isometry3<f64>,
+    tags: &[&TagObservation],
+    trusts: &[f64],
+) -> Vec<f64> {
     let mut out = Vec::with_capacity(tags.len() * 8);
-    for tag in tags {
+    for (tag, &trust) in tags.iter().zip(trusts) {
         let from = out.len();
         push_residuals(&mut out, camera, pose, tag);
-        weigh(&mut out[from..], trust(tag));
+        weigh(&mut out[from..], trust);
     }
     out
 }
@@ -184,6 +195,8 @@ pub fn perturb(pose: &Isometry3<f64>, d: &[f64]) -> Isometry3<f64> {
 struct PoseProblem<'a> {
     camera: &'a Camera,
     tags: &'a [&'a TagObservation],
+    /// Each tag's [`trust`], computed once rather than at every evaluation.
+    trusts: Vec<f64>,
 }
 
 impl least_squares::Problem for PoseProblem<'_> {
@@ -194,7 +207,7 @@ impl least_squares::Problem for PoseProblem<'_> {
     }
 
     fn residuals(&self, at: &Isometry3<f64>) -> Vec<f64> {
-        weighted_residuals(self.camera, at, self.tags)
+        residuals_weighted_by(self.camera, at, self.tags, &self.trusts)
     }
 
     fn moved(&self, at: &Isometry3<f64>, step: &[f64]) -> Isometry3<f64> {
@@ -249,6 +262,7 @@ pub fn covariance(
 const POSE_SOLVER: least_squares::Settings = least_squares::Settings {
     max_iterations: 60,
     relative_tolerance: 1e-12,
+    absolute_tolerance: 1e-6,
     stall: None,
 };
 
@@ -259,7 +273,11 @@ pub fn refine(
     start: Isometry3<f64>,
     tags: &[&TagObservation],
 ) -> (Isometry3<f64>, f64) {
-    let problem = PoseProblem { camera, tags };
+    let problem = PoseProblem {
+        camera,
+        tags,
+        trusts: tags.iter().map(|t| trust(t)).collect(),
+    };
     let pose = least_squares::minimise(&problem, start, POSE_SOLVER).point;
     (pose, rms(&residuals(camera, &pose, tags)))
 }
@@ -285,6 +303,94 @@ fn homography(model: &[(f64, f64)], image: &[(f64, f64)]) -> Option<Matrix3<f64>
     ))
 }
 
+/// The two rotations, and for each the best translation, of a plane whose model points (on
+/// z = 0, centred on the origin) map to `normalized` image points through the homography `h`:
+/// Collins and Bartoli's infinitesimal plane-based pose (IPPE, IJCV 2014). The two are the
+/// exact minima of the pose's cost for a point at the centre of the plane, so each starts its
+/// refinement next to one of the cost's two valleys (a tag seen small or nearly face-on is
+/// ambiguous between them); a decomposition of the homography alone lands between them on a
+/// small tag, and its refinement crawls.
+///
+/// Written here: no crate on this project's nalgebra offers a planar pose from a homography
+/// (the AprilTag crate's own works on its detector's objects, with no lens distortion).
+fn planar_poses(
+    h: &Matrix3<f64>,
+    model: &[Point3<f64>; 4],
+    normalized: &[(f64, f64)],
+) -> Option<[Isometry3<f64>; 2]> {
+    let h = h / h[(2, 2)];
+    // Where the plane's centre is seen, and the homography's Jacobian there.
+    let v = Vector2::new(h[(0, 2)], h[(1, 2)]);
+    let jacobian = Matrix2::new(
+        h[(0, 0)] - h[(2, 0)] * v.x,
+        h[(0, 1)] - h[(2, 1)] * v.x,
+        h[(1, 0)] - h[(2, 0)] * v.y,
+        h[(1, 1)] - h[(2, 1)] * v.y,
+    );
+    // The rotation that turns the optical axis onto the line of sight to the centre.
+    let sight = Vector3::new(v.x, v.y, 1.0);
+    let turn = Rotation3::rotation_between(&Vector3::z(), &sight)?;
+    let rv = turn.matrix();
+    let b = Matrix2::new(
+        rv[(0, 0)] - v.x * rv[(2, 0)],
+        rv[(0, 1)] - v.x * rv[(2, 1)],
+        rv[(1, 0)] - v.y * rv[(2, 0)],
+        rv[(1, 1)] - v.y * rv[(2, 1)],
+    );
+    let a = b.try_inverse()? * jacobian;
+    // Its larger singular value, in closed form.
+    let aat = a * a.transpose();
+    let gamma = (0.5
+        * (aat[(0, 0)]
+            + aat[(1, 1)]
+            + ((aat[(0, 0)] - aat[(1, 1)]).powi(2) + 4.0 * aat[(0, 1)].powi(2)).sqrt()))
+    .sqrt();
+    if !(gamma > 0.0 && gamma.is_finite()) {
+        return None;
+    }
+    let r22 = a / gamma;
+    let rest = Matrix2::identity() - r22.transpose() * r22;
+    let mut low = Vector2::new(rest[(0, 0)].max(0.0).sqrt(), rest[(1, 1)].max(0.0).sqrt());
+    if rest[(0, 1)] < 0.0 {
+        low.y = -low.y;
+    }
+    let column = |k: usize, sign: f64| Vector3::new(r22[(0, k)], r22[(1, k)], sign * low[k]);
+    let poses = [1.0, -1.0].map(|sign| {
+        let (x, y) = (column(0, sign), column(1, sign));
+        let local = Matrix3::from_columns(&[x, y, x.cross(&y)]);
+        let rotation = Rotation3::from_matrix_unchecked(rv * local);
+        let translation = plane_translation(&rotation, model, normalized);
+        (rotation, translation)
+    });
+    let [(r1, t1), (r2, t2)] = poses;
+    Some([
+        Isometry3::from_parts(t1?.into(), UnitQuaternion::from_rotation_matrix(&r1)),
+        Isometry3::from_parts(t2?.into(), UnitQuaternion::from_rotation_matrix(&r2)),
+    ])
+}
+
+/// The translation that, with `rotation`, best projects `model` onto `normalized`: linear
+/// least squares in the translation (each point's x − u·z = 0 and y − v·z = 0).
+fn plane_translation(
+    rotation: &Rotation3<f64>,
+    model: &[Point3<f64>; 4],
+    normalized: &[(f64, f64)],
+) -> Option<Vector3<f64>> {
+    let mut normal = Matrix3::zeros();
+    let mut right = Vector3::zeros();
+    for (p, &(u, v)) in model.iter().zip(normalized) {
+        let q = rotation * p.coords;
+        for (row, value) in [
+            (Vector3::new(1.0, 0.0, -u), u * q.z - q.x),
+            (Vector3::new(0.0, 1.0, -v), v * q.z - q.y),
+        ] {
+            normal += row * row.transpose();
+            right += row * value;
+        }
+    }
+    normal.lu().solve(&right)
+}
+
 /// Both solutions of one tag's pose (T_camera_tag).
 pub fn tag_poses(camera: &Camera, corners: &[[f64; 2]; 4], size: f64) -> Option<TagPoses> {
     let model = square_corners(size);
@@ -297,30 +403,7 @@ pub fn tag_poses(camera: &Camera, corners: &[[f64; 2]; 4], size: f64) -> Option<
         })
         .collect();
     let h = homography(&plane, &normalized)?;
-    let (h1, h2, h3) = (
-        h.column(0).into_owned(),
-        h.column(1).into_owned(),
-        h.column(2).into_owned(),
-    );
-    let mut scale = 2.0 / (h1.norm() + h2.norm());
-    if (h3 * scale).z < 0.0 {
-        scale = -scale;
-    }
-    let (r1, r2) = (h1 * scale, h2 * scale);
-    let r = Matrix3::from_columns(&[r1, r2, r1.cross(&r2)]);
-    let rotation = Rotation3::from_matrix_eps(&r, 1e-12, 100, Rotation3::identity());
-    let first = Isometry3::from_parts(
-        Translation3::from(h3 * scale),
-        UnitQuaternion::from_rotation_matrix(&rotation),
-    );
-
-    // The other solution: the tag's normal mirrored about the line of sight (a half turn of
-    // the tag about that line, and a half turn about its own normal to keep the corner order).
-    let sight = nalgebra::Unit::new_normalize(first.translation.vector);
-    let half_turn = UnitQuaternion::from_axis_angle(&sight, std::f64::consts::PI);
-    let about_normal = UnitQuaternion::from_axis_angle(&Vector3::z_axis(), std::f64::consts::PI);
-    let second =
-        Isometry3::from_parts(first.translation, half_turn * first.rotation * about_normal);
+    let [first, second] = planar_poses(&h, &model, &normalized)?;
 
     let observation = TagObservation {
         corners: *corners,
@@ -500,6 +583,49 @@ mod tests {
         // The other solution is the mirror: another rotation, explaining the corners worse.
         assert!(poses.other.rotation.angle_to(&truth.rotation) > 0.1);
         assert!(poses.other_rms > poses.best_rms);
+    }
+
+    #[test]
+    fn each_planar_pose_starts_next_to_a_minimum_of_the_cost() {
+        // A small tag off the image's centre, tilted, its corners a few tenths of a pixel off:
+        // the cost has two valleys (the true tilt and its mirror) and each start lies in one,
+        // so refining moves it little and the two end apart.
+        let camera = camera();
+        let size = 0.03;
+        let truth = at(0.12, -0.08, 0.9, 0.35, -0.2, 0.4);
+        let noise = [[0.3, -0.2], [-0.25, 0.3], [0.2, 0.25], [-0.3, -0.2]];
+        let mut corners = corners_of(&camera, &truth, size);
+        for (c, n) in corners.iter_mut().zip(noise) {
+            c[0] += n[0];
+            c[1] += n[1];
+        }
+        let model = square_corners(size);
+        let plane: Vec<(f64, f64)> = model.iter().map(|p| (p.x, p.y)).collect();
+        let normalized: Vec<(f64, f64)> = corners
+            .iter()
+            .map(|c| {
+                let n = camera.pixel_to_normalized(Point2::new(c[0], c[1]));
+                (n.x, n.y)
+            })
+            .collect();
+        let h = homography(&plane, &normalized).unwrap();
+        let observation = TagObservation {
+            corners,
+            size,
+            slot: Isometry3::identity(),
+        };
+        let refined = planar_poses(&h, &model, &normalized).unwrap().map(|start| {
+            let (end, _) = refine(&camera, start, &[&observation]);
+            let moved = start.rotation.angle_to(&end.rotation);
+            assert!(moved < 0.02, "refining moved a start {moved} rad");
+            end
+        });
+        assert!(refined[0].rotation.angle_to(&refined[1].rotation) > DISTINCT_ANGLE);
+        let nearest = refined
+            .iter()
+            .map(|p| p.rotation.angle_to(&truth.rotation))
+            .fold(f64::MAX, f64::min);
+        assert!(nearest < 0.1, "{nearest}");
     }
 
     #[test]

@@ -107,6 +107,7 @@ const RIVAL_CHI2: f64 = 9.0;
 const CHAIN_SOLVER: least_squares::Settings = least_squares::Settings {
     max_iterations: 50,
     relative_tolerance: 1e-10,
+    absolute_tolerance: 0.0,
     // A crawl ends sooner; the valley scan that follows looks for the better valley.
     stall: Some(least_squares::Stall {
         relative_gain: 1e-6,
