@@ -37,9 +37,10 @@
 //! this on each tag found. When the least clear one is under [`sharpen::CLEAR_BITS`], a tag a
 //! little smaller or more blurred would not decode at all, so the robot's part of the image is
 //! read once more, sharpened by an unsharp mask half a cell of that tag wide, at the decimation
-//! it was read at or the coarser one the blur allows (2 for a mask of 2 px or more, 1.5 from
-//! 1.5); the tags only that reading finds are added with the sharpened copy's corners (see
-//! `sharpen`). A blur that leaves no tag decodable leaves nothing to measure: such a photo gets
+//! it was read at or the coarser one the blur allows (the coarsest of 4, 3, 2 and 1.5 no wider
+//! than the mask, and coarser than 2 only where the smallest tag looked for still clears
+//! [`LIMIT_PX`] there); the tags only that reading finds are added with the sharpened copy's
+//! corners (see `sharpen`). A blur that leaves no tag decodable leaves nothing to measure: such a photo gets
 //! no sharpened pass.
 //!
 //! Tags farther from the camera than the farthest found, or seen more steeply than
@@ -60,6 +61,9 @@ pub const COARSE_DECIMATE: f32 = 2.0;
 /// The finer readings after the coarse one, in turn (the C library decimates by whole factors
 /// or by 1.5).
 const FINER_DECIMATIONS: [f32; 2] = [1.5, 1.0];
+
+/// The decimations a sharpened copy may be read at, coarsest first (see `detect`).
+const SHARPENED_DECIMATIONS: [f32; 4] = [4.0, 3.0, 2.0, 1.5];
 
 /// Shorter side, in pixels of the decimated image, at which the detector still finds a tag.
 pub const LIMIT_PX: f64 = 12.0;
@@ -346,7 +350,7 @@ pub fn detect(
             found.extend(finer);
             region_read_at = fine;
         }
-        blur_check = Some((region, region_read_at));
+        blur_check = Some((region, region_read_at, needed));
     }
     // Coarse to fine: every tag not read at full resolution is read again there, in a window
     // around it, so that its corners are those of a full-resolution pass.
@@ -355,15 +359,19 @@ pub fn detect(
     // Bits blurred at the scale of a cell: a tag a little smaller or more blurred than the
     // least clear one found (read at full resolution) would not decode, so the robot's part of
     // the image is read again, sharpened (see the module's text).
-    if let Some((region, region_read_at)) = blur_check {
+    if let Some((region, region_read_at, needed)) = blur_check {
         let tags: Vec<&Detection> = found.iter().map(|(d, _)| d).collect();
         if let Some(width) = sharpen::unsharp_width(&tags, gray) {
             // An image blurred over `width` pixels has no detail finer than that: quads are
             // found as well with it decimated by up to `width` (the C library decodes from
-            // the full image whatever the decimation).
-            let decimate = [2.0, 1.5]
+            // the full image whatever the decimation). Coarser than the coarse pass only where
+            // the smallest tag the rule looks for still clears the detector's limit there.
+            let decimate = SHARPENED_DECIMATIONS
                 .into_iter()
-                .find(|&d| f64::from(d) <= width)
+                .find(|&d| {
+                    let d = f64::from(d);
+                    d <= width && (d <= f64::from(COARSE_DECIMATE) || d <= needed)
+                })
                 .unwrap_or(1.0f32)
                 .max(region_read_at);
             detector.detector.set_decimation(decimate);
@@ -599,6 +607,38 @@ pub(super) mod tests {
             passes.iter().all(|p| p.sharpened.is_none()),
             "passes: {passes:?}"
         );
+    }
+
+    #[test]
+    fn a_copy_blurred_over_large_tags_is_read_coarser() {
+        // The scene above two and a half times larger: the blur and the tags both allow
+        // decimate 4 (the smaller tag's 80 px clear the limit there, seen as steeply as the
+        // rule provides for), and the copy read there finds the tag the blur hid.
+        let drawn = side_by_side(&[drawn_tag(3, 100.0, 0.2, 1.0), drawn_tag(5, 80.0, 0.2, 1.0)]);
+        let image = imageproc::filter::gaussian_blur_f32(&drawn, 6.25);
+        let mut detector = AprilTagDetector::new(DetectorConfig::default()).unwrap();
+        detector.detector.set_decimation(1.0);
+        let plain: Vec<u32> = detector.detect(&image).iter().map(|d| d.id).collect();
+        assert_eq!(plain, vec![3], "the scene is what it is meant to be");
+        let (found, passes) = detect(&mut detector, &image, None, &mut |_| HashMap::new());
+        let ids: Vec<u32> = found.iter().map(|d| d.id).collect();
+        assert_eq!(ids, vec![3, 5], "passes: {passes:?}");
+        let sharpened = passes.iter().find(|p| p.sharpened.is_some()).unwrap();
+        assert_eq!(sharpened.decimate, 4.0, "passes: {passes:?}");
+        // Where the catalog has tags 0.4 times the size of the one found, such a tag at the
+        // same distance would span 40 px, under the limit at 4 seen steeply: the same copy is
+        // read at 2, however wide the blur.
+        let scale = TagScale {
+            smallest_tag: 0.02,
+            largest_tag: 0.05,
+            module_extent: 0.3,
+        };
+        let mut sizes = |ids: &[u32]| ids.iter().map(|&id| (id, 0.05)).collect();
+        let (found, passes) = detect(&mut detector, &image, Some(scale), &mut sizes);
+        let ids: Vec<u32> = found.iter().map(|d| d.id).collect();
+        assert_eq!(ids, vec![3, 5], "passes: {passes:?}");
+        let sharpened = passes.iter().find(|p| p.sharpened.is_some()).unwrap();
+        assert_eq!(sharpened.decimate, 2.0, "passes: {passes:?}");
     }
 
     #[test]

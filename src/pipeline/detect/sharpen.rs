@@ -132,11 +132,22 @@ fn unsharp(image: &mut GrayImage, width: f64) {
         box_rows(&blurred, &mut scratch, w, radius);
         box_columns(&scratch, &mut blurred, w, h, radius);
     }
+    // In integers, the gain in 1/256ths (a float per pixel cost more than the blurs).
+    let gain = (UNSHARP_AMOUNT * 256.0).round() as i32;
     for (p, &b) in image.iter_mut().zip(&blurred) {
-        let (v, b) = (f32::from(*p), f32::from(b));
-        *p = (v + UNSHARP_AMOUNT * (v - b)).round().clamp(0.0, 255.0) as u8;
+        let (v, b) = (i32::from(*p), i32::from(b));
+        *p = (v + ((gain * (v - b) + 128) >> 8)).clamp(0, 255) as u8;
     }
 }
+
+/// Dividing by a window's pixel count `n` (odd) as a multiplication: shifted right by `SHIFT`,
+/// `sum · per_pixel(n) + HALF` is `sum / n` rounded, exactly, for windows under 4096 pixels
+/// (a division per pixel was most of the blur's time).
+fn per_pixel(n: u32) -> u64 {
+    ((1u64 << SHIFT) + u64::from(n) / 2) / u64::from(n)
+}
+const SHIFT: u32 = 32;
+const HALF: u64 = 1 << (SHIFT - 1);
 
 // The box blurs by hand, as running sums of bytes: imageproc's `box_filter` and image's
 // `fast_blur` took 140 and 200 ms for one blur of a 10 MP photo here, where the whole unsharp
@@ -145,7 +156,7 @@ fn unsharp(image: &mut GrayImage, width: f64) {
 
 /// Each row of `src` (`w` wide) averaged over a window of `2 radius + 1` pixels into `dst`.
 fn box_rows(src: &[u8], dst: &mut [u8], w: usize, radius: usize) {
-    let n = (2 * radius + 1) as u32;
+    let scale = per_pixel((2 * radius + 1) as u32);
     // The row with its end pixels repeated `radius + 1` times each way, so the window slides
     // without bounds checks.
     let mut padded = vec![0u8; w + 2 * radius + 2];
@@ -158,7 +169,7 @@ fn box_rows(src: &[u8], dst: &mut [u8], w: usize, radius: usize) {
             .map(|&v| u32::from(v))
             .sum();
         for (x, o) in out.iter_mut().enumerate() {
-            *o = ((sum + n / 2) / n) as u8;
+            *o = ((u64::from(sum) * scale + HALF) >> SHIFT) as u8;
             // The window of pixel x + 1: padded[x + 2 ..= x + 2 radius + 2].
             sum = sum + u32::from(padded[x + 2 * radius + 2]) - u32::from(padded[x + 1]);
         }
@@ -168,7 +179,7 @@ fn box_rows(src: &[u8], dst: &mut [u8], w: usize, radius: usize) {
 /// Each column of `src` (`w` × `h`) averaged over a window of `2 radius + 1` pixels into `dst`,
 /// a row at a time (the sums of all columns kept side by side).
 fn box_columns(src: &[u8], dst: &mut [u8], w: usize, h: usize, radius: usize) {
-    let n = (2 * radius + 1) as u32;
+    let scale = per_pixel((2 * radius + 1) as u32);
     let row = |y: isize| &src[y.clamp(0, h as isize - 1) as usize * w..][..w];
     let r = radius as isize;
     let mut sums = vec![0u32; w];
@@ -179,7 +190,7 @@ fn box_columns(src: &[u8], dst: &mut [u8], w: usize, h: usize, radius: usize) {
     }
     for y in 0..h as isize {
         for (o, &s) in dst[y as usize * w..][..w].iter_mut().zip(&sums) {
-            *o = ((s + n / 2) / n) as u8;
+            *o = ((u64::from(s) * scale + HALF) >> SHIFT) as u8;
         }
         for ((s, &add), &sub) in sums.iter_mut().zip(row(y + r + 1)).zip(row(y - r)) {
             *s = *s + u32::from(add) - u32::from(sub);
@@ -275,6 +286,17 @@ mod tests {
             copy <= as_is,
             "mean corner error {copy:.3} px on the copy, {as_is:.3} as is"
         );
+    }
+
+    #[test]
+    fn a_windows_mean_by_multiplication_is_the_rounded_quotient() {
+        for n in (3..=201u32).step_by(2) {
+            let scale = per_pixel(n);
+            for sum in 0..=255 * n {
+                let by_multiplying = (u64::from(sum) * scale + HALF) >> SHIFT;
+                assert_eq!(by_multiplying, u64::from((sum + n / 2) / n), "{sum} / {n}");
+            }
+        }
     }
 
     #[test]
