@@ -3018,7 +3018,7 @@ components:
                 description: Its elevation above the base's x-y plane, held between −15° and 70°.
                 type: number
               walk_deg:
-                description: From the last photo's camera, how far to walk around the robot, degrees, positive to your right as you face it; about the vertical that two level photos at least 30° apart show (the cross product of their cameras' x axes), else about the base's z.
+                description: From the last photo's camera, how far to walk around the robot, degrees, positive to your right as you face it; about the vertical that two level photos at least 30° apart show (the cross product of their cameras' x axes), else about the base's z, turned over when it points down the last photo.
                 type: [number, "null"]
               raise_deg:
                 description: How much higher to look from than the last photo, degrees.

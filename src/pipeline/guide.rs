@@ -42,7 +42,7 @@ pub struct Suggestion {
     pub elevation_deg: f64,
     /// From the last photo's camera: how far to walk around the robot (positive to your right,
     /// as you face it) and how much higher to look from, degrees, about the vertical two level
-    /// photos at least 30° apart show (else the base's z).
+    /// photos at least 30° apart show (else the base's z, the right way up for the last photo).
     pub walk_deg: Option<f64>,
     pub raise_deg: Option<f64>,
     pub say: String,
@@ -66,11 +66,22 @@ fn cover(seen_from: &[Vector3<f64>], direction: &Vector3<f64>) -> f64 {
         .fold(f64::NEG_INFINITY, f64::max)
 }
 
+/// A direction within 90° of the world's up for a photo taken upright (T_base_view), whether
+/// the camera looks level, down at the robot, or straight down: up the image and back towards
+/// the camera (the camera's −y and −z, halfway). The world's up is −y · cos p − z · sin p in the
+/// frame of a level camera pitched down by p, within 90° of this for any p from 45° up to 90°
+/// down.
+fn image_up(camera: &Isometry3<f64>) -> Vector3<f64> {
+    camera.rotation * -(Vector3::y() + Vector3::z())
+}
+
 /// Which way is up for the person taking the photos, and two level axes to measure turns
-/// about it with. The robot's base z, unless the photos tell: a phone photo is taken level (no
-/// roll), so each camera's x axis is horizontal, and two cameras whose x axes are far from
-/// parallel fix the vertical as their cross product, whatever the answer's base frame is (a
-/// lone module read upside down, a chain based on another module, a robot on a wall).
+/// about it with. A phone photo is taken level (no roll), so each camera's x axis is
+/// horizontal, and two cameras whose x axes are far from parallel fix the vertical as their
+/// cross product, whatever the answer's base frame is (a lone module read upside down, a chain
+/// based on another module, a robot on a wall). Photos that do not fix it leave the robot's
+/// base z, turned over when it points down in the last photo (see [`image_up`]): the one
+/// thing a single upright photo tells of the vertical is which side of level is up.
 struct Vertical {
     up: Vector3<f64>,
     ahead: Vector3<f64>,
@@ -97,14 +108,23 @@ impl Vertical {
             .enumerate()
             .flat_map(|(i, a)| level[i + 1..].iter().map(move |b| a.cross(b)))
             .max_by(|a, b| a.norm().total_cmp(&b.norm()));
-        let (Some(normal), Some(last)) = (widest, cameras.last()) else {
+        let Some(last) = cameras.last() else {
             return Self::base();
         };
-        if normal.norm() < LEVEL_AXES_APART_DEG.to_radians().sin() {
-            return Self::base();
-        }
+        let Some(normal) = widest.filter(|n| n.norm() >= LEVEL_AXES_APART_DEG.to_radians().sin())
+        else {
+            return if Vector3::z().dot(&image_up(last)) < 0.0 {
+                Vertical {
+                    up: -Vector3::z(),
+                    ahead: Vector3::x(),
+                    left: -Vector3::y(),
+                }
+            } else {
+                Self::base()
+            };
+        };
         let mut up = normal.normalize();
-        if up.dot(&(last.rotation * -Vector3::y())) < 0.0 {
+        if up.dot(&image_up(last)) < 0.0 {
             up = -up;
         }
         // Azimuths are measured from the base's x or y, whichever is nearer level, made level.
@@ -562,7 +582,8 @@ mod tests {
 
     /// Two level photos of a robot whose answer's base frame is upside down: the vertical comes
     /// from the cameras, so "walk to your right" is to the right in the world; photos from one
-    /// azimuth (x axes parallel) leave the base's z.
+    /// azimuth (x axes parallel) leave the base's z, turned over where the photos show it
+    /// upside down.
     #[test]
     fn walks_are_about_the_vertical_the_photos_show_not_the_base_frame() {
         let from = |azimuth_deg: f64, elevation_deg: f64| {
@@ -586,31 +607,40 @@ mod tests {
         // faces the robot), 10° higher.
         let last = (flipped * from(70.0, 20.0)).normalize();
         let target = flipped * from(130.0, 30.0);
-        let next = suggestion(
-            "gap",
-            "x".into(),
-            "side".into(),
-            target,
-            Some(last),
-            &vertical,
-            "",
-        );
+        let walk = |vertical: &Vertical| {
+            suggestion(
+                "gap",
+                "x".into(),
+                "side".into(),
+                target,
+                Some(last),
+                vertical,
+                "",
+            )
+        };
+        let next = walk(&vertical);
         assert!((next.walk_deg.unwrap() - 60.0).abs() < 0.2, "{next:?}");
         assert!((next.raise_deg.unwrap() - 10.0).abs() < 0.2, "{next:?}");
         assert!(next.say.contains("to your right"), "{}", next.say);
         // About the flipped base's z the same walk reads as to the left.
-        let naive = suggestion(
-            "gap",
-            "x".into(),
-            "side".into(),
-            target,
-            Some(last),
-            &Vertical::base(),
-            "",
-        );
+        let naive = walk(&Vertical::base());
         assert!((naive.walk_deg.unwrap() + 60.0).abs() < 0.2, "{naive:?}");
-        // Photos from one azimuth at two heights do not fix the vertical.
+        // Photos from one azimuth at two heights do not fix the vertical: the base's z, the
+        // right way up as the photos show it, and turned over when it points down the photos.
         let stacked = Vertical::of(&[camera(0.0, 10.0), camera(0.0, 60.0)]);
         assert_eq!(stacked.up, Vector3::z());
+        for cameras in [
+            vec![flipped * camera(0.0, 30.0)],
+            vec![flipped * camera(0.0, 10.0), flipped * camera(0.0, 60.0)],
+            // Straight down at an upside-down base.
+            vec![flipped * camera(0.0, 89.0)],
+        ] {
+            let vertical = Vertical::of(&cameras);
+            assert_eq!(vertical.up, -Vector3::z());
+            assert!((vertical.up.cross(&vertical.ahead) - vertical.left).norm() < 1e-12);
+            // So the walk of the first part reads to the right from a single photo too.
+            let next = walk(&vertical);
+            assert!((next.walk_deg.unwrap() - 60.0).abs() < 0.2, "{next:?}");
+        }
     }
 }
