@@ -303,9 +303,10 @@ fn homography(model: &[(f64, f64)], image: &[(f64, f64)]) -> Option<Matrix3<f64>
     ))
 }
 
-/// The two rotations, and for each the best translation, of a plane whose model points (on
-/// z = 0, centred on the origin) map to `normalized` image points through the homography `h`:
-/// Collins and Bartoli's infinitesimal plane-based pose (IPPE, IJCV 2014). The two are the
+/// The two poses (T_camera_tag) of a square tag of `size` whose corners are seen at `corners`:
+/// the two rotations, and for each the best translation, from the homography of the tag's
+/// plane to the undistorted image (Collins and Bartoli's infinitesimal plane-based pose, IPPE,
+/// IJCV 2014). The two are the
 /// exact minima of the pose's cost for a point at the centre of the plane, so each starts its
 /// refinement next to one of the cost's two valleys (a tag seen small or nearly face-on is
 /// ambiguous between them); a decomposition of the homography alone lands between them on a
@@ -314,10 +315,20 @@ fn homography(model: &[(f64, f64)], image: &[(f64, f64)]) -> Option<Matrix3<f64>
 /// Written here: no crate on this project's nalgebra offers a planar pose from a homography
 /// (the AprilTag crate's own works on its detector's objects, with no lens distortion).
 fn planar_poses(
-    h: &Matrix3<f64>,
-    model: &[Point3<f64>; 4],
-    normalized: &[(f64, f64)],
+    camera: &Camera,
+    corners: &[[f64; 2]; 4],
+    size: f64,
 ) -> Option<[Isometry3<f64>; 2]> {
+    let model = square_corners(size);
+    let plane: Vec<(f64, f64)> = model.iter().map(|p| (p.x, p.y)).collect();
+    let normalized: Vec<(f64, f64)> = corners
+        .iter()
+        .map(|c| {
+            let n = camera.pixel_to_normalized(Point2::new(c[0], c[1]));
+            (n.x, n.y)
+        })
+        .collect();
+    let h = homography(&plane, &normalized)?;
     let h = h / h[(2, 2)];
     // Where the plane's centre is seen, and the homography's Jacobian there.
     let v = Vector2::new(h[(0, 2)], h[(1, 2)]);
@@ -359,7 +370,7 @@ fn planar_poses(
         let (x, y) = (column(0, sign), column(1, sign));
         let local = Matrix3::from_columns(&[x, y, x.cross(&y)]);
         let rotation = Rotation3::from_matrix_unchecked(rv * local);
-        let translation = plane_translation(&rotation, model, normalized);
+        let translation = plane_translation(&rotation, &model, &normalized);
         (rotation, translation)
     });
     let [(r1, t1), (r2, t2)] = poses;
@@ -393,17 +404,7 @@ fn plane_translation(
 
 /// Both solutions of one tag's pose (T_camera_tag).
 pub fn tag_poses(camera: &Camera, corners: &[[f64; 2]; 4], size: f64) -> Option<TagPoses> {
-    let model = square_corners(size);
-    let plane: Vec<(f64, f64)> = model.iter().map(|p| (p.x, p.y)).collect();
-    let normalized: Vec<(f64, f64)> = corners
-        .iter()
-        .map(|c| {
-            let n = camera.pixel_to_normalized(Point2::new(c[0], c[1]));
-            (n.x, n.y)
-        })
-        .collect();
-    let h = homography(&plane, &normalized)?;
-    let [first, second] = planar_poses(&h, &model, &normalized)?;
+    let [first, second] = planar_poses(camera, corners, size)?;
 
     let observation = TagObservation {
         corners: *corners,
@@ -599,22 +600,12 @@ mod tests {
             c[0] += n[0];
             c[1] += n[1];
         }
-        let model = square_corners(size);
-        let plane: Vec<(f64, f64)> = model.iter().map(|p| (p.x, p.y)).collect();
-        let normalized: Vec<(f64, f64)> = corners
-            .iter()
-            .map(|c| {
-                let n = camera.pixel_to_normalized(Point2::new(c[0], c[1]));
-                (n.x, n.y)
-            })
-            .collect();
-        let h = homography(&plane, &normalized).unwrap();
         let observation = TagObservation {
             corners,
             size,
             slot: Isometry3::identity(),
         };
-        let refined = planar_poses(&h, &model, &normalized).unwrap().map(|start| {
+        let refined = planar_poses(&camera, &corners, size).unwrap().map(|start| {
             let (end, _) = refine(&camera, start, &[&observation]);
             let moved = start.rotation.angle_to(&end.rotation);
             assert!(moved < 0.02, "refining moved a start {moved} rad");

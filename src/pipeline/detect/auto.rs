@@ -570,16 +570,26 @@ pub(super) mod tests {
         assert_eq!(decimations[..3], [2.0, 1.5, 1.0]);
     }
 
-    #[test]
-    fn tags_blurred_past_reading_are_read_on_a_sharpened_copy() {
-        // Defocus over the whole image: the larger tag still decodes, faintly; the smaller one
-        // only once the image is sharpened.
-        let drawn = side_by_side(&[drawn_tag(3, 40.0, 0.2, 1.0), drawn_tag(5, 32.0, 0.2, 1.0)]);
-        let image = imageproc::filter::gaussian_blur_f32(&drawn, 2.5);
+    /// Tags 3 and 5, `larger` and `smaller` px, side by side and defocused by `sigma` px so
+    /// that a full-resolution reading finds tag 3 alone; with a detector at decimate 1.
+    fn blurred_pair(larger: f64, smaller: f64, sigma: f32) -> (GrayImage, AprilTagDetector) {
+        let drawn = side_by_side(&[
+            drawn_tag(3, larger, 0.2, 1.0),
+            drawn_tag(5, smaller, 0.2, 1.0),
+        ]);
+        let image = imageproc::filter::gaussian_blur_f32(&drawn, sigma);
         let mut detector = AprilTagDetector::new(DetectorConfig::default()).unwrap();
         detector.detector.set_decimation(1.0);
         let plain: Vec<u32> = detector.detect(&image).iter().map(|d| d.id).collect();
         assert_eq!(plain, vec![3], "the scene is what it is meant to be");
+        (image, detector)
+    }
+
+    #[test]
+    fn tags_blurred_past_reading_are_read_on_a_sharpened_copy() {
+        // Defocus over the whole image: the larger tag still decodes, faintly; the smaller one
+        // only once the image is sharpened.
+        let (image, mut detector) = blurred_pair(40.0, 32.0, 2.5);
         let clarity = sharpen::bit_clarity(&detector.detect(&image)[0], &image).unwrap();
         assert!(
             clarity < sharpen::CLEAR_BITS,
@@ -601,6 +611,7 @@ pub(super) mod tests {
             "centre {centre:?}"
         );
         // The same tags unblurred read clearly: no sharpened pass.
+        let drawn = side_by_side(&[drawn_tag(3, 40.0, 0.2, 1.0), drawn_tag(5, 32.0, 0.2, 1.0)]);
         let (found, passes) = detect(&mut detector, &drawn, None, &mut |_| HashMap::new());
         assert_eq!(found.len(), 2);
         assert!(
@@ -614,12 +625,7 @@ pub(super) mod tests {
         // The scene above two and a half times larger: the blur and the tags both allow
         // decimate 4 (the smaller tag's 80 px clear the limit there, seen as steeply as the
         // rule provides for), and the copy read there finds the tag the blur hid.
-        let drawn = side_by_side(&[drawn_tag(3, 100.0, 0.2, 1.0), drawn_tag(5, 80.0, 0.2, 1.0)]);
-        let image = imageproc::filter::gaussian_blur_f32(&drawn, 6.25);
-        let mut detector = AprilTagDetector::new(DetectorConfig::default()).unwrap();
-        detector.detector.set_decimation(1.0);
-        let plain: Vec<u32> = detector.detect(&image).iter().map(|d| d.id).collect();
-        assert_eq!(plain, vec![3], "the scene is what it is meant to be");
+        let (image, mut detector) = blurred_pair(100.0, 80.0, 6.25);
         let (found, passes) = detect(&mut detector, &image, None, &mut |_| HashMap::new());
         let ids: Vec<u32> = found.iter().map(|d| d.id).collect();
         assert_eq!(ids, vec![3, 5], "passes: {passes:?}");
