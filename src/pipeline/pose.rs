@@ -306,11 +306,11 @@ fn homography(model: &[(f64, f64)], image: &[(f64, f64)]) -> Option<Matrix3<f64>
 /// The two poses (T_camera_tag) of a square tag of `size` whose corners are seen at `corners`:
 /// the two rotations, and for each the best translation, from the homography of the tag's
 /// plane to the undistorted image (Collins and Bartoli's infinitesimal plane-based pose, IPPE,
-/// IJCV 2014). The two are the
-/// exact minima of the pose's cost for a point at the centre of the plane, so each starts its
-/// refinement next to one of the cost's two valleys (a tag seen small or nearly face-on is
-/// ambiguous between them); a decomposition of the homography alone lands between them on a
-/// small tag, and its refinement crawls.
+/// IJCV 2014). The two rotations are exact for the homography's first-order change about the
+/// tag's centre, so each starts its refinement next to one of the cost's two valleys (a tag
+/// seen small or nearly face-on is ambiguous between them); a decomposition of the homography
+/// alone lands between them on a small tag, and its refinement crawls (the test
+/// `each_planar_pose_starts_next_to_a_minimum_of_the_cost`).
 ///
 /// Written here: no crate on this project's nalgebra offers a planar pose from a homography
 /// (the AprilTag crate's own works on its detector's objects, with no lens distortion).
@@ -359,6 +359,8 @@ fn planar_poses(
     if !(gamma > 0.0 && gamma.is_finite()) {
         return None;
     }
+    // In the turned frame the rotation's upper-left 2×2 block is A/γ; orthonormal columns fix
+    // the rest of its first two columns up to one sign, and the two signs are the two poses.
     let r22 = a / gamma;
     let rest = Matrix2::identity() - r22.transpose() * r22;
     let mut low = Vector2::new(rest[(0, 0)].max(0.0).sqrt(), rest[(1, 1)].max(0.0).sqrt());

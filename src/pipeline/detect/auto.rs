@@ -40,8 +40,8 @@
 //! it was read at or the coarser one the blur allows (the coarsest of 4, 3, 2 and 1.5 no wider
 //! than the mask, and coarser than 2 only where the smallest tag looked for still clears
 //! [`LIMIT_PX`] there); the tags only that reading finds are added with the sharpened copy's
-//! corners (see `sharpen`). A blur that leaves no tag decodable leaves nothing to measure: such a photo gets
-//! no sharpened pass.
+//! corners (see `sharpen`). A blur that leaves no tag decodable leaves nothing to measure:
+//! such a photo gets no sharpened pass.
 //!
 //! Tags farther from the camera than the farthest found, or seen more steeply than
 //! [`STEEPEST_VIEW_DEG`], may be missed; send `decimate` to read the whole image at one

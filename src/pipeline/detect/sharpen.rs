@@ -142,7 +142,8 @@ fn unsharp(image: &mut GrayImage, width: f64) {
 
 /// Dividing by a window's pixel count `n` (odd) as a multiplication: shifted right by `SHIFT`,
 /// `sum · per_pixel(n) + HALF` is `sum / n` rounded, exactly, for windows under 4096 pixels
-/// (a division per pixel was most of the blur's time).
+/// (wider than half a cell of any tag in an admitted image; a division per pixel was most of
+/// the blur's time).
 fn per_pixel(n: u32) -> u64 {
     ((1u64 << SHIFT) + u64::from(n) / 2) / u64::from(n)
 }
