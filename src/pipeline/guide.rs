@@ -111,29 +111,17 @@ impl Vertical {
         let Some(last) = cameras.last() else {
             return Self::base();
         };
-        let Some(normal) = widest.filter(|n| n.norm() >= LEVEL_AXES_APART_DEG.to_radians().sin())
-        else {
-            return if Vector3::z().dot(&image_up(last)) < 0.0 {
-                Vertical {
-                    up: -Vector3::z(),
-                    ahead: Vector3::x(),
-                    left: -Vector3::y(),
-                }
-            } else {
-                Self::base()
-            };
-        };
-        let mut up = normal.normalize();
+        let mut up = widest
+            .filter(|n| n.norm() >= LEVEL_AXES_APART_DEG.to_radians().sin())
+            .map_or_else(Vector3::z, |normal| normal.normalize());
         if up.dot(&image_up(last)) < 0.0 {
             up = -up;
         }
-        // Azimuths are measured from the base's x or y, whichever is nearer level, made level.
-        let ahead = [Vector3::x(), Vector3::y()]
-            .into_iter()
-            .map(|a| a - up * up.dot(&a))
-            .max_by(|a, b| a.norm().total_cmp(&b.norm()))
-            .unwrap_or_else(Vector3::x)
-            .normalize();
+        // Azimuths are measured from the base's x made level, or its y where that is nearer
+        // level (x when up is the base's z either way).
+        let level = |a: Vector3<f64>| a - up * up.dot(&a);
+        let (x, y) = (level(Vector3::x()), level(Vector3::y()));
+        let ahead = if y.norm() > x.norm() { y } else { x }.normalize();
         Vertical {
             up,
             ahead,

@@ -231,21 +231,22 @@ pub fn pose_difference_step(pose: &Isometry3<f64>, k: usize) -> f64 {
 
 /// The covariance of a pose's six `perturb` parameters that its corners fix, for independent
 /// corner errors of `corner_sigma` px: σ²(JᵀJ)⁻¹, J the forward-difference Jacobian of
-/// `residuals` at `at` (weighted as the solve weighs them, so edge-on tags count for less).
-/// `None` when the corners leave some direction free.
+/// `residuals` at `at` (weighted as the solve weighs them, so edge-on tags count for less),
+/// `r0` being those at `at` (a caller that has them need not evaluate them again). `None`
+/// when the corners leave some direction free.
 pub fn covariance(
     residuals: impl Fn(&Isometry3<f64>) -> Vec<f64>,
     at: &Isometry3<f64>,
+    r0: &[f64],
     corner_sigma: f64,
 ) -> Option<Matrix6<f64>> {
-    let r0 = residuals(at);
     let mut jacobian = nalgebra::DMatrix::zeros(r0.len(), 6);
     for k in 0..6 {
         let h = pose_difference_step(at, k);
         let mut step = [0.0; 6];
         step[k] = h;
         let r = residuals(&perturb(at, &step));
-        for (row, (a, b)) in r.iter().zip(&r0).enumerate() {
+        for (row, (a, b)) in r.iter().zip(r0).enumerate() {
             jacobian[(row, k)] = (a - b) / h;
         }
     }
@@ -704,8 +705,8 @@ mod tests {
                 size,
                 slot: Isometry3::identity(),
             };
-            let predicted =
-                covariance(|pose| residuals(&camera, pose, &[&tag]), &truth, sigma).unwrap();
+            let residuals = |pose: &Isometry3<f64>| residuals(&camera, pose, &[&tag]);
+            let predicted = covariance(residuals, &truth, &residuals(&truth), sigma).unwrap();
             // Variance along the predicted worst rotation direction, from the solved poses.
             let eigen = predicted
                 .fixed_view::<3, 3>(0, 0)

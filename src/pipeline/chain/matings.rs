@@ -207,7 +207,7 @@ fn link_covariance(
         (fitted.iter().map(|r| r * r).sum::<f64>() / freedom as f64).sqrt()
     };
     let sigma = params.corner_sigma.max(scatter.min(params.max_fit_rms));
-    pose::covariance(residuals, at, sigma)
+    pose::covariance(residuals, at, &fitted, sigma)
 }
 
 impl FlangeView {
