@@ -3296,7 +3296,8 @@ components:
         the robot could have been missed, a pass at 1.5 or 1 over the part of the image where
         the robot can be, and when they say that a fainter one could have been (the faintest
         found under 4 × 20 grey levels from border to quiet zone), a pass there at the library's
-        contrast, 5; and every tag not yet read at full
+        contrast, 5; when even decimate 1 would miss its smallest tags and the robot's part is a
+        quarter of the image or less, a pass over that part enlarged twice (`decimate` 0.5); and every tag not yet read at full
         resolution is read again at decimate 1 in a window around it (the README's "Automatic
         decimation"). A first pass that finds nothing is followed by whole-image passes at 1.5
         and then 1 until one finds a tag. When the tags found read their bits faintly (blur),
@@ -3308,6 +3309,7 @@ components:
         required: [decimate, contrast, regions, tags]
         properties:
           decimate:
+            description: The detector's decimation for the pass; 0.5 for a copy enlarged twice.
             type: number
           contrast:
             description: |

@@ -23,6 +23,14 @@
 //! the tags the finer reading found (a robot far away shows only tags too small for the coarse
 //! pass, and its smallest ones may be too small for 1.5 as well).
 //!
+//! Tags under the limit even at full resolution. When the rule's decimation is under 1 (the
+//! smallest tag it looks for spans fewer than [`LIMIT_PX`] pixels of the image itself), the
+//! robot's part of the image is read once more on a copy enlarged [`upscale::FACTOR`] times,
+//! where the quad search has the pixels it needs for tags a little smaller than the limit and
+//! the bits still decode (see `upscale`). Only where the copy is no larger than the image (the
+//! robot's part a quarter of it or less: a far robot, whose tags are the small ones), so that
+//! it costs no more than a full-resolution pass over the photo.
+//!
 //! Contrast. The first pass skips the parts of the image whose grey levels differ by less than
 //! [`CLEAR_CONTRAST`] within a few pixels (a smooth background, faint texture: most of the
 //! detector's work on such a photo), and so finds only tags whose border and quiet zone differ
@@ -52,7 +60,7 @@ use std::collections::HashMap;
 use image::GrayImage;
 use serde::Serialize;
 
-use super::{AprilTagDetector, Detection, LIBRARY_CONTRAST, sharpen, sort_detections};
+use super::{AprilTagDetector, Detection, LIBRARY_CONTRAST, sharpen, sort_detections, upscale};
 use crate::model::Catalog;
 
 /// The coarse pass's decimation (the C library decimates by whole factors or by 1.5).
@@ -110,6 +118,7 @@ impl Region {
 /// One reading of the image by the detector: how it was decimated, where and what it found.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct DetectionPass {
+    /// 0.5 for a pass over a copy enlarged twice (see `upscale`).
     pub decimate: f32,
     /// The grey levels a tag's border and quiet zone had to differ by to be found
     /// ([`AprilTagDetector::set_min_contrast`]).
@@ -350,6 +359,25 @@ pub fn detect(
             found.extend(finer);
             region_read_at = fine;
         }
+        // Smaller than full resolution finds: the robot's part of the image read again on an
+        // upscaled copy, where that is no larger than the image (see `upscale`).
+        if needed < 1.0 && upscale::affordable(region, gray) {
+            detector.detector.set_decimation(1.0);
+            detector.set_min_contrast(contrast);
+            let new: Vec<Detection> = upscale::read(detector, gray, region)
+                .into_iter()
+                .filter(|u| !found.iter().any(|(f, _)| same_tag(f, u)))
+                .collect();
+            passes.push(DetectionPass {
+                decimate: 1.0 / upscale::FACTOR as f32,
+                contrast,
+                regions: vec![region],
+                tags: new.len(),
+                sharpened: None,
+            });
+            // Their corners are the copy's: finer than a full-resolution reading of the image.
+            found.extend(new.into_iter().map(|d| (d, 1.0)));
+        }
         blur_check = Some((region, region_read_at, needed));
     }
     // Coarse to fine: every tag not read at full resolution is read again there, in a window
@@ -476,6 +504,36 @@ pub(super) mod tests {
         drawn_tag_in(id, side, angle, squash, [25.0, 230.0])
     }
 
+    /// The corners of `drawn_tag(_, side, angle, 1.0)`'s black square, in an `n`-pixel image.
+    pub(in crate::pipeline::detect) fn drawn_corners(
+        side: f64,
+        angle: f64,
+        n: u32,
+    ) -> [[f64; 2]; 4] {
+        let (sin, cos) = angle.sin_cos();
+        let centre = f64::from(n) / 2.0;
+        [(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)].map(|(a, b)| {
+            let (a, b) = (a * side / 2.0, b * side / 2.0);
+            [centre + cos * a - sin * b, centre + sin * a + cos * b]
+        })
+    }
+
+    /// The largest distance from a true corner to the nearest found one, pixels.
+    pub(in crate::pipeline::detect) fn corner_error(
+        found: &[[f64; 2]; 4],
+        truth: &[[f64; 2]; 4],
+    ) -> f64 {
+        truth
+            .iter()
+            .map(|t| {
+                found
+                    .iter()
+                    .map(|f| (f[0] - t[0]).hypot(f[1] - t[1]))
+                    .fold(f64::MAX, f64::min)
+            })
+            .fold(0.0, f64::max)
+    }
+
     /// [`drawn_tag`] with its dark and light cells at the grey levels `[dark, light]`.
     fn drawn_tag_in(
         id: u32,
@@ -568,6 +626,37 @@ pub(super) mod tests {
         assert_eq!(ids, vec![3, 5], "passes: {passes:?}");
         let decimations: Vec<f32> = passes.iter().map(|p| p.decimate).collect();
         assert_eq!(decimations[..3], [2.0, 1.5, 1.0]);
+    }
+
+    #[test]
+    fn tags_under_the_limit_at_full_resolution_are_read_upscaled_where_the_robot_is_small() {
+        // Tag 3 is read at 1.5; tag 8, of half its size, not even at full resolution.
+        let pair = side_by_side(&[drawn_tag(3, 20.0, 0.2, 1.0), drawn_tag(8, 9.6, 0.4, 1.0)]);
+        let scale = TagScale {
+            smallest_tag: 0.02,
+            largest_tag: 0.04,
+            module_extent: 0.1,
+        };
+        let sizes = HashMap::from([(3, 0.04), (8, 0.02)]);
+        let mut detector = AprilTagDetector::new(DetectorConfig {
+            decimate: 1.0,
+            ..DetectorConfig::default()
+        })
+        .unwrap();
+        let ids: Vec<u32> = detector.detect(&pair).iter().map(|d| d.id).collect();
+        assert_eq!(ids, vec![3]);
+        // On a photo of its own the pair fills it: no copy larger than the photo is read.
+        let (found, passes) = detect(&mut detector, &pair, Some(scale), &mut |_| sizes.clone());
+        assert_eq!(found.iter().map(|d| d.id).collect::<Vec<_>>(), vec![3]);
+        assert!(passes.iter().all(|p| p.decimate >= 1.0), "{passes:?}");
+        // In a larger photo the robot's part is small, and its copy finds tag 8 too.
+        let mut photo = GrayImage::from_pixel(600, 600, image::Luma([140]));
+        image::imageops::replace(&mut photo, &pair, 200, 250);
+        let (found, passes) = detect(&mut detector, &photo, Some(scale), &mut |_| sizes.clone());
+        assert_eq!(found.iter().map(|d| d.id).collect::<Vec<_>>(), vec![3, 8]);
+        let upscaled: Vec<&DetectionPass> = passes.iter().filter(|p| p.decimate < 1.0).collect();
+        assert_eq!(upscaled.len(), 1, "{passes:?}");
+        assert_eq!((upscaled[0].decimate, upscaled[0].tags), (0.5, 1));
     }
 
     /// Tags 3 and 5, `larger` and `smaller` px, side by side and defocused by `sigma` px so

@@ -3,6 +3,7 @@
 
 pub mod auto;
 pub mod sharpen;
+pub mod upscale;
 
 use image::GrayImage;
 use serde::{Deserialize, Serialize};

@@ -225,31 +225,8 @@ pub(super) fn read(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::pipeline::detect::auto::tests::drawn_tag;
+    use crate::pipeline::detect::auto::tests::{corner_error, drawn_corners, drawn_tag};
     use crate::pipeline::detect::{DetectorConfig, TagDetector};
-
-    /// The corners of `drawn_tag(_, side, angle, 1.0)`'s black square, in an `n`-pixel image.
-    fn drawn_corners(side: f64, angle: f64, n: u32) -> [[f64; 2]; 4] {
-        let (sin, cos) = angle.sin_cos();
-        let centre = f64::from(n) / 2.0;
-        [(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)].map(|(a, b)| {
-            let (a, b) = (a * side / 2.0, b * side / 2.0);
-            [centre + cos * a - sin * b, centre + sin * a + cos * b]
-        })
-    }
-
-    /// The largest distance from a true corner to the nearest found one, pixels.
-    fn corner_error(found: &[[f64; 2]; 4], truth: &[[f64; 2]; 4]) -> f64 {
-        truth
-            .iter()
-            .map(|t| {
-                found
-                    .iter()
-                    .map(|f| (f[0] - t[0]).hypot(f[1] - t[1]))
-                    .fold(f64::MAX, f64::min)
-            })
-            .fold(0.0, f64::max)
-    }
 
     #[test]
     fn corners_read_on_the_sharpened_copy_are_no_worse_than_the_blurred_images() {
