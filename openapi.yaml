@@ -3301,7 +3301,9 @@ components:
         resolution is read again at decimate 1 in a window around it (the README's "Automatic
         decimation"). A first pass that finds nothing is followed by whole-image passes at 1.5
         and then 1 until one finds a tag. When the tags found read their bits faintly (blur),
-        a pass over a sharpened copy of the robot's part of the image (`sharpened`). With `decimate`, one pass at that decimation over the whole image.
+        a pass over a copy of the robot's part of the image with the blur measured on the least
+        clear tag undone (`deblurred`), or, over a part larger than 4 MP, sharpened
+        (`sharpened`). With `decimate`, one pass at that decimation over the whole image.
       type: array
       items:
         type: object
@@ -3338,6 +3340,12 @@ components:
               Present on a pass over a sharpened copy of the robot's part of the image (the
               tags found read their bits faintly, the mark of blur): the unsharp mask's width
               in pixels.
+            type: number
+            exclusiveMinimum: 0
+          deblurred:
+            description: |
+              Present on a pass over a copy deconvolved by the blur measured on the least clear
+              tag found (a Gaussian of this standard deviation, pixels; a Wiener filter).
             type: number
             exclusiveMinimum: 0
     DetectionAnswer:

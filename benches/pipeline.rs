@@ -1,4 +1,5 @@
-//! Decode + detect + pose + chain on a 1 MP and a 12 MP rendered scene, single thread, per stage.
+//! Decode + detect + pose + chain on a 1 MP and a 12 MP rendered scene, single thread, per stage
+//! (and the deconvolution of a blurred photo's extra pass).
 //! `cargo bench --bench pipeline`
 
 mod common;
@@ -6,7 +7,7 @@ mod common;
 use chainsight::catalog::DefaultCatalog;
 use chainsight::model::Catalog;
 use chainsight::pipeline::chain::{self, ChainParams};
-use chainsight::pipeline::detect::{AprilTagDetector, DetectorConfig, TagDetector};
+use chainsight::pipeline::detect::{AprilTagDetector, DetectorConfig, TagDetector, deblur};
 use chainsight::pipeline::intake::{Limits, intake};
 use chainsight::pipeline::lookup::LocatedTag;
 use chainsight::pipeline::lookup::ModuleStatus;
@@ -56,6 +57,14 @@ fn stages(c: &mut Criterion) {
             b.iter(|| intake(&scene.jpeg, limits).unwrap())
         });
         group.bench_function("detect", |b| b.iter(|| detector.detect(&gray)));
+        // What a blurred photo's extra pass costs before its reading: the blur measured on one
+        // tag, and the whole image through the Wiener filter (`deblur`).
+        group.bench_function("blur of one tag", |b| {
+            b.iter(|| deblur::blur_sigma(&detections[0], &gray))
+        });
+        group.bench_function("deconvolve whole image, sigma 2.5 px", |b| {
+            b.iter(|| deblur::deconvolved(&gray, [0, 0, w, h], 2.5))
+        });
         group.bench_function("pose", |b| {
             b.iter(|| estimate_links(&scene.camera, &located))
         });

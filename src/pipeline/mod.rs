@@ -201,6 +201,7 @@ pub fn examine(
                 regions: vec![Region::whole(&intake.gray)],
                 tags: found.len(),
                 sharpened: None,
+                deblurred: None,
             };
             (found, vec![pass])
         }

@@ -284,7 +284,7 @@ pub fn refine(
 }
 
 /// The homography (8 unknowns, h33 = 1) from model plane points to normalized image points.
-fn homography(model: &[(f64, f64)], image: &[(f64, f64)]) -> Option<Matrix3<f64>> {
+pub(crate) fn homography(model: &[(f64, f64)], image: &[(f64, f64)]) -> Option<Matrix3<f64>> {
     let mut a = SMatrix::<f64, 8, 8>::zeros();
     let mut b = SVector::<f64, 8>::zeros();
     for (k, ((x, y), (u, v))) in model.iter().zip(image).enumerate() {

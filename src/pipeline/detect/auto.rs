@@ -44,12 +44,14 @@
 //! the detector reads a tag's bits fainter than its border: [`sharpen::bit_clarity`] measures
 //! this on each tag found. When the least clear one is under [`sharpen::CLEAR_BITS`], a tag a
 //! little smaller or more blurred would not decode at all, so the robot's part of the image is
-//! read once more, sharpened by an unsharp mask half a cell of that tag wide, at the decimation
-//! it was read at or the coarser one the blur allows (the coarsest of 4, 3, 2 and 1.5 no wider
-//! than the mask, and coarser than 2 only where the smallest tag looked for still clears
-//! [`LIMIT_PX`] there); the tags only that reading finds are added with the sharpened copy's
-//! corners (see `sharpen`). A blur that leaves no tag decodable leaves nothing to measure:
-//! such a photo gets no sharpened pass.
+//! read once more with the blur undone: measured on that tag and deconvolved by its Wiener
+//! filter (see `deblur`), read at the decimation the part was read at. A part too large for
+//! the filter ([`deblur::MAX_PIXELS`]) is sharpened instead by an unsharp mask half a cell of
+//! that tag wide, at the decimation it was read at or the coarser one the blur allows (the
+//! coarsest of 4, 3, 2 and 1.5 no wider than the mask, and coarser than 2 only where the
+//! smallest tag looked for still clears [`LIMIT_PX`] there). Either way the tags only that
+//! reading finds are added with the copy's corners (see `deblur` and `sharpen`). A blur that
+//! leaves no tag decodable leaves nothing to measure: such a photo gets no such pass.
 //!
 //! Tags farther from the camera than the farthest found, or seen more steeply than
 //! [`STEEPEST_VIEW_DEG`], may be missed; send `decimate` to read the whole image at one
@@ -60,7 +62,9 @@ use std::collections::HashMap;
 use image::GrayImage;
 use serde::Serialize;
 
-use super::{AprilTagDetector, Detection, LIBRARY_CONTRAST, sharpen, sort_detections, upscale};
+use super::{
+    AprilTagDetector, Detection, LIBRARY_CONTRAST, deblur, sharpen, sort_detections, upscale,
+};
 use crate::model::Catalog;
 
 /// The coarse pass's decimation (the C library decimates by whole factors or by 1.5).
@@ -129,6 +133,9 @@ pub struct DetectionPass {
     /// The unsharp mask's width in pixels, for a pass over a sharpened copy of the image.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub sharpened: Option<f64>,
+    /// The blur's σ in pixels, for a pass over a copy deconvolved by it (see `deblur`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub deblurred: Option<f64>,
 }
 
 /// What the catalog says of the sizes of tags and modules, the rule's scale.
@@ -306,6 +313,7 @@ fn pass(
         regions,
         tags: found.len(),
         sharpened: None,
+        deblurred: None,
     });
     found
 }
@@ -374,6 +382,7 @@ pub fn detect(
                 regions: vec![region],
                 tags: new.len(),
                 sharpened: None,
+                deblurred: None,
             });
             // Their corners are the copy's: finer than a full-resolution reading of the image.
             found.extend(new.into_iter().map(|d| (d, 1.0)));
@@ -389,7 +398,7 @@ pub fn detect(
     // the image is read again, sharpened (see the module's text).
     if let Some((region, region_read_at, needed)) = blur_check {
         let tags: Vec<&Detection> = found.iter().map(|(d, _)| d).collect();
-        if let Some(width) = sharpen::unsharp_width(&tags, gray) {
+        if let Some((width, least_clear)) = sharpen::unsharp_width(&tags, gray) {
             // An image blurred over `width` pixels has no detail finer than that: quads are
             // found as well with it decimated by up to `width` (the C library decodes from
             // the full image whatever the decimation). Coarser than the coarse pass only where
@@ -406,7 +415,19 @@ pub fn detect(
             // Sharpening steepens a tag's edges and leaves its border and quiet zone as far
             // apart as they were: the floor the tags found allow still holds.
             detector.set_min_contrast(contrast);
-            let new: Vec<Detection> = sharpen::read(detector, gray, region, width)
+            // The blur measured on the least clear tag is undone by its Wiener filter where
+            // the region is small enough; elsewhere the unsharp mask steepens it.
+            let sigma = deblur::blur_sigma(least_clear, gray)
+                .filter(|&sigma| deblur::affordable(region, gray, sigma));
+            let read = match sigma {
+                // Deconvolved, the copy is sharp again: read as finely as the region was.
+                Some(sigma) => {
+                    detector.detector.set_decimation(region_read_at);
+                    deblur::read(detector, gray, region, sigma)
+                }
+                None => sharpen::read(detector, gray, region, width),
+            };
+            let new: Vec<Detection> = read
                 .into_iter()
                 .filter(|s| !tags.iter().any(|f| same_tag(f, s)))
                 .collect();
@@ -415,11 +436,12 @@ pub fn detect(
                 contrast,
                 regions: vec![region],
                 tags: new.len(),
-                sharpened: Some(width),
+                sharpened: sigma.is_none().then_some(width),
+                deblurred: sigma,
             });
-            // With the sharpened copy's corners: on a blurred image they are nearer the truth
-            // than a reading of the unaltered image's (see `sharpen`), so they are not read
-            // again there.
+            // With the copy's corners: on a blurred image they are nearer the truth than a
+            // reading of the unaltered image's (see `sharpen` and `deblur`), so they are not
+            // read again there.
             found.extend(new.into_iter().map(|d| (d, 1.0)));
         }
     }
@@ -461,6 +483,7 @@ fn read_again(
         regions: windows,
         tags: read_again,
         sharpened: None,
+        deblurred: None,
     });
 }
 
@@ -675,9 +698,9 @@ pub(super) mod tests {
     }
 
     #[test]
-    fn tags_blurred_past_reading_are_read_on_a_sharpened_copy() {
+    fn tags_blurred_past_reading_are_read_on_a_deconvolved_copy() {
         // Defocus over the whole image: the larger tag still decodes, faintly; the smaller one
-        // only once the image is sharpened.
+        // only once the blur, measured on the larger, is undone.
         let (image, mut detector) = blurred_pair(40.0, 32.0, 2.5);
         let clarity = sharpen::bit_clarity(&detector.detect(&image)[0], &image).unwrap();
         assert!(
@@ -687,38 +710,47 @@ pub(super) mod tests {
         let (found, passes) = detect(&mut detector, &image, None, &mut |_| HashMap::new());
         let ids: Vec<u32> = found.iter().map(|d| d.id).collect();
         assert_eq!(ids, vec![3, 5], "passes: {passes:?}");
-        // Half a cell of the larger tag (40 px over 8 cells), the scale at which its bits mix.
-        let sharpened = passes.iter().find(|p| p.sharpened.is_some()).unwrap();
-        let width = sharpened.sharpened.unwrap();
-        assert!((width - 2.5).abs() < 0.2, "unsharp width {width}");
-        // Blurred over more than 2 px, the copy is read at decimate 2.
-        assert_eq!(sharpened.decimate, 2.0);
+        let deblurred = passes.iter().find(|p| p.deblurred.is_some()).unwrap();
+        let sigma = deblurred.deblurred.unwrap();
+        assert!(
+            (sigma - 2.5).abs() < 0.3,
+            "blurred 2.5 px, measured {sigma}"
+        );
+        assert!(passes.iter().all(|p| p.sharpened.is_none()));
         // Where it was drawn: the centre of the second tile (140 px wide, the first 140).
         let centre = found[1].center;
         assert!(
             (centre[0] - 200.0).hypot(centre[1] - 60.0) < 0.5,
             "centre {centre:?}"
         );
-        // The same tags unblurred read clearly: no sharpened pass.
+        // The same tags unblurred read clearly: no such pass.
         let drawn = side_by_side(&[drawn_tag(3, 40.0, 0.2, 1.0), drawn_tag(5, 32.0, 0.2, 1.0)]);
         let (found, passes) = detect(&mut detector, &drawn, None, &mut |_| HashMap::new());
         assert_eq!(found.len(), 2);
         assert!(
-            passes.iter().all(|p| p.sharpened.is_none()),
+            passes
+                .iter()
+                .all(|p| p.sharpened.is_none() && p.deblurred.is_none()),
             "passes: {passes:?}"
         );
     }
 
     #[test]
-    fn a_copy_blurred_over_large_tags_is_read_coarser() {
-        // The scene above two and a half times larger: the blur and the tags both allow
-        // decimate 4 (the smaller tag's 80 px clear the limit there, seen as steeply as the
-        // rule provides for), and the copy read there finds the tag the blur hid.
-        let (image, mut detector) = blurred_pair(100.0, 80.0, 6.25);
+    fn a_region_too_large_to_deconvolve_is_sharpened_and_read_coarser() {
+        // The scene above two and a half times larger, in a photo too large for the Wiener
+        // filter: sharpened instead, half a cell of the larger tag wide. The blur and the tags
+        // both allow decimate 4 (the smaller tag's 80 px clear the limit there, seen as
+        // steeply as the rule provides for), and the copy read there finds the tag the blur
+        // hid.
+        let (pair, mut detector) = blurred_pair(100.0, 80.0, 6.25);
+        let mut image = GrayImage::from_pixel(2100, 2100, image::Luma([140]));
+        image::imageops::replace(&mut image, &pair, 600, 900);
         let (found, passes) = detect(&mut detector, &image, None, &mut |_| HashMap::new());
         let ids: Vec<u32> = found.iter().map(|d| d.id).collect();
         assert_eq!(ids, vec![3, 5], "passes: {passes:?}");
         let sharpened = passes.iter().find(|p| p.sharpened.is_some()).unwrap();
+        let width = sharpened.sharpened.unwrap();
+        assert!((width - 6.25).abs() < 0.5, "unsharp width {width}");
         assert_eq!(sharpened.decimate, 4.0, "passes: {passes:?}");
         // Where the catalog has tags 0.4 times the size of the one found, such a tag at the
         // same distance would span 40 px, under the limit at 4 seen steeply: the same copy is

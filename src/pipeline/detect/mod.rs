@@ -2,6 +2,7 @@
 //! `auto` chooses the decimation from the tags found when a request names none.
 
 pub mod auto;
+pub mod deblur;
 pub mod sharpen;
 pub mod upscale;
 

@@ -1,5 +1,6 @@
 //! Blur: a reading of a sharpened copy of the image when the tags found say that blur limits
-//! what the detector reads (see `auto`'s text).
+//! what the detector reads and the part to read is too large to deconvolve (see `auto`'s text
+//! and `deblur`); and the measure of how clearly a tag's bits read, which says so.
 //!
 //! The corners of a tag found on the copy are the copy's: an unsharp mask is symmetric, so it
 //! leaves a blurred edge where it was while steepening it, and on blurred synthetic tags the
@@ -107,17 +108,20 @@ const MIN_CELL_PX: f64 = 3.0;
 
 /// The unsharp mask's width when some tag found, of at least [`MIN_CELL_PX`] a cell, reads less
 /// clearly than [`CLEAR_BITS`]: half a cell of the least clear one (the scale at which its bits
-/// mix), in pixels.
-pub(super) fn unsharp_width(found: &[&Detection], gray: &GrayImage) -> Option<f64> {
-    let (clarity, cell) = found
+/// mix), in pixels; beside that tag.
+pub(super) fn unsharp_width<'a>(
+    found: &[&'a Detection],
+    gray: &GrayImage,
+) -> Option<(f64, &'a Detection)> {
+    let (clarity, cell, tag) = found
         .iter()
-        .filter_map(|t| {
+        .filter_map(|&t| {
             let cells = TagFamilyCodes::get(&t.family)?.width_at_border;
             let cell = shorter_side(t) / f64::from(cells);
-            (cell >= MIN_CELL_PX).then_some((bit_clarity(t, gray)?, cell))
+            (cell >= MIN_CELL_PX).then_some((bit_clarity(t, gray)?, cell, t))
         })
         .min_by(|a, b| a.0.total_cmp(&b.0))?;
-    (clarity < CLEAR_BITS).then_some(cell / 2.0)
+    (clarity < CLEAR_BITS).then_some((cell / 2.0, tag))
 }
 
 /// `image` sharpened in place by an unsharp mask: plus [`UNSHARP_AMOUNT`] times its difference
@@ -314,7 +318,7 @@ mod tests {
             unsharp_width(&detector.detect(&drawn).iter().collect::<Vec<_>>(), &drawn).is_none()
         );
         let found = detector.detect(&blurred);
-        let width = unsharp_width(&found.iter().collect::<Vec<_>>(), &blurred).unwrap();
+        let (width, _) = unsharp_width(&found.iter().collect::<Vec<_>>(), &blurred).unwrap();
         assert!((width - 2.5).abs() < 0.2, "half of a 5 px cell: {width}");
     }
 }
