@@ -416,9 +416,11 @@ pub fn detect(
             // apart as they were: the floor the tags found allow still holds.
             detector.set_min_contrast(contrast);
             // The blur measured on the least clear tag is undone by its Wiener filter where
-            // the region is small enough; elsewhere the unsharp mask steepens it.
-            let sigma = deblur::blur_sigma(least_clear, gray)
-                .filter(|&sigma| deblur::affordable(region, gray, sigma));
+            // the region and the tag are small enough to deconvolve and to measure it on;
+            // elsewhere the unsharp mask steepens it.
+            let sigma = deblur::affordable(region, gray, deblur::MAX_SIGMA)
+                .then(|| deblur::blur_sigma(least_clear, gray))
+                .flatten();
             let read = match sigma {
                 // Deconvolved, the copy is sharp again: read as finely as the region was.
                 Some(sigma) => {

@@ -35,14 +35,18 @@ const MARGIN_SIGMAS: f64 = 4.0;
 
 /// The widest blur measured, pixels; a tag blurred more than this does not decode to be
 /// measured on.
-const MAX_SIGMA: f64 = 8.0;
+pub const MAX_SIGMA: f64 = 8.0;
+
+/// The largest window a blur is measured on, pixels (a tag of about 200 px with its margins):
+/// each step of the search blurs it three times.
+const MAX_FIT_PIXELS: u64 = 256 * 256;
 
 /// The most pixels (padded region) deconvolved: over a larger region the frequency domain's
 /// buffers (12 bytes a pixel) and time (about 40 ns a pixel) call for the unsharp mask instead.
 pub const MAX_PIXELS: u64 = 4 << 20;
 
 /// The blur σ of a found tag, pixels (see the module's text); `None` where its family is
-/// unknown or its picture leaves the image.
+/// unknown, its picture leaves the image or its window is larger than [`MAX_FIT_PIXELS`].
 pub fn blur_sigma(tag: &Detection, gray: &GrayImage) -> Option<f64> {
     let sharp = SharpTag::of(tag, gray)?;
     // Golden-section search for the width of least misfit: the misfit of a blur narrower
@@ -115,6 +119,9 @@ impl SharpTag {
         }
         let (x0, y0) = (x0 as u32, y0 as u32);
         let (width, height) = (x1 as u32 - x0, y1 as u32 - y0);
+        if u64::from(width) * u64::from(height) > MAX_FIT_PIXELS {
+            return None;
+        }
         let mut shares = [0, 1, 2].map(|_| Image::<Luma<f32>>::new(width, height));
         let mut observed = Vec::with_capacity((width * height) as usize);
         const SUB: u32 = 4;
@@ -203,15 +210,7 @@ pub(super) fn read(
         return Vec::new();
     };
     let shift = |p: [f64; 2]| [p[0] + f64::from(x0), p[1] + f64::from(y0)];
-    detector
-        .detect_region(&copy, Region::whole(&copy))
-        .into_iter()
-        .map(|d| Detection {
-            corners: d.corners.map(shift),
-            center: shift(d.center),
-            ..d
-        })
-        .collect()
+    detector.detect_copy(&copy, shift)
 }
 
 /// The `[x0, y0, x1, y1]` part of `gray` through the Wiener filter of a Gaussian blur of

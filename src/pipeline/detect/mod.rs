@@ -329,6 +329,24 @@ impl AprilTagDetector {
 }
 
 impl AprilTagDetector {
+    /// Tags of `copy`, an altered copy of part of an image (sharpened, deconvolved,
+    /// enlarged), read whole at the detector's settings, with their corners and centres taken
+    /// back to the image's pixels by `to_image`.
+    fn detect_copy(
+        &mut self,
+        copy: &GrayImage,
+        to_image: impl Fn([f64; 2]) -> [f64; 2],
+    ) -> Vec<Detection> {
+        self.detect_region(copy, Region::whole(copy))
+            .into_iter()
+            .map(|d| Detection {
+                corners: d.corners.map(&to_image),
+                center: to_image(d.center),
+                ..d
+            })
+            .collect()
+    }
+
     /// Tags inside `region` of the image (`[x0, y0, x1, y1]` pixels), at the configured
     /// decimation, in image coordinates. A tag cut by the region's edge is not found.
     pub fn detect_region(&mut self, gray: &GrayImage, region: Region) -> Vec<Detection> {

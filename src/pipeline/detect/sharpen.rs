@@ -215,15 +215,7 @@ pub(super) fn read(
     let mut sharpened = image::imageops::crop_imm(gray, x0, y0, x1 - x0, y1 - y0).to_image();
     unsharp(&mut sharpened, width);
     let shift = |p: [f64; 2]| [p[0] + f64::from(x0), p[1] + f64::from(y0)];
-    detector
-        .detect_region(&sharpened, Region::whole(&sharpened))
-        .into_iter()
-        .map(|d| Detection {
-            corners: d.corners.map(shift),
-            center: shift(d.center),
-            ..d
-        })
-        .collect()
+    detector.detect_copy(&sharpened, shift)
 }
 
 #[cfg(test)]

@@ -44,15 +44,7 @@ pub(super) fn read(
     };
     let scale = f64::from(FACTOR);
     let back = |p: [f64; 2]| [p[0] / scale + f64::from(x0), p[1] / scale + f64::from(y0)];
-    detector
-        .detect_region(&enlarged, Region::whole(&enlarged))
-        .into_iter()
-        .map(|d| Detection {
-            corners: d.corners.map(back),
-            center: back(d.center),
-            ..d
-        })
-        .collect()
+    detector.detect_copy(&enlarged, back)
 }
 
 /// The `[x, y, width, height]` part of `gray`, [`FACTOR`] times larger. `None` for an empty
