@@ -38,11 +38,13 @@ const MARGIN_SIGMAS: f64 = 4.0;
 pub const MAX_SIGMA: f64 = 8.0;
 
 /// The largest window a blur is measured on, pixels (a tag of about 200 px with its margins):
-/// each step of the search blurs it three times.
+/// each step of the search blurs it three times (9 ms for a tag of the 1 MP scene, 48 ms near
+/// this bound, in `cargo bench --bench pipeline -- blur`).
 const MAX_FIT_PIXELS: u64 = 256 * 256;
 
 /// The most pixels (padded region) deconvolved: over a larger region the frequency domain's
-/// buffers (12 bytes a pixel) and time (about 40 ns a pixel) call for the unsharp mask instead.
+/// buffers (12 bytes a pixel) and time (18 ms for 1 MP, 350 ms for 12 MP in
+/// `cargo bench --bench pipeline -- deconvolve`) call for the unsharp mask instead.
 pub const MAX_PIXELS: u64 = 4 << 20;
 
 /// The blur σ of a found tag, pixels (see the module's text); `None` where its family is
