@@ -367,8 +367,8 @@ pub fn detect(
             found.extend(finer);
             region_read_at = fine;
         }
-        // Smaller than full resolution finds: the robot's part of the image read again on an
-        // upscaled copy, where that is no larger than the image (see `upscale`).
+        // Tags too small for a full-resolution reading: the robot's part of the image read
+        // again on an upscaled copy, where that is no larger than the image (see `upscale`).
         if needed < 1.0 && upscale::affordable(region, gray) {
             detector.detector.set_decimation(1.0);
             detector.set_min_contrast(contrast);
@@ -395,7 +395,7 @@ pub fn detect(
     read_again(detector, gray, &mut found, &coarse, contrast, &mut passes);
     // Bits blurred at the scale of a cell: a tag a little smaller or more blurred than the
     // least clear one found (read at full resolution) would not decode, so the robot's part of
-    // the image is read again, sharpened (see the module's text).
+    // the image is read again with the blur undone (see the module's text).
     if let Some((region, region_read_at, needed)) = blur_check {
         let tags: Vec<&Detection> = found.iter().map(|(d, _)| d).collect();
         if let Some((width, least_clear)) = sharpen::unsharp_width(&tags, gray) {
@@ -403,7 +403,7 @@ pub fn detect(
             // found as well with it decimated by up to `width` (the C library decodes from
             // the full image whatever the decimation). Coarser than the coarse pass only where
             // the smallest tag the rule looks for still clears the detector's limit there.
-            let decimate = SHARPENED_DECIMATIONS
+            let coarser = SHARPENED_DECIMATIONS
                 .into_iter()
                 .find(|&d| {
                     let d = f64::from(d);
@@ -411,7 +411,6 @@ pub fn detect(
                 })
                 .unwrap_or(1.0f32)
                 .max(region_read_at);
-            detector.detector.set_decimation(decimate);
             // Sharpening steepens a tag's edges and leaves its border and quiet zone as far
             // apart as they were: the floor the tags found allow still holds.
             detector.set_min_contrast(contrast);
@@ -421,12 +420,15 @@ pub fn detect(
             let sigma = deblur::affordable(region, gray, deblur::MAX_SIGMA)
                 .then(|| deblur::blur_sigma(least_clear, gray))
                 .flatten();
+            // Deconvolved, the copy is sharp again: read as finely as the region was.
+            let decimate = if sigma.is_some() {
+                region_read_at
+            } else {
+                coarser
+            };
+            detector.detector.set_decimation(decimate);
             let read = match sigma {
-                // Deconvolved, the copy is sharp again: read as finely as the region was.
-                Some(sigma) => {
-                    detector.detector.set_decimation(region_read_at);
-                    deblur::read(detector, gray, region, sigma)
-                }
+                Some(sigma) => deblur::read(detector, gray, region, sigma),
                 None => sharpen::read(detector, gray, region, width),
             };
             let new: Vec<Detection> = read
@@ -516,6 +518,15 @@ pub(super) mod tests {
     use super::*;
     use crate::pipeline::detect::{DetectorConfig, TagDetector};
     use crate::tagfamily::TagFamilyCodes;
+
+    /// A detector at decimate 1, the library's settings otherwise.
+    pub(in crate::pipeline::detect) fn full_resolution() -> AprilTagDetector {
+        AprilTagDetector::new(DetectorConfig {
+            decimate: 1.0,
+            ..DetectorConfig::default()
+        })
+        .unwrap()
+    }
 
     /// A tag drawn on mid-grey, its black square `side` pixels across before foreshortening,
     /// turned by `angle` in the image plane and squeezed to `squash` of its width (a tag seen
@@ -663,11 +674,7 @@ pub(super) mod tests {
             module_extent: 0.1,
         };
         let sizes = HashMap::from([(3, 0.04), (8, 0.02)]);
-        let mut detector = AprilTagDetector::new(DetectorConfig {
-            decimate: 1.0,
-            ..DetectorConfig::default()
-        })
-        .unwrap();
+        let mut detector = full_resolution();
         let ids: Vec<u32> = detector.detect(&pair).iter().map(|d| d.id).collect();
         assert_eq!(ids, vec![3]);
         // On a photo of its own the pair fills it: no copy larger than the photo is read.
@@ -718,6 +725,9 @@ pub(super) mod tests {
             (sigma - 2.5).abs() < 0.3,
             "blurred 2.5 px, measured {sigma}"
         );
+        // Read as finely as the pass before it read the region (the unsharp mask's copy would
+        // have been read at 2, the blur's width allowing it).
+        assert_eq!(deblurred.decimate, 1.5, "passes: {passes:?}");
         assert!(passes.iter().all(|p| p.sharpened.is_none()));
         // Where it was drawn: the centre of the second tile (140 px wide, the first 140).
         let centre = found[1].center;

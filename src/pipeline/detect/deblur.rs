@@ -310,8 +310,10 @@ fn fast_length(n: usize) -> usize {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::pipeline::detect::auto::tests::{corner_error, drawn_corners, drawn_tag};
-    use crate::pipeline::detect::{DetectorConfig, TagDetector};
+    use crate::pipeline::detect::TagDetector;
+    use crate::pipeline::detect::auto::tests::{
+        corner_error, drawn_corners, drawn_tag, full_resolution,
+    };
 
     #[test]
     fn transforms_are_padded_to_lengths_of_small_prime_factors() {
@@ -321,11 +323,7 @@ mod tests {
 
     #[test]
     fn the_blur_measured_on_a_tag_is_the_blur_it_was_given() {
-        let mut detector = AprilTagDetector::new(DetectorConfig {
-            decimate: 1.0,
-            ..DetectorConfig::default()
-        })
-        .unwrap();
+        let mut detector = full_resolution();
         for (id, side, angle, sigma) in [
             (5, 48.0, 0.2, 1.0f32),
             (7, 48.0, 0.5, 1.8),
@@ -345,11 +343,7 @@ mod tests {
 
     #[test]
     fn a_tag_blurred_past_decoding_decodes_deconvolved() {
-        let mut detector = AprilTagDetector::new(DetectorConfig {
-            decimate: 1.0,
-            ..DetectorConfig::default()
-        })
-        .unwrap();
+        let mut detector = full_resolution();
         for (id, side, angle, sigma) in [(13, 32.0, 0.3, 3.2f32), (14, 32.0, -0.4, 2.8)] {
             let drawn = drawn_tag(id, side, angle, 1.0);
             let image = imageproc::filter::gaussian_blur_f32(&drawn, sigma);

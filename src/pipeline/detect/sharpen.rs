@@ -221,16 +221,14 @@ pub(super) fn read(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::pipeline::detect::auto::tests::{corner_error, drawn_corners, drawn_tag};
+    use crate::pipeline::detect::auto::tests::{
+        corner_error, drawn_corners, drawn_tag, full_resolution,
+    };
     use crate::pipeline::detect::{DetectorConfig, TagDetector};
 
     #[test]
     fn corners_read_on_the_sharpened_copy_are_no_worse_than_the_blurred_images() {
-        let mut detector = AprilTagDetector::new(DetectorConfig {
-            decimate: 1.0,
-            ..DetectorConfig::default()
-        })
-        .unwrap();
+        let mut detector = full_resolution();
         let mut errors = (Vec::new(), Vec::new());
         for (id, side, angle) in [
             (5, 32.0, 0.2),

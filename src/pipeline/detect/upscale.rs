@@ -65,17 +65,15 @@ fn enlarged(gray: &GrayImage, [x, y, w, h]: [u32; 4]) -> Option<GrayImage> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::pipeline::detect::TagDetector;
     use crate::pipeline::detect::auto::LIMIT_PX;
-    use crate::pipeline::detect::auto::tests::{corner_error, drawn_corners, drawn_tag};
-    use crate::pipeline::detect::{DetectorConfig, TagDetector};
+    use crate::pipeline::detect::auto::tests::{
+        corner_error, drawn_corners, drawn_tag, full_resolution,
+    };
 
     #[test]
     fn tags_under_the_detectors_limit_are_read_on_an_upscaled_copy() {
-        let mut detector = AprilTagDetector::new(DetectorConfig {
-            decimate: 1.0,
-            ..DetectorConfig::default()
-        })
-        .unwrap();
+        let mut detector = full_resolution();
         for (id, shorter, angle) in [(8, 0.8, 0.4), (10, 0.8, -0.4), (16, 0.75, 0.6)] {
             let side = shorter * LIMIT_PX;
             let image = drawn_tag(id, side, angle, 1.0);
@@ -102,11 +100,7 @@ mod tests {
         // A tag large enough for full resolution, in a region off the image's origin: read on
         // the copy, its corners are where they are drawn (no offset from the mapping back), as
         // near as a full-resolution reading puts them.
-        let mut detector = AprilTagDetector::new(DetectorConfig {
-            decimate: 1.0,
-            ..DetectorConfig::default()
-        })
-        .unwrap();
+        let mut detector = full_resolution();
         for (id, side, angle) in [(12, 36.0, 0.3), (14, 24.0, -0.6)] {
             let image = drawn_tag(id, side, angle, 1.0);
             let truth = drawn_corners(side, angle, image.width());
