@@ -417,7 +417,7 @@ pub fn detect(
             // The blur measured on the least clear tag is undone by its Wiener filter where
             // the region and the tag are small enough to deconvolve and to measure it on;
             // elsewhere the unsharp mask steepens it.
-            let sigma = deblur::affordable(region, gray, deblur::MAX_SIGMA)
+            let sigma = deblur::affordable(region, gray)
                 .then(|| deblur::blur_sigma(least_clear, gray))
                 .flatten();
             // Deconvolved, the copy is sharp again: read as finely as the region was.

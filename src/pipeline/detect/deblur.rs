@@ -35,7 +35,7 @@ const MARGIN_SIGMAS: f64 = 4.0;
 
 /// The widest blur measured, pixels; a tag blurred more than this does not decode to be
 /// measured on.
-pub const MAX_SIGMA: f64 = 8.0;
+const MAX_SIGMA: f64 = 8.0;
 
 /// The largest window a blur is measured on, pixels (a tag of about 200 px with its margins):
 /// each step of the search blurs it three times (9 ms for a tag of the 1 MP scene, 48 ms near
@@ -192,10 +192,11 @@ impl SharpTag {
     }
 }
 
-/// Whether `region` is small enough to deconvolve for a blur of `sigma` ([`MAX_PIXELS`]).
-pub(super) fn affordable(region: Region, gray: &GrayImage, sigma: f64) -> bool {
+/// Whether `region` is small enough ([`MAX_PIXELS`]) to deconvolve for any blur measured (the
+/// margins of [`MAX_SIGMA`]): decided before the blur is measured, which costs more than this.
+pub(super) fn affordable(region: Region, gray: &GrayImage) -> bool {
     let [x0, y0, x1, y1] = region.clamped(gray.width(), gray.height()).0;
-    let margin = 2 * (MARGIN_SIGMAS * sigma).ceil() as u64;
+    let margin = 2 * (MARGIN_SIGMAS * MAX_SIGMA).ceil() as u64;
     (u64::from(x1 - x0) + margin) * (u64::from(y1 - y0) + margin) <= MAX_PIXELS
 }
 
