@@ -3303,7 +3303,10 @@ components:
         and then 1 until one finds a tag. When the tags found read their bits faintly (blur),
         a pass over a copy of the robot's part of the image with the blur measured on the least
         clear tag undone (`deblurred`), or, over a part larger than 4 MP, sharpened
-        (`sharpened`). With `decimate`, one pass at that decimation over the whole image.
+        (`sharpened`). A photo of several on which no tag decodes, when the others measured a
+        blur, is read again by the same rule on a copy of the whole image deconvolved by the
+        lower median of their blurs: those passes follow the first, each with that
+        `deblurred`. With `decimate`, one pass at that decimation over the whole image.
       type: array
       items:
         type: object
@@ -3345,7 +3348,8 @@ components:
           deblurred:
             description: |
               Present on a pass over a copy deconvolved by the blur measured on the least clear
-              tag found (a Gaussian of this standard deviation, pixels; a Wiener filter).
+              tag found (a Gaussian of this standard deviation, pixels; a Wiener filter), or,
+              for a photo on which nothing decoded, by the blur the other photos measured.
             type: number
             exclusiveMinimum: 0
     DetectionAnswer:

@@ -179,14 +179,25 @@ pub fn examine(
     options: &PhotoOptions,
     context: &mut Context,
 ) -> Result<Photo, PipelineError> {
-    let config = options.detector();
     let mut timings = Timings::new();
-
     let start = Instant::now();
     let intake = intake::intake(view.image, context.limits)?;
     timings.insert("decode", ms(start));
     context.cancel.check()?;
+    examine_decoded(intake, timings, None, view, options, context)
+}
 
+/// Stages 2–5 on a decoded photo, its decoding's time in `timings`; with `blur`, detection
+/// reads it deconvolved by that σ (see [`detect::auto::detect_deblurred`]).
+fn examine_decoded(
+    intake: Intake,
+    mut timings: Timings,
+    blur: Option<f64>,
+    view: &View,
+    options: &PhotoOptions,
+    context: &mut Context,
+) -> Result<Photo, PipelineError> {
+    let config = options.detector();
     let start = Instant::now();
     let detector = context.detectors.get(&config)?;
     let inventory = context.inventory;
@@ -207,15 +218,19 @@ pub fn examine(
         }
         // The inventory's tag sizes scale the choice; an ID it cannot resolve here is left
         // unscaled (the lookup below reports a failing inventory).
-        None => detect::auto::detect(
-            detector,
-            &intake.gray,
-            TagScale::of(context.catalog),
-            &mut |ids| {
+        None => {
+            let scale = TagScale::of(context.catalog);
+            let mut sizes = |ids: &[u32]| {
                 resolved = inventory.resolve(&config.family, ids).unwrap_or_default();
                 resolved.iter().map(|(id, r)| (*id, r.slot.size)).collect()
-            },
-        ),
+            };
+            match blur {
+                None => detect::auto::detect(detector, &intake.gray, scale, &mut sizes),
+                Some(sigma) => {
+                    detect::auto::detect_deblurred(detector, &intake.gray, sigma, scale, &mut sizes)
+                }
+            }
+        }
     };
     timings.insert("detect", ms(start));
     context.cancel.check()?;
@@ -300,6 +315,22 @@ pub fn identify(
             });
         }
         photos.push(photo);
+    }
+    // A photo on which no tag decoded has nothing to measure its blur on, but the other photos
+    // of the robot may have measured theirs (one camera, one focus, one hand): it is read again
+    // deconvolved by the median of their blurs.
+    if let Some(sigma) = measured_blur(&photos).filter(|_| options.decimate.is_none()) {
+        let mut again = Vec::with_capacity(photos.len());
+        for (photo, view) in photos.into_iter().zip(views) {
+            let blind = photo.detection_passes.iter().all(|p| p.tags == 0)
+                && detect::auto::deblurrable(&photo.intake.gray);
+            again.push(if blind {
+                read_deblurred(photo, sigma, view, options, context)?
+            } else {
+                photo
+            });
+        }
+        photos = again;
     }
 
     let start = Instant::now();
@@ -392,6 +423,46 @@ pub fn identify(
         photos,
         chain,
     })
+}
+
+/// The lower median of the blurs measured on the photos (their deconvolved passes' σ), if any
+/// was: a blur undone too little still sharpens, one undone too much rings.
+fn measured_blur(photos: &[Photo]) -> Option<f64> {
+    let mut sigmas: Vec<f64> = photos
+        .iter()
+        .flat_map(|p| p.detection_passes.iter().filter_map(|pass| pass.deblurred))
+        .collect();
+    sigmas.sort_by(f64::total_cmp);
+    sigmas.get(sigmas.len().saturating_sub(1) / 2).copied()
+}
+
+/// `photo`, on which no tag decoded, examined again from its detection on, deconvolved by a
+/// blur of `sigma` pixels: its passes are the first reading's and then the copy's, its
+/// detection time both readings'.
+fn read_deblurred(
+    photo: Photo,
+    sigma: f64,
+    view: &View,
+    options: &PhotoOptions,
+    context: &mut Context,
+) -> Result<Photo, PipelineError> {
+    let Photo {
+        intake,
+        detection_passes: first,
+        timings: before,
+        ..
+    } = photo;
+    let decoded: Timings = before
+        .iter()
+        .filter(|(stage, _)| **stage == "decode")
+        .map(|(s, t)| (*s, *t))
+        .collect();
+    let mut photo = examine_decoded(intake, decoded, Some(sigma), view, options, context)?;
+    photo.detection_passes.splice(0..0, first);
+    if let (Some(total), Some(earlier)) = (photo.timings.get_mut("detect"), before.get("detect")) {
+        *total += earlier;
+    }
+    Ok(photo)
 }
 
 /// A warning about photo `k`, naming it only when there are several.

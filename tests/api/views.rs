@@ -627,3 +627,87 @@ async fn with_the_expectation_met_no_photo_is_asked_of_the_free_ports() {
         expected.body["next_photo"]
     );
 }
+
+/// Two photos of the arm defocused alike (3 px), from 1.6 m and from 2.8 m: on the farther no
+/// tag decodes, so alone it shows nothing and measures no blur; sent with the nearer, whose
+/// tags measure the blur, it is read again deconvolved by that blur and its tags are found
+/// where the robot's are.
+#[tokio::test]
+async fn a_photo_too_blurred_to_read_is_read_deconvolved_by_the_blur_the_others_measured() {
+    let app = spawn_app().await;
+    let dir = tempfile::tempdir().unwrap();
+    let mut photos = Vec::new();
+    let mut truths: Vec<Value> = Vec::new();
+    for (k, distance) in [1.6, 2.8].into_iter().enumerate() {
+        let camera = json!({
+            "width": 1600, "height": 1200, "hfov": 0.9,
+            "azimuth": 0.6, "elevation": 0.4, "distance": distance,
+        });
+        let mut args = render_args(dir.path(), Some(ARM), 4, &camera.to_string());
+        args.out = dir.path().join(format!("blurred-{k}.png"));
+        args.defocus = 3.0;
+        if let Some(first) = truths.first() {
+            same_robot_as(&mut args, first);
+        }
+        let (png, truth) = render(&app, &args).await;
+        photos.push(png);
+        truths.push(truth);
+    }
+    let options = options(&truths[0]);
+    let far = app
+        .send_photos("/v1/identify", &photos[1..], Some(options.clone()))
+        .await;
+    assert_eq!(far.status, 200, "{}", far.body);
+    assert_eq!(far.body["tags"], json!([]), "{}", summary(&far.body));
+
+    let both = app
+        .send_photos("/v1/identify", &photos, Some(options))
+        .await;
+    assert_eq!(both.status, 200, "{}", both.body);
+    let answer = both.body["photos"].as_array().unwrap();
+    let measured: Vec<f64> = answer[0]["detection_passes"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter_map(|p| p["deblurred"].as_f64())
+        .collect();
+    assert_eq!(measured.len(), 1, "{}", answer[0]["detection_passes"]);
+    // The fit reads the rendered tags about half a pixel wider than the renderer's blur (the
+    // surface around a tag is the module's, edges and all, where the fit takes one grey).
+    assert!(
+        (measured[0] - 3.0).abs() < 0.8,
+        "blurred 3 px, measured {}",
+        measured[0]
+    );
+    let passes = answer[1]["detection_passes"].as_array().unwrap();
+    let again: Vec<&Value> = passes
+        .iter()
+        .filter(|p| p["deblurred"].as_f64() == Some(measured[0]))
+        .collect();
+    assert!(!again.is_empty(), "{passes:?}");
+    let tags = answer[1]["tags"].as_array().unwrap();
+    eprintln!(
+        "far photo: {} tags read again, σ {:.2}: {}",
+        tags.len(),
+        measured[0],
+        summary(&both.body)
+    );
+    assert!(tags.len() >= 3, "{passes:?}");
+    // Each where the renderer put that tag, to within a pixel.
+    for tag in tags {
+        let truth = truths[1]["tags"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|t| t["id"] == tag["id"])
+            .unwrap_or_else(|| panic!("tag {} is not in the scene", tag["id"]));
+        let d =
+            |k: usize| tag["center"][k].as_f64().unwrap() - truth["center"][k].as_f64().unwrap();
+        assert!(
+            d(0).hypot(d(1)) < 1.0,
+            "tag {}: {} px off",
+            tag["id"],
+            d(0).hypot(d(1))
+        );
+    }
+}

@@ -327,6 +327,18 @@ pub fn detect(
     scale: Option<TagScale>,
     sizes: &mut dyn FnMut(&[u32]) -> HashMap<u32, f64>,
 ) -> (Vec<Detection>, Vec<DetectionPass>) {
+    read(detector, gray, scale, sizes, true)
+}
+
+/// [`detect`], with the blur check (the last step) only where `check_blur`: a copy already
+/// deconvolved is not deconvolved again.
+fn read(
+    detector: &mut AprilTagDetector,
+    gray: &GrayImage,
+    scale: Option<TagScale>,
+    sizes: &mut dyn FnMut(&[u32]) -> HashMap<u32, f64>,
+    check_blur: bool,
+) -> (Vec<Detection>, Vec<DetectionPass>) {
     let configured = detector.config.decimate;
     let whole = Region::whole(gray);
     let mut passes = Vec::new();
@@ -387,7 +399,7 @@ pub fn detect(
             // Their corners are the copy's: finer than a full-resolution reading of the image.
             found.extend(new.into_iter().map(|d| (d, 1.0)));
         }
-        blur_check = Some((region, region_read_at, needed));
+        blur_check = check_blur.then_some((region, region_read_at, needed));
     }
     // Coarse to fine: every tag not read at full resolution is read again there, in a window
     // around it, so that its corners are those of a full-resolution pass.
@@ -453,6 +465,38 @@ pub fn detect(
     detector.set_min_contrast(LIBRARY_CONTRAST);
     let mut tags: Vec<Detection> = found.into_iter().map(|(d, _)| d).collect();
     sort_detections(&mut tags);
+    (tags, passes)
+}
+
+/// Whether a photo on which no tag decoded can be read again deconvolved by a blur measured
+/// elsewhere ([`detect_deblurred`]): the whole image within the filter's bound.
+pub fn deblurrable(gray: &GrayImage) -> bool {
+    deblur::affordable(Region::whole(gray), gray)
+}
+
+/// Tags of a photo on which none decoded, read by the same rule as [`detect`] on a copy of it
+/// deconvolved by a blur of `sigma` pixels measured on other photos of the robot (see
+/// `pipeline::identify`): a blur that leaves no tag decodable leaves nothing to measure it on
+/// in the photo itself. Each pass is marked with that blur, and the corners are the copy's (as
+/// those of the deconvolved pass of [`detect`]). Nothing where the image is not
+/// [`deblurrable`]. The copy is not checked for blur again.
+pub fn detect_deblurred(
+    detector: &mut AprilTagDetector,
+    gray: &GrayImage,
+    sigma: f64,
+    scale: Option<TagScale>,
+    sizes: &mut dyn FnMut(&[u32]) -> HashMap<u32, f64>,
+) -> (Vec<Detection>, Vec<DetectionPass>) {
+    let copy = deblurrable(gray)
+        .then(|| deblur::deconvolved(gray, Region::whole(gray).0, sigma))
+        .flatten();
+    let Some(copy) = copy else {
+        return (Vec::new(), Vec::new());
+    };
+    let (tags, mut passes) = read(detector, &copy, scale, sizes, false);
+    for pass in &mut passes {
+        pass.deblurred = Some(sigma);
+    }
     (tags, passes)
 }
 
@@ -745,6 +789,39 @@ pub(super) mod tests {
                 .all(|p| p.sharpened.is_none() && p.deblurred.is_none()),
             "passes: {passes:?}"
         );
+    }
+
+    #[test]
+    fn a_photo_on_which_nothing_decodes_is_read_deconvolved_by_a_blur_measured_elsewhere() {
+        let drawn = side_by_side(&[drawn_tag(3, 40.0, 0.2, 1.0), drawn_tag(5, 32.0, 0.2, 1.0)]);
+        let image = imageproc::filter::gaussian_blur_f32(&drawn, 3.2);
+        let mut detector = AprilTagDetector::new(DetectorConfig::default()).unwrap();
+        let (found, passes) = detect(&mut detector, &image, None, &mut |_| HashMap::new());
+        assert!(
+            found.is_empty(),
+            "the scene is what it is meant to be: {passes:?}"
+        );
+        let (found, passes) =
+            detect_deblurred(&mut detector, &image, 3.2, None, &mut |_| HashMap::new());
+        let ids: Vec<u32> = found.iter().map(|d| d.id).collect();
+        assert_eq!(ids, vec![3, 5], "passes: {passes:?}");
+        assert!(
+            passes
+                .iter()
+                .all(|p| p.deblurred == Some(3.2) && p.sharpened.is_none()),
+            "passes: {passes:?}"
+        );
+        // Where they were drawn: the centres of the two tiles (140 and 120 px wide).
+        for (tag, centre) in found.iter().zip([[70.0, 70.0], [200.0, 60.0]]) {
+            let off = (tag.center[0] - centre[0]).hypot(tag.center[1] - centre[1]);
+            assert!(off < 0.5, "tag {}: {off} px off", tag.id);
+        }
+        // A photo too large for the filter is not read again at all.
+        let large = GrayImage::from_pixel(2100, 2100, image::Luma([140]));
+        assert!(!deblurrable(&large));
+        let (found, passes) =
+            detect_deblurred(&mut detector, &large, 3.2, None, &mut |_| HashMap::new());
+        assert!(found.is_empty() && passes.is_empty());
     }
 
     #[test]

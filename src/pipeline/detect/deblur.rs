@@ -48,7 +48,8 @@ const MAX_FIT_PIXELS: u64 = 256 * 256;
 pub const MAX_PIXELS: u64 = 4 << 20;
 
 /// The blur σ of a found tag, pixels (see the module's text); `None` where its family is
-/// unknown, its picture leaves the image or its window is larger than [`MAX_FIT_PIXELS`].
+/// unknown, its picture leaves the image, its window is larger than [`MAX_FIT_PIXELS`] or the
+/// fit finds no blur of at most [`MAX_SIGMA`] that explains it.
 pub fn blur_sigma(tag: &Detection, gray: &GrayImage) -> Option<f64> {
     let sharp = SharpTag::of(tag, gray)?;
     // Golden-section search for the width of least misfit: the misfit of a blur narrower
@@ -71,7 +72,11 @@ pub fn blur_sigma(tag: &Detection, gray: &GrayImage) -> Option<f64> {
             fb = sharp.misfit(b);
         }
     }
-    Some((lo + hi) / 2.0)
+    // A search that ends at its wider bound found no least misfit within it, only misfits
+    // falling towards the bound (a surface around the tag of no one grey, say): no blur was
+    // measured.
+    let sigma = (lo + hi) / 2.0;
+    (sigma < MAX_SIGMA - 0.1).then_some(sigma)
 }
 
 /// A found tag's picture, sharp: for each pixel of a window around it, its shares of black
@@ -340,6 +345,19 @@ mod tests {
                 "tag {id}: blurred {sigma} px, measured {measured:.2}"
             );
         }
+    }
+
+    #[test]
+    fn a_blur_wider_than_the_search_is_not_measured() {
+        // The tag found sharp, its picture then blurred past the widest σ searched: the fit
+        // runs to that bound, which is no measure.
+        let mut detector = full_resolution();
+        let drawn = drawn_tag(5, 64.0, 0.2, 1.0);
+        let tag = detector.detect(&drawn).remove(0);
+        let measured = blur_sigma(&tag, &drawn).unwrap();
+        assert!(measured < 1.0, "sharp: {measured}");
+        let image = imageproc::filter::gaussian_blur_f32(&drawn, 12.0);
+        assert_eq!(blur_sigma(&tag, &image), None);
     }
 
     #[test]
