@@ -672,10 +672,8 @@ async fn a_photo_too_blurred_to_read_is_read_deconvolved_by_the_blur_the_others_
         .filter_map(|p| p["deblurred"].as_f64())
         .collect();
     assert_eq!(measured.len(), 1, "{}", answer[0]["detection_passes"]);
-    // The fit reads the rendered tags about half a pixel wider than the renderer's blur (the
-    // surface around a tag is the module's, edges and all, where the fit takes one grey).
     assert!(
-        (measured[0] - 3.0).abs() < 0.8,
+        (measured[0] - 3.0).abs() < 0.3,
         "blurred 3 px, measured {}",
         measured[0]
     );

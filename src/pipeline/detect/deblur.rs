@@ -37,6 +37,9 @@ const MARGIN_SIGMAS: f64 = 4.0;
 /// measured on.
 const MAX_SIGMA: f64 = 8.0;
 
+/// How far beyond the tag's bitmap (its quiet zone included) the fit is judged, in cells.
+const FITTED_CELLS: f64 = 0.5;
+
 /// The largest window a blur is measured on, pixels (a tag of about 200 px with its margins):
 /// each step of the search blurs it three times (9 ms for a tag of the 1 MP scene, 48 ms near
 /// this bound, in `cargo bench --bench pipeline -- blur`).
@@ -51,10 +54,15 @@ pub const MAX_PIXELS: u64 = 4 << 20;
 /// unknown, its picture leaves the image, its window is larger than [`MAX_FIT_PIXELS`] or the
 /// fit finds no blur of at most [`MAX_SIGMA`] that explains it.
 pub fn blur_sigma(tag: &Detection, gray: &GrayImage) -> Option<f64> {
-    let sharp = SharpTag::of(tag, gray)?;
+    least_misfit(&SharpTag::of(tag, gray)?, MAX_SIGMA)
+}
+
+/// The σ of least misfit of `sharp` in [0.3, `widest`] px; `None` where the search ends at
+/// `widest`.
+fn least_misfit(sharp: &SharpTag, widest: f64) -> Option<f64> {
     // Golden-section search for the width of least misfit: the misfit of a blur narrower
     // or wider than the true one grows either way.
-    let (mut lo, mut hi) = (0.3f64, MAX_SIGMA);
+    let (mut lo, mut hi) = (0.3f64, widest);
     let ratio = (5f64.sqrt() - 1.0) / 2.0;
     let mut a = hi - ratio * (hi - lo);
     let mut b = lo + ratio * (hi - lo);
@@ -76,7 +84,7 @@ pub fn blur_sigma(tag: &Detection, gray: &GrayImage) -> Option<f64> {
     // falling towards the bound (a surface around the tag of no one grey, say): no blur was
     // measured.
     let sigma = (lo + hi) / 2.0;
-    (sigma < MAX_SIGMA - 0.1).then_some(sigma)
+    (sigma < widest - 0.1).then_some(sigma)
 }
 
 /// A found tag's picture, sharp: for each pixel of a window around it, its shares of black
@@ -85,6 +93,11 @@ struct SharpTag {
     width: u32,
     shares: [Image<Luma<f32>>; 3],
     observed: Vec<f64>,
+    /// The pixels the fit is judged on: those of the tag and its quiet zone, and half a cell
+    /// around (the rest of the window is there for the blur's reach). The surface farther
+    /// out is seldom one grey (a module's face ends a cell or two from its tag), and a fit
+    /// over it reads its edges as blur.
+    fitted: Vec<usize>,
 }
 
 impl SharpTag {
@@ -131,6 +144,7 @@ impl SharpTag {
         }
         let mut shares = [0, 1, 2].map(|_| Image::<Luma<f32>>::new(width, height));
         let mut observed = Vec::with_capacity((width * height) as usize);
+        let mut fitted = Vec::new();
         const SUB: u32 = 4;
         for y in 0..height {
             for x in 0..width {
@@ -151,6 +165,12 @@ impl SharpTag {
                 for (share, n) in shares.iter_mut().zip(count) {
                     share.put_pixel(x, y, Luma([n as f32 / (SUB * SUB) as f32]));
                 }
+                let centre = [f64::from(x0 + x) + 0.5, f64::from(y0 + y) + 0.5];
+                let c = to_cells * nalgebra::Vector3::new(centre[0], centre[1], 1.0);
+                let near = -FITTED_CELLS..total + FITTED_CELLS;
+                if near.contains(&(c.x / c.z)) && near.contains(&(c.y / c.z)) {
+                    fitted.push(observed.len());
+                }
                 observed.push(f64::from(gray.get_pixel(x0 + x, y0 + y)[0]));
             }
         }
@@ -158,40 +178,43 @@ impl SharpTag {
             width,
             shares,
             observed,
+            fitted,
         })
     }
 
-    /// The mean square difference between the window and the sharp picture blurred by
-    /// `sigma`, with the black, white and surface levels that fit it best (least squares).
+    /// The mean square difference between the fitted pixels and the sharp picture blurred by
+    /// `sigma`, with the black, white and surface levels that fit them best (least squares).
     fn misfit(&self, sigma: f64) -> f64 {
         let blurred = self
             .shares
             .each_ref()
             .map(|s| imageproc::filter::gaussian_blur_f32(s, sigma as f32));
+        let basis: Vec<(nalgebra::Vector3<f64>, f64)> = self
+            .fitted
+            .iter()
+            .map(|&i| {
+                let (x, y) = (i as u32 % self.width, i as u32 / self.width);
+                let share = |k: usize| f64::from(blurred[k].get_pixel(x, y)[0]);
+                (
+                    nalgebra::Vector3::new(share(0), share(1), share(2)),
+                    self.observed[i],
+                )
+            })
+            .collect();
         // Normal equations of the three levels.
         let mut normal = nalgebra::Matrix3::<f64>::zeros();
         let mut right = nalgebra::Vector3::<f64>::zeros();
-        let basis = |i: usize| {
-            let (x, y) = (i as u32 % self.width, i as u32 / self.width);
-            nalgebra::Vector3::new(
-                f64::from(blurred[0].get_pixel(x, y)[0]),
-                f64::from(blurred[1].get_pixel(x, y)[0]),
-                f64::from(blurred[2].get_pixel(x, y)[0]),
-            )
-        };
-        for (i, &g) in self.observed.iter().enumerate() {
-            let a = basis(i);
+        for (a, g) in &basis {
             normal += a * a.transpose();
-            right += a * g;
+            right += a * *g;
         }
         let Some(levels) = normal.lu().solve(&right) else {
             return f64::MAX;
         };
-        let n = self.observed.len().max(1) as f64;
-        self.observed
+        let n = basis.len().max(1) as f64;
+        basis
             .iter()
-            .enumerate()
-            .map(|(i, &g)| (g - basis(i).dot(&levels)).powi(2))
+            .map(|(a, g)| (g - a.dot(&levels)).powi(2))
             .sum::<f64>()
             / n
     }
@@ -345,6 +368,33 @@ mod tests {
                 "tag {id}: blurred {sigma} px, measured {measured:.2}"
             );
         }
+    }
+
+    #[test]
+    fn a_tag_on_a_face_little_larger_than_it_measures_its_own_blur() {
+        // A tag on a face a cell and a half wider than its quiet zone each way, the face on a
+        // dark ground: within the first fit's window the surface around the tag is two greys.
+        let mut detector = full_resolution();
+        let (side, angle) = (48.0, 0.2);
+        let mut drawn = drawn_tag(9, side, angle, 1.0);
+        let (sin, cos) = f64::sin_cos(angle);
+        let centre = f64::from(drawn.width()) / 2.0;
+        let face = side / 8.0 * 6.5;
+        for (x, y, p) in drawn.enumerate_pixels_mut() {
+            let (dx, dy) = (f64::from(x) + 0.5 - centre, f64::from(y) + 0.5 - centre);
+            let (u, v) = (cos * dx + sin * dy, -sin * dx + cos * dy);
+            if u.abs() > face || v.abs() > face {
+                *p = Luma([60]);
+            }
+        }
+        let sigma = 2.5f32;
+        let image = imageproc::filter::gaussian_blur_f32(&drawn, sigma);
+        let tag = detector.detect(&image).remove(0);
+        let measured = blur_sigma(&tag, &image).unwrap();
+        assert!(
+            (measured - f64::from(sigma)).abs() < 0.1 * f64::from(sigma),
+            "blurred {sigma} px, measured {measured:.2}"
+        );
     }
 
     #[test]
