@@ -41,7 +41,7 @@ const MAX_SIGMA: f64 = 8.0;
 const FITTED_CELLS: f64 = 0.5;
 
 /// The largest window a blur is measured on, pixels (a tag of about 200 px with its margins):
-/// each step of the search blurs it three times (9 ms for a tag of the 1 MP scene, 48 ms near
+/// each step of the search blurs it three times (5 ms for a tag of the 1 MP scene, 27 ms near
 /// this bound, in `cargo bench --bench pipeline -- blur`).
 const MAX_FIT_PIXELS: u64 = 256 * 256;
 
