@@ -318,7 +318,8 @@ pub fn identify(
     }
     // A photo on which no tag decoded has nothing to measure its blur on, but the other photos
     // of the robot may have measured theirs (one camera, one focus, one hand): it is read again
-    // deconvolved by the median of their blurs.
+    // deconvolved by their blur (`measured_blur`), at the cost of one more reading of a photo
+    // of at most the filter's 4 MP.
     if let Some(sigma) = measured_blur(&photos).filter(|_| options.decimate.is_none()) {
         let mut again = Vec::with_capacity(photos.len());
         for (photo, view) in photos.into_iter().zip(views) {

@@ -6,7 +6,7 @@
 //! bits). σ is measured on a tag the detector found: its ID, corners and family give what it
 //! looks like sharp (each pixel's share of black cells, white cells and the surface around
 //! the tag), and σ is the width whose blur of that picture, with the best three grey levels,
-//! fits the pixels best. Knowing σ, a Wiener filter restores what the blur left above the
+//! fits the pixels of the tag and half a cell around best. Knowing σ, a Wiener filter restores what the blur left above the
 //! noise ([`NOISE_TO_SIGNAL`]): on the accuracy benchmark's most blurred photos it lets the
 //! detector read several times the tags an unsharp mask does.
 //!
@@ -54,15 +54,15 @@ pub const MAX_PIXELS: u64 = 4 << 20;
 /// unknown, its picture leaves the image, its window is larger than [`MAX_FIT_PIXELS`] or the
 /// fit finds no blur of at most [`MAX_SIGMA`] that explains it.
 pub fn blur_sigma(tag: &Detection, gray: &GrayImage) -> Option<f64> {
-    least_misfit(&SharpTag::of(tag, gray)?, MAX_SIGMA)
+    least_misfit(&SharpTag::of(tag, gray)?)
 }
 
-/// The σ of least misfit of `sharp` in [0.3, `widest`] px; `None` where the search ends at
-/// `widest`.
-fn least_misfit(sharp: &SharpTag, widest: f64) -> Option<f64> {
+/// The σ of least misfit of `sharp` in [0.3, [`MAX_SIGMA`]] px; `None` where the search ends
+/// at the wider bound.
+fn least_misfit(sharp: &SharpTag) -> Option<f64> {
     // Golden-section search for the width of least misfit: the misfit of a blur narrower
     // or wider than the true one grows either way.
-    let (mut lo, mut hi) = (0.3f64, widest);
+    let (mut lo, mut hi) = (0.3f64, MAX_SIGMA);
     let ratio = (5f64.sqrt() - 1.0) / 2.0;
     let mut a = hi - ratio * (hi - lo);
     let mut b = lo + ratio * (hi - lo);
@@ -84,7 +84,7 @@ fn least_misfit(sharp: &SharpTag, widest: f64) -> Option<f64> {
     // falling towards the bound (a surface around the tag of no one grey, say): no blur was
     // measured.
     let sigma = (lo + hi) / 2.0;
-    (sigma < widest - 0.1).then_some(sigma)
+    (sigma < MAX_SIGMA - 0.1).then_some(sigma)
 }
 
 /// A found tag's picture, sharp: for each pixel of a window around it, its shares of black
