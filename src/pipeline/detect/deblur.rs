@@ -54,12 +54,7 @@ pub const MAX_PIXELS: u64 = 4 << 20;
 /// unknown, its picture leaves the image, its window is larger than [`MAX_FIT_PIXELS`] or the
 /// fit finds no blur of at most [`MAX_SIGMA`] that explains it.
 pub fn blur_sigma(tag: &Detection, gray: &GrayImage) -> Option<f64> {
-    least_misfit(&SharpTag::of(tag, gray)?)
-}
-
-/// The σ of least misfit of `sharp` in [0.3, [`MAX_SIGMA`]] px; `None` where the search ends
-/// at the wider bound.
-fn least_misfit(sharp: &SharpTag) -> Option<f64> {
+    let sharp = SharpTag::of(tag, gray)?;
     // Golden-section search for the width of least misfit: the misfit of a blur narrower
     // or wider than the true one grows either way.
     let (mut lo, mut hi) = (0.3f64, MAX_SIGMA);
