@@ -1658,6 +1658,31 @@ mod tests {
         assert!(refined.rms < 1e-3, "{}", refined.rms);
     }
 
+    /// The pair's true valley can lie past a half turn of the partner joint from where it
+    /// starts: turned against the first joint, the partner's angle leaves its range on one
+    /// side and is there a whole revolution round, on the other side (scene 174 of the three-
+    /// photo benchmark stayed 10 px RMS off before the scan took it there).
+    #[test]
+    fn refinement_reaches_a_coaxial_valley_a_revolution_round_the_partner_joint() {
+        let catalog = catalog();
+        let (robot, angles, camera, observed) = seen(&catalog, "I-T0-I0-I0-A0-g0", 2.6, 1.5);
+        let of: Vec<usize> = (0..robot.modules.len()).collect();
+        let (j, k) = (2, 3);
+        // j starts 2 rad short and k 2 rad past: k at 4.6 rad is −1.68 within its range;
+        // j turned the 2 rad back takes k to −3.68, out of range unless a revolution round.
+        let start: Vec<(f64, refine::AngleSource)> = start_off(&angles, &[(j, -2.0), (k, 2.0)])
+            .into_iter()
+            .map(|(a, source)| (refine::wrap(a), source))
+            .collect();
+        let joint = robot.modules[k].spec.joint.as_ref().unwrap();
+        assert!(angles[k] + 2.0 > joint.upper && start[k].0 < joint.upper);
+        let refined = refine::refine(&one(&camera), &robot, &observed, &of, &start, 0.15, 3.0);
+        for i in [j, k] {
+            joint_at_truth(&refined, &angles, i);
+        }
+        assert!(refined.rms < 1e-3, "{}", refined.rms);
+    }
+
     /// A small tag seen from afar fixes its link's depth only to tens of centimetres: a true
     /// connection whose link is that far off in the photo is judged by what its corners can
     /// tell (the link's pose covariance), not refused by the fixed tolerance of 0.8 % of the

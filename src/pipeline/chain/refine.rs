@@ -740,11 +740,19 @@ fn scan_joint(
             let mut angles = here.angles.clone();
             angles[j] = theta;
             if let Some((k, sign)) = partner {
-                angles[k] = here.angles[k] - sign * (theta - here.angles[j]);
+                // A turn of a whole revolution is no turn: the partner's angle is taken
+                // where its range holds it, whichever revolution that is.
+                let turned = here.angles[k] - sign * (theta - here.angles[j]);
                 let limits = problem.robot.modules[k].spec.joint.as_ref();
-                if limits.is_none_or(|l| !(l.lower..=l.upper).contains(&angles[k])) {
+                let Some(within) = limits.and_then(|l| {
+                    [0.0, -1.0, 1.0, -2.0, 2.0]
+                        .map(|n| turned + n * std::f64::consts::TAU)
+                        .into_iter()
+                        .find(|a| (l.lower..=l.upper).contains(a))
+                }) else {
                     return (here.clone(), f64::INFINITY);
-                }
+                };
+                angles[k] = within;
             }
             let links = problem.plan.forward(&angles);
             // The base held: the links before the joint keep their residuals.
