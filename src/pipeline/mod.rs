@@ -319,12 +319,25 @@ pub fn identify(
     // A photo on which no tag decoded has nothing to measure its blur on, but the other photos
     // of the robot may have measured theirs (one camera, one focus, one hand): it is read again
     // deconvolved by their blur (`measured_blur`), at the cost of one more reading of a photo
-    // of at most the filter's 4 MP.
-    if let Some(sigma) = measured_blur(&photos).filter(|_| options.decimate.is_none()) {
+    // of at most the filter's 4 MP. Where no photo decoded anything, the blur is searched for
+    // (`searched_blur`).
+    let blind: Vec<bool> = photos
+        .iter()
+        .map(|p| {
+            p.detection_passes.iter().all(|pass| pass.tags == 0)
+                && detect::auto::deblurrable(&p.intake.gray)
+        })
+        .collect();
+    let blur = match options.decimate {
+        Some(_) => None,
+        None => match measured_blur(&photos) {
+            Some(sigma) => Some(sigma),
+            None => searched_blur(&mut photos, options, context)?,
+        },
+    };
+    if let Some(sigma) = blur {
         let mut again = Vec::with_capacity(photos.len());
-        for (photo, view) in photos.into_iter().zip(views) {
-            let blind = photo.detection_passes.iter().all(|p| p.tags == 0)
-                && detect::auto::deblurrable(&photo.intake.gray);
+        for ((photo, view), blind) in photos.into_iter().zip(views).zip(blind) {
             again.push(if blind {
                 read_deblurred(photo, sigma, view, options, context)?
             } else {
@@ -435,6 +448,36 @@ fn measured_blur(photos: &[Photo]) -> Option<f64> {
         .collect();
     sigmas.sort_by(f64::total_cmp);
     sigmas.get(sigmas.len().saturating_sub(1) / 2).copied()
+}
+
+/// Where no tag decoded on any photo: the blur of the first photo whose blur search finds a
+/// tag (see [`detect::auto::search_blur`]; up to five deconvolutions and coarse readings of a
+/// photo of at most 4 MP, each photo in turn), its readings added to that photo's passes and
+/// their time to its detection time. `None` where a photo decoded a tag (a sharp photo of the
+/// robot: the others show nothing of it) or no search finds one.
+fn searched_blur(
+    photos: &mut [Photo],
+    options: &PhotoOptions,
+    context: &mut Context,
+) -> Result<Option<f64>, PipelineError> {
+    if photos
+        .iter()
+        .any(|p| p.detection_passes.iter().any(|pass| pass.tags > 0))
+    {
+        return Ok(None);
+    }
+    let detector = context.detectors.get(&options.detector())?;
+    for photo in photos {
+        context.cancel.check()?;
+        let start = Instant::now();
+        let sigma =
+            detect::auto::search_blur(detector, &photo.intake.gray, &mut photo.detection_passes);
+        *photo.timings.entry("detect").or_default() += ms(start);
+        if sigma.is_some() {
+            return Ok(sigma);
+        }
+    }
+    Ok(None)
 }
 
 /// `photo`, on which no tag decoded, examined again from its detection on, deconvolved by a

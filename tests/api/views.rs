@@ -629,11 +629,13 @@ async fn with_the_expectation_met_no_photo_is_asked_of_the_free_ports() {
 }
 
 /// Two photos of the arm defocused alike (3 px), from 1.6 m and from 2.8 m: on the farther no
-/// tag decodes, so alone it shows nothing and measures no blur; sent with the nearer, whose
-/// tags measure the blur, it is read again deconvolved by that blur and its tags are found
-/// where the robot's are.
+/// tag decodes. Sent with the nearer, whose tags measure the blur, it is read again
+/// deconvolved by that blur; sent alone, with no photo to measure a blur on, its blur is
+/// searched for (the whole photo deconvolved by one σ after another until a tag decodes) and
+/// measured on the tag found. Either way its tags are found where the robot's are.
 #[tokio::test]
-async fn a_photo_too_blurred_to_read_is_read_deconvolved_by_the_blur_the_others_measured() {
+async fn a_photo_too_blurred_to_read_is_read_deconvolved_by_the_blur_measured_on_it_or_the_others()
+{
     let app = spawn_app().await;
     let dir = tempfile::tempdir().unwrap();
     let mut photos = Vec::new();
@@ -654,58 +656,91 @@ async fn a_photo_too_blurred_to_read_is_read_deconvolved_by_the_blur_the_others_
         truths.push(truth);
     }
     let options = options(&truths[0]);
-    let far = app
-        .send_photos("/v1/identify", &photos[1..], Some(options.clone()))
-        .await;
-    assert_eq!(far.status, 200, "{}", far.body);
-    assert_eq!(far.body["tags"], json!([]), "{}", summary(&far.body));
+    let deblurred = |passes: &Value| -> Vec<f64> {
+        passes
+            .as_array()
+            .unwrap()
+            .iter()
+            .filter_map(|p| p["deblurred"].as_f64())
+            .collect()
+    };
+    // Each tag of the far photo where the renderer put it, to within a pixel; three at least.
+    let where_rendered = |photo: &Value| {
+        let tags = photo["tags"].as_array().unwrap();
+        assert!(tags.len() >= 3, "{}", photo["detection_passes"]);
+        for tag in tags {
+            let truth = truths[1]["tags"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .find(|t| t["id"] == tag["id"])
+                .unwrap_or_else(|| panic!("tag {} is not in the scene", tag["id"]));
+            let d = |k: usize| {
+                tag["center"][k].as_f64().unwrap() - truth["center"][k].as_f64().unwrap()
+            };
+            let off = d(0).hypot(d(1));
+            assert!(off < 1.0, "tag {}: {off} px off", tag["id"]);
+        }
+    };
 
     let both = app
-        .send_photos("/v1/identify", &photos, Some(options))
+        .send_photos("/v1/identify", &photos, Some(options.clone()))
         .await;
     assert_eq!(both.status, 200, "{}", both.body);
     let answer = both.body["photos"].as_array().unwrap();
-    let measured: Vec<f64> = answer[0]["detection_passes"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .filter_map(|p| p["deblurred"].as_f64())
-        .collect();
-    assert_eq!(measured.len(), 1, "{}", answer[0]["detection_passes"]);
+    let near = &answer[0]["detection_passes"];
+    let measured = deblurred(near);
+    assert_eq!(measured.len(), 1, "{near}");
     assert!(
         (measured[0] - 3.0).abs() < 0.3,
         "blurred 3 px, measured {}",
         measured[0]
     );
-    let passes = answer[1]["detection_passes"].as_array().unwrap();
-    let again: Vec<&Value> = passes
+    // The far photo's first passes find nothing; it is read by the near photo's blur alone.
+    let far = &answer[1]["detection_passes"];
+    let first: Vec<&Value> = far
+        .as_array()
+        .unwrap()
         .iter()
-        .filter(|p| p["deblurred"].as_f64() == Some(measured[0]))
+        .filter(|p| p["deblurred"].is_null())
         .collect();
-    assert!(!again.is_empty(), "{passes:?}");
-    let tags = answer[1]["tags"].as_array().unwrap();
+    assert!(first.iter().all(|p| p["tags"] == 0), "{far}");
+    let again = deblurred(far);
+    assert!(
+        !again.is_empty() && again.iter().all(|&s| s == measured[0]),
+        "{far}"
+    );
     eprintln!(
-        "far photo: {} tags read again, σ {:.2}: {}",
-        tags.len(),
+        "far photo with the near: {} tags, σ {:.2}: {}",
+        answer[1]["tags"].as_array().unwrap().len(),
         measured[0],
         summary(&both.body)
     );
-    assert!(tags.len() >= 3, "{passes:?}");
-    // Each where the renderer put that tag, to within a pixel.
-    for tag in tags {
-        let truth = truths[1]["tags"]
-            .as_array()
-            .unwrap()
-            .iter()
-            .find(|t| t["id"] == tag["id"])
-            .unwrap_or_else(|| panic!("tag {} is not in the scene", tag["id"]));
-        let d =
-            |k: usize| tag["center"][k].as_f64().unwrap() - truth["center"][k].as_f64().unwrap();
-        assert!(
-            d(0).hypot(d(1)) < 1.0,
-            "tag {}: {} px off",
-            tag["id"],
-            d(0).hypot(d(1))
-        );
-    }
+    where_rendered(&answer[1]);
+
+    let alone = app
+        .send_photos("/v1/identify", &photos[1..], Some(options))
+        .await;
+    assert_eq!(alone.status, 200, "{}", alone.body);
+    let photo = &alone.body["photos"][0];
+    let passes = &photo["detection_passes"];
+    let sigmas = deblurred(passes);
+    // The σ tried until a tag decoded, then the blur measured on it, which reads the photo.
+    let tried = sigmas
+        .iter()
+        .position(|s| !chainsight::pipeline::detect::auto::SEARCHED_SIGMAS.contains(s))
+        .unwrap_or_else(|| panic!("no blur measured: {passes}"));
+    assert!(tried >= 1, "{passes}");
+    let searched = sigmas[tried];
+    assert!(
+        (searched - 3.0).abs() < 0.3,
+        "blurred 3 px, measured {searched}: {passes}"
+    );
+    assert!(sigmas[tried..].iter().all(|&s| s == searched), "{passes}");
+    eprintln!(
+        "far photo alone: {} tags, σ {searched:.2} after {tried} tried: {}",
+        photo["tags"].as_array().unwrap().len(),
+        summary(&alone.body)
+    );
+    where_rendered(photo);
 }

@@ -501,6 +501,58 @@ pub fn detect_deblurred(
     (tags, passes)
 }
 
+/// The blurs, pixels, a photo on which nothing decodes is deconvolved by in turn when no photo
+/// of the robot measured one ([`search_blur`]): each about 1.35 times the last, since a Wiener
+/// filter by a σ within about ±15 % of the true one still lets the bits decode, from a blur
+/// under which tags that decode at all mostly decode plainly up to the widest measured.
+pub const SEARCHED_SIGMAS: [f64; 5] = [2.2, 2.9, 3.9, 5.3, 7.1];
+
+/// The blur of a photo on which no tag decoded, searched for where no photo of the robot
+/// measured one (see `pipeline::identify`): the whole image, if [`deblurrable`], deconvolved by
+/// each of [`SEARCHED_SIGMAS`] in turn and read at the coarse decimation and contrast, until a
+/// reading finds a tag; then the blur measured on such a tag in the photo itself (the σ tried
+/// where no fit succeeds). Each reading is added to `passes`, marked with the σ it tried.
+pub fn search_blur(
+    detector: &mut AprilTagDetector,
+    gray: &GrayImage,
+    passes: &mut Vec<DetectionPass>,
+) -> Option<f64> {
+    if !deblurrable(gray) {
+        return None;
+    }
+    let configured = detector.config.decimate;
+    let whole = Region::whole(gray);
+    let mut measured = None;
+    for sigma in SEARCHED_SIGMAS {
+        let Some(copy) = deblur::deconvolved(gray, whole.0, sigma) else {
+            break;
+        };
+        let mut found = pass(
+            detector,
+            &copy,
+            (COARSE_DECIMATE, CLEAR_CONTRAST),
+            vec![whole],
+            passes,
+        );
+        if let Some(last) = passes.last_mut() {
+            last.deblurred = Some(sigma);
+        }
+        if found.is_empty() {
+            continue;
+        }
+        // The clearest tags first: the fit places their bitmaps by their corners.
+        found.sort_by(|a, b| b.0.decision_margin.total_cmp(&a.0.decision_margin));
+        measured = found
+            .iter()
+            .find_map(|(tag, _)| deblur::blur_sigma(tag, gray))
+            .or(Some(sigma));
+        break;
+    }
+    detector.detector.set_decimation(configured);
+    detector.set_min_contrast(LIBRARY_CONTRAST);
+    measured
+}
+
 /// Tags `which` of `found` read again at decimate 1 and `contrast` in a window around each; a
 /// tag the window reading finds takes its corners from there. Noted in `passes` when there
 /// are any.
@@ -823,6 +875,45 @@ pub(super) mod tests {
         let (found, passes) =
             detect_deblurred(&mut detector, &large, 3.2, None, &mut |_| HashMap::new());
         assert!(found.is_empty() && passes.is_empty());
+    }
+
+    #[test]
+    fn the_blur_of_a_photo_on_which_nothing_decodes_is_searched_for_and_measured() {
+        let drawn = side_by_side(&[drawn_tag(3, 40.0, 0.2, 1.0), drawn_tag(5, 32.0, 0.2, 1.0)]);
+        let mut detector = AprilTagDetector::new(DetectorConfig::default()).unwrap();
+        for blur in [3.2, 4.5] {
+            let image = imageproc::filter::gaussian_blur_f32(&drawn, blur);
+            let (found, _) = detect(&mut detector, &image, None, &mut |_| HashMap::new());
+            assert!(
+                found.is_empty(),
+                "{blur} px: the scene is what it is meant to be"
+            );
+            let mut passes = Vec::new();
+            let sigma = search_blur(&mut detector, &image, &mut passes)
+                .unwrap_or_else(|| panic!("{blur} px: {passes:?}"));
+            // Measured on the tag the search found, not the σ it tried.
+            assert!(
+                (sigma - f64::from(blur)).abs() < 0.1 * f64::from(blur),
+                "blurred {blur} px, measured {sigma}: {passes:?}"
+            );
+            // Tried in turn up to the first that found a tag, each pass marked with its σ.
+            let tried: Vec<f64> = passes.iter().filter_map(|p| p.deblurred).collect();
+            assert_eq!(tried, SEARCHED_SIGMAS[..passes.len()], "{passes:?}");
+            assert!(passes[..passes.len() - 1].iter().all(|p| p.tags == 0));
+            assert!(passes.last().unwrap().tags > 0, "{passes:?}");
+            // The detector is left as configured.
+            assert_eq!(detector.config.decimate, DetectorConfig::default().decimate);
+        }
+        // A photo of nothing: every σ tried, none measured.
+        let blank = GrayImage::from_pixel(300, 200, image::Luma([140]));
+        let mut passes = Vec::new();
+        assert_eq!(search_blur(&mut detector, &blank, &mut passes), None);
+        assert_eq!(passes.len(), SEARCHED_SIGMAS.len());
+        // One too large for the filter is not searched.
+        let large = GrayImage::from_pixel(2100, 2100, image::Luma([140]));
+        let mut passes = Vec::new();
+        assert_eq!(search_blur(&mut detector, &large, &mut passes), None);
+        assert!(passes.is_empty());
     }
 
     #[test]
