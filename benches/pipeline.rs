@@ -1,5 +1,6 @@
 //! Decode + detect + pose + chain on a 1 MP and a 12 MP rendered scene, single thread, per stage
-//! (and the deconvolution of a blurred photo's extra pass).
+//! (and the deconvolution of a blurred photo's extra pass, and the search for a blur on a photo
+//! where nothing decodes).
 //! `cargo bench --bench pipeline`
 
 mod common;
@@ -7,7 +8,7 @@ mod common;
 use chainsight::catalog::DefaultCatalog;
 use chainsight::model::Catalog;
 use chainsight::pipeline::chain::{self, ChainParams};
-use chainsight::pipeline::detect::{AprilTagDetector, DetectorConfig, TagDetector, deblur};
+use chainsight::pipeline::detect::{AprilTagDetector, DetectorConfig, TagDetector, auto, deblur};
 use chainsight::pipeline::intake::{Limits, intake};
 use chainsight::pipeline::lookup::LocatedTag;
 use chainsight::pipeline::lookup::ModuleStatus;
@@ -65,6 +66,14 @@ fn stages(c: &mut Criterion) {
         group.bench_function("deconvolve whole image, sigma 2.5 px", |b| {
             b.iter(|| deblur::deconvolved(&gray, [0, 0, w, h], 2.5))
         });
+        // Where no photo decodes a tag: the search for a blur at its longest, every σ tried
+        // (the scene blurred past reading at any of them); only photos of at most 4 MP.
+        if auto::deblurrable(&gray) {
+            let nothing = imageproc::filter::gaussian_blur_f32(&gray, 12.0);
+            group.bench_function("blur search, nothing found", |b| {
+                b.iter(|| auto::search_blur(&mut detector, &nothing, &mut Vec::new()))
+            });
+        }
         group.bench_function("pose", |b| {
             b.iter(|| estimate_links(&scene.camera, &located))
         });

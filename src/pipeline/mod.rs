@@ -282,7 +282,10 @@ pub fn detections(
     options: &PhotoOptions,
     context: &mut Context,
 ) -> Result<DetectionAnswer, PipelineError> {
-    examine(view, options, context).map(answer::detections)
+    let photo = examine(view, options, context)?;
+    // One photo in, one out.
+    let mut read = read_blind_again(vec![photo], std::slice::from_ref(view), options, context)?;
+    Ok(answer::detections(read.remove(0)))
 }
 
 /// The whole pipeline: stages 1–5 on every photo, then fusion, the chain and the answer.
@@ -316,36 +319,7 @@ pub fn identify(
         }
         photos.push(photo);
     }
-    // A photo on which no tag decoded has nothing to measure its blur on, but the other photos
-    // of the robot may have measured theirs (one camera, one focus, one hand): it is read again
-    // deconvolved by their blur (`measured_blur`), at the cost of one more reading of a photo
-    // of at most the filter's 4 MP. Where no photo decoded anything, the blur is searched for
-    // (`searched_blur`).
-    let blind: Vec<bool> = photos
-        .iter()
-        .map(|p| {
-            p.detection_passes.iter().all(|pass| pass.tags == 0)
-                && detect::auto::deblurrable(&p.intake.gray)
-        })
-        .collect();
-    let blur = match options.decimate {
-        Some(_) => None,
-        None => match measured_blur(&photos) {
-            Some(sigma) => Some(sigma),
-            None => searched_blur(&mut photos, options, context)?,
-        },
-    };
-    if let Some(sigma) = blur {
-        let mut again = Vec::with_capacity(photos.len());
-        for ((photo, view), blind) in photos.into_iter().zip(views).zip(blind) {
-            again.push(if blind {
-                read_deblurred(photo, sigma, view, options, context)?
-            } else {
-                photo
-            });
-        }
-        photos = again;
-    }
+    let photos = read_blind_again(photos, views, options, context)?;
 
     let start = Instant::now();
     let params = options.chain_params();
@@ -437,6 +411,45 @@ pub fn identify(
         photos,
         chain,
     })
+}
+
+/// The photos, each on which no tag decoded read again deconvolved by a blur: the blur the
+/// other photos measured (`measured_blur`; one camera, one focus, one hand), or, where no photo
+/// decoded anything, the blur searched for (`searched_blur`). A photo of more than the filter's
+/// 4 MP, or a request with `decimate`, is left as it was read. It costs one more reading of
+/// each such photo, and the search up to five coarse readings of each.
+fn read_blind_again(
+    mut photos: Vec<Photo>,
+    views: &[View],
+    options: &PhotoOptions,
+    context: &mut Context,
+) -> Result<Vec<Photo>, PipelineError> {
+    let blind: Vec<bool> = photos
+        .iter()
+        .map(|p| {
+            p.detection_passes.iter().all(|pass| pass.tags == 0)
+                && detect::auto::deblurrable(&p.intake.gray)
+        })
+        .collect();
+    let blur = match options.decimate {
+        Some(_) => None,
+        None => match measured_blur(&photos) {
+            Some(sigma) => Some(sigma),
+            None => searched_blur(&mut photos, options, context)?,
+        },
+    };
+    let Some(sigma) = blur else {
+        return Ok(photos);
+    };
+    let mut again = Vec::with_capacity(photos.len());
+    for ((photo, view), blind) in photos.into_iter().zip(views).zip(blind) {
+        again.push(if blind {
+            read_deblurred(photo, sigma, view, options, context)?
+        } else {
+            photo
+        });
+    }
+    Ok(again)
 }
 
 /// The lower median of the blurs measured on the photos (their deconvolved passes' σ), if any

@@ -743,4 +743,16 @@ async fn a_photo_too_blurred_to_read_is_read_deconvolved_by_the_blur_measured_on
         summary(&alone.body)
     );
     where_rendered(photo);
+    // `/v1/detections` searches for the blur as identify does (the same σ tried, the same blur
+    // measured), though with no catalog to scale from it reads the copy by its own rule.
+    let camera = &truths[1]["camera"];
+    let intrinsics =
+        json!({"fx": camera["fx"], "fy": camera["fy"], "cx": camera["cx"], "cy": camera["cy"]});
+    let detections = app
+        .send_photos("/v1/detections", &photos[1..], Some(intrinsics))
+        .await;
+    assert_eq!(detections.status, 200, "{}", detections.body);
+    let passes = &detections.body["detection_passes"];
+    assert_eq!(deblurred(passes)[..=tried], sigmas[..=tried], "{passes}");
+    where_rendered(&detections.body);
 }

@@ -51,8 +51,10 @@
 //! coarsest of 4, 3, 2 and 1.5 no wider than the mask, and coarser than 2 only where the
 //! smallest tag looked for still clears [`LIMIT_PX`] there). Either way the tags only that
 //! reading finds are added with the copy's corners (see `deblur` and `sharpen`). A blur that
-//! leaves no tag decodable leaves nothing to measure: such a photo gets no such pass, unless
-//! other photos of the robot measured one ([`detect_deblurred`]).
+//! leaves no tag decodable leaves nothing to measure: such a photo gets no such pass here; it
+//! is read again deconvolved by the blur other photos of the robot measured
+//! ([`detect_deblurred`]), or, where none decoded anything, by the blur searched for on it
+//! ([`search_blur`]).
 //!
 //! Tags farther from the camera than the farthest found, or seen more steeply than
 //! [`STEEPEST_VIEW_DEG`], may be missed; send `decimate` to read the whole image at one
