@@ -3306,10 +3306,10 @@ components:
         (`sharpened`). A photo of several on which no tag decodes, when the others measured a
         blur, is read again by the same rule on a copy of the whole image deconvolved by the
         lower median of their blurs: those passes follow the first, each with that
-        `deblurred`. When no photo decoded any tag, each in turn is deconvolved by 2.2, 2.9,
-        3.9, 5.3 and 7.1 px and read at decimate 2 (one pass each, with the σ tried as
-        `deblurred`) until a tag decodes; the blur measured on that tag then reads every photo
-        as above. With `decimate`, one pass at that decimation over the whole image.
+        `deblurred`. When no photo measured a blur, each photo on which no tag decodes is in
+        turn deconvolved by 2.2, 2.9, 3.9, 5.3 and 7.1 px and read at decimate 2 (one pass
+        each, with the σ tried as `deblurred`) until a tag decodes; the blur measured on that
+        tag then reads every such photo as above. With `decimate`, one pass at that decimation over the whole image.
       type: array
       items:
         type: object
@@ -3353,7 +3353,7 @@ components:
               Present on a pass over a copy deconvolved by the blur measured on the least clear
               tag found (a Gaussian of this standard deviation, pixels; a Wiener filter), or,
               for a photo on which nothing decoded, by the blur the other photos measured, or
-              the σ tried in the search for a blur when no photo decoded anything.
+              the σ tried in the search for a blur when no photo measured one.
             type: number
             exclusiveMinimum: 0
     DetectionAnswer:

@@ -414,8 +414,8 @@ pub fn identify(
 }
 
 /// The photos, each on which no tag decoded read again deconvolved by a blur: the blur the
-/// other photos measured (`measured_blur`; one camera, one focus, one hand), or, where no photo
-/// decoded anything, the blur searched for (`searched_blur`). A photo of more than the filter's
+/// other photos measured (`measured_blur`; one camera, one focus, one hand), or, where none
+/// measured one, the blur searched for on the blind photos (`searched_blur`). A photo of more than the filter's
 /// 4 MP, or a request with `decimate`, is left as it was read. It costs one more reading of
 /// each such photo, and the search up to five coarse readings of each.
 fn read_blind_again(
@@ -435,7 +435,7 @@ fn read_blind_again(
         Some(_) => None,
         None => match measured_blur(&photos) {
             Some(sigma) => Some(sigma),
-            None => searched_blur(&mut photos, options, context)?,
+            None => searched_blur(&mut photos, &blind, options, context)?,
         },
     };
     let Some(sigma) = blur else {
@@ -463,24 +463,23 @@ fn measured_blur(photos: &[Photo]) -> Option<f64> {
     sigmas.get(sigmas.len().saturating_sub(1) / 2).copied()
 }
 
-/// Where no tag decoded on any photo: the blur of the first photo whose blur search finds a
-/// tag (see [`detect::auto::search_blur`]; up to five deconvolutions and coarse readings of a
-/// photo of at most 4 MP, each photo in turn), its readings added to that photo's passes and
-/// their time to its detection time. `None` where a photo decoded a tag (a sharp photo of the
-/// robot: the others show nothing of it) or no search finds one.
+/// Where no photo measured a blur: the blur of the first `blind` photo whose blur search finds
+/// a tag (see [`detect::auto::search_blur`]; up to five deconvolutions and coarse readings of a
+/// photo of at most 4 MP, each blind photo in turn), its readings added to that photo's passes
+/// and their time to its detection time. `None` where no search finds one. Searched even
+/// beside a sharp photo of the robot, so that a scan reads its blurred first photo the same
+/// after a sharp second one.
 fn searched_blur(
     photos: &mut [Photo],
+    blind: &[bool],
     options: &PhotoOptions,
     context: &mut Context,
 ) -> Result<Option<f64>, PipelineError> {
-    if photos
-        .iter()
-        .any(|p| p.detection_passes.iter().any(|pass| pass.tags > 0))
-    {
+    if !blind.contains(&true) {
         return Ok(None);
     }
     let detector = context.detectors.get(&options.detector())?;
-    for photo in photos {
+    for (photo, _) in photos.iter_mut().zip(blind).filter(|(_, b)| **b) {
         context.cancel.check()?;
         let start = Instant::now();
         let sigma =

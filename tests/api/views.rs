@@ -655,7 +655,7 @@ async fn a_photo_too_blurred_to_read_is_read_deconvolved_by_the_blur_measured_on
         photos.push(png);
         truths.push(truth);
     }
-    let options = options(&truths[0]);
+    let request = options(&truths[0]);
     let deblurred = |passes: &Value| -> Vec<f64> {
         passes
             .as_array()
@@ -684,7 +684,7 @@ async fn a_photo_too_blurred_to_read_is_read_deconvolved_by_the_blur_measured_on
     };
 
     let both = app
-        .send_photos("/v1/identify", &photos, Some(options.clone()))
+        .send_photos("/v1/identify", &photos, Some(request.clone()))
         .await;
     assert_eq!(both.status, 200, "{}", both.body);
     let answer = both.body["photos"].as_array().unwrap();
@@ -719,7 +719,7 @@ async fn a_photo_too_blurred_to_read_is_read_deconvolved_by_the_blur_measured_on
     where_rendered(&answer[1]);
 
     let alone = app
-        .send_photos("/v1/identify", &photos[1..], Some(options))
+        .send_photos("/v1/identify", &photos[1..], Some(request.clone()))
         .await;
     assert_eq!(alone.status, 200, "{}", alone.body);
     let photo = &alone.body["photos"][0];
@@ -743,6 +743,27 @@ async fn a_photo_too_blurred_to_read_is_read_deconvolved_by_the_blur_measured_on
         summary(&alone.body)
     );
     where_rendered(photo);
+    // Beside a sharp photo of the robot, which measures no blur, the far photo is searched
+    // alike: a scan whose blurred first photo was read so reads it the same after a sharp one.
+    let camera = json!({
+        "width": 1600, "height": 1200, "hfov": 0.9,
+        "azimuth": 0.6, "elevation": 0.4, "distance": 1.6,
+    });
+    let mut args = render_args(dir.path(), Some(ARM), 4, &camera.to_string());
+    args.out = dir.path().join("sharp.png");
+    same_robot_as(&mut args, &truths[0]);
+    let (sharp, _) = render(&app, &args).await;
+    let beside = app
+        .send_photos("/v1/identify", &[sharp, photos[1].clone()], Some(request))
+        .await;
+    assert_eq!(beside.status, 200, "{}", beside.body);
+    let answer = beside.body["photos"].as_array().unwrap();
+    let sharp_passes = &answer[0]["detection_passes"];
+    assert!(deblurred(sharp_passes).is_empty(), "{sharp_passes}");
+    assert!(!answer[0]["tags"].as_array().unwrap().is_empty());
+    assert_eq!(deblurred(&answer[1]["detection_passes"]), sigmas);
+    where_rendered(&answer[1]);
+
     // `/v1/detections` searches for the blur as identify does (the same σ tried, the same blur
     // measured), though with no catalog to scale from it reads the copy by its own rule.
     let camera = &truths[1]["camera"];

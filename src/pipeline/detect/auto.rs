@@ -53,7 +53,7 @@
 //! reading finds are added with the copy's corners (see `deblur` and `sharpen`). A blur that
 //! leaves no tag decodable leaves nothing to measure: such a photo gets no such pass here; it
 //! is read again deconvolved by the blur other photos of the robot measured
-//! ([`detect_deblurred`]), or, where none decoded anything, by the blur searched for on it
+//! ([`detect_deblurred`]), or, where none measured one, by the blur searched for on it
 //! ([`search_blur`]).
 //!
 //! Tags farther from the camera than the farthest found, or seen more steeply than
