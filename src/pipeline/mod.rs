@@ -415,9 +415,9 @@ pub fn identify(
 
 /// The photos, each on which no tag decoded read again deconvolved by a blur: the blur the
 /// other photos measured (`measured_blur`; one camera, one focus, one hand), or, where none
-/// measured one, the blur searched for on the blind photos (`searched_blur`). A photo of more than the filter's
-/// 4 MP, or a request with `decimate`, is left as it was read. It costs one more reading of
-/// each such photo, and the search up to five coarse readings of each.
+/// measured one, the blur searched for on the blind photos (`searched_blur`). A photo of more
+/// than the filter's 4 MP, or a request with `decimate`, is left as it was read. It costs one
+/// more reading of each such photo, and the search up to five coarse readings of each.
 fn read_blind_again(
     mut photos: Vec<Photo>,
     views: &[View],
@@ -475,9 +475,6 @@ fn searched_blur(
     options: &PhotoOptions,
     context: &mut Context,
 ) -> Result<Option<f64>, PipelineError> {
-    if !blind.contains(&true) {
-        return Ok(None);
-    }
     let detector = context.detectors.get(&options.detector())?;
     for (photo, _) in photos.iter_mut().zip(blind).filter(|(_, b)| **b) {
         context.cancel.check()?;

@@ -640,14 +640,15 @@ async fn a_photo_too_blurred_to_read_is_read_deconvolved_by_the_blur_measured_on
     let dir = tempfile::tempdir().unwrap();
     let mut photos = Vec::new();
     let mut truths: Vec<Value> = Vec::new();
-    for (k, distance) in [1.6, 2.8].into_iter().enumerate() {
+    // Near and far defocused, then near again sharp (for the search beside a sharp photo).
+    for (k, (distance, defocus)) in [(1.6, 3.0), (2.8, 3.0), (1.6, 0.0)].into_iter().enumerate() {
         let camera = json!({
             "width": 1600, "height": 1200, "hfov": 0.9,
             "azimuth": 0.6, "elevation": 0.4, "distance": distance,
         });
         let mut args = render_args(dir.path(), Some(ARM), 4, &camera.to_string());
-        args.out = dir.path().join(format!("blurred-{k}.png"));
-        args.defocus = 3.0;
+        args.out = dir.path().join(format!("photo-{k}.png"));
+        args.defocus = defocus;
         if let Some(first) = truths.first() {
             same_robot_as(&mut args, first);
         }
@@ -684,7 +685,7 @@ async fn a_photo_too_blurred_to_read_is_read_deconvolved_by_the_blur_measured_on
     };
 
     let both = app
-        .send_photos("/v1/identify", &photos, Some(request.clone()))
+        .send_photos("/v1/identify", &photos[..2], Some(request.clone()))
         .await;
     assert_eq!(both.status, 200, "{}", both.body);
     let answer = both.body["photos"].as_array().unwrap();
@@ -719,7 +720,7 @@ async fn a_photo_too_blurred_to_read_is_read_deconvolved_by_the_blur_measured_on
     where_rendered(&answer[1]);
 
     let alone = app
-        .send_photos("/v1/identify", &photos[1..], Some(request.clone()))
+        .send_photos("/v1/identify", &photos[1..2], Some(request.clone()))
         .await;
     assert_eq!(alone.status, 200, "{}", alone.body);
     let photo = &alone.body["photos"][0];
@@ -745,16 +746,12 @@ async fn a_photo_too_blurred_to_read_is_read_deconvolved_by_the_blur_measured_on
     where_rendered(photo);
     // Beside a sharp photo of the robot, which measures no blur, the far photo is searched
     // alike: a scan whose blurred first photo was read so reads it the same after a sharp one.
-    let camera = json!({
-        "width": 1600, "height": 1200, "hfov": 0.9,
-        "azimuth": 0.6, "elevation": 0.4, "distance": 1.6,
-    });
-    let mut args = render_args(dir.path(), Some(ARM), 4, &camera.to_string());
-    args.out = dir.path().join("sharp.png");
-    same_robot_as(&mut args, &truths[0]);
-    let (sharp, _) = render(&app, &args).await;
     let beside = app
-        .send_photos("/v1/identify", &[sharp, photos[1].clone()], Some(request))
+        .send_photos(
+            "/v1/identify",
+            &[photos[2].clone(), photos[1].clone()],
+            Some(request),
+        )
         .await;
     assert_eq!(beside.status, 200, "{}", beside.body);
     let answer = beside.body["photos"].as_array().unwrap();
@@ -770,7 +767,7 @@ async fn a_photo_too_blurred_to_read_is_read_deconvolved_by_the_blur_measured_on
     let intrinsics =
         json!({"fx": camera["fx"], "fy": camera["fy"], "cx": camera["cx"], "cy": camera["cy"]});
     let detections = app
-        .send_photos("/v1/detections", &photos[1..], Some(intrinsics))
+        .send_photos("/v1/detections", &photos[1..2], Some(intrinsics))
         .await;
     assert_eq!(detections.status, 200, "{}", detections.body);
     let passes = &detections.body["detection_passes"];

@@ -6,9 +6,9 @@
 //! bits). σ is measured on a tag the detector found: its ID, corners and family give what it
 //! looks like sharp (each pixel's share of black cells, white cells and the surface around
 //! the tag), and σ is the width whose blur of that picture, with the best three grey levels,
-//! fits the pixels of the tag and half a cell around best. Knowing σ, a Wiener filter restores what the blur left above the
-//! noise ([`NOISE_TO_SIGNAL`]): on the accuracy benchmark's most blurred photos it lets the
-//! detector read several times the tags an unsharp mask does.
+//! fits the pixels of the tag and half a cell around best. Knowing σ, a Wiener filter restores
+//! what the blur left above the noise ([`NOISE_TO_SIGNAL`]): on the accuracy benchmark's most
+//! blurred photos it lets the detector read several times the tags an unsharp mask does.
 //!
 //! The filter works in the frequency domain (`realfft` and `rustfft`): the region, mirrored
 //! at its edges by [`MARGIN_SIGMAS`] σ so that its borders do not ring, is transformed, each
