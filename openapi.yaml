@@ -996,8 +996,8 @@ paths:
         within tolerance, no other tree close, and the robot known to end there: no free port
         at an end of the tree, or `expect`/`expect_modules` met), `partial` (a module is
         unattached: see `unattached` and `gaps`; an end is open: see `open_ends`; or the
-        expectation is not met: see `expectation`; or the refined chain is over 3 px RMS from
-        the corners), or `ambiguous` (a second tree costs at most `ambiguity_margin` more, or a
+        expectation is not met: see `expectation`; the refined chain is over 3 px RMS from
+        the corners; or a joint reads past its limits by more than three σ, see `warnings`), or `ambiguous` (a second tree costs at most `ambiguity_margin` more, or a
         lone module could stand either way up; it is under `alternative`; joints the two
         readings disagree on are not `determined`).
 
@@ -2537,7 +2537,9 @@ components:
                   description: |
                     Whether an MES may act on the value: the image fixes it (no second valley
                     or reading that fits as well) with σ at most 2°/3, so it is known to 2° at
-                    three standard deviations.
+                    three standard deviations, and it lies within the joint's limits (to three
+                    σ). An angle past them, at which no robot stands, is never determined: the
+                    answer is then `partial`, with a warning naming the joint.
                   type: boolean
                 source:
                   description: What the first estimate came from.

@@ -605,6 +605,11 @@ pub fn identify(
         None => open_ends.is_empty(),
     };
     let bad_fit = refined.as_ref().is_some_and(|r| r.rms > params.max_fit_rms);
+    let beyond_limits = match (&tree, &refined) {
+        (Some(t), Some(r)) => joints_beyond_limits(t, r),
+        _ => Vec::new(),
+    };
+    warnings.extend(beyond_limits.iter().cloned());
     if let Some(r) = refined.as_ref().filter(|_| bad_fit) {
         warnings.push(format!(
             "the refined chain is {:.1} px RMS from the detected corners (limit {:.1}): some connection, install direction or pose is misread, so the answer is not complete",
@@ -613,7 +618,13 @@ pub fn identify(
     }
     let status = if !alternatives.is_empty() || !finished {
         ChainStatus::Ambiguous
-    } else if !unattached.is_empty() || tree.is_none() || base_missing || !ends_known || bad_fit {
+    } else if !unattached.is_empty()
+        || tree.is_none()
+        || base_missing
+        || !ends_known
+        || bad_fit
+        || !beyond_limits.is_empty()
+    {
         ChainStatus::Partial
     } else {
         ChainStatus::Complete
@@ -953,6 +964,26 @@ fn refinement_warnings(refined: &Refined, params: &ChainParams) -> Vec<String> {
         );
     }
     warnings
+}
+
+/// A warning for each joint the refinement puts past its limits (see
+/// `JointEstimate::beyond_limits`): no robot stands so, so the answer is not complete.
+fn joints_beyond_limits(tree: &Tree, refined: &Refined) -> Vec<String> {
+    (0..tree.robot.modules.len())
+        .filter_map(|i| {
+            let estimate = refined.joints[i].as_ref().filter(|j| j.beyond_limits)?;
+            let module = &tree.robot.modules[i];
+            let joint = module.spec.joint.as_ref()?;
+            Some(format!(
+                "the joint of {} reads {:.3} rad (σ {:.3}), beyond its limits [{}, {}]: no robot stands so, so a connection or install direction is misread or the catalog's limits are not this module's; the answer is not complete",
+                module.serial.as_deref().unwrap_or(&module.spec.code),
+                estimate.angle,
+                estimate.sigma.filter(|s| s.is_finite()).unwrap_or(f64::NAN),
+                joint.lower,
+                joint.upper
+            ))
+        })
+        .collect()
 }
 
 fn refined_angles_unknown(r: &Refined) -> bool {
@@ -1619,6 +1650,69 @@ mod tests {
             angles[i]
         );
         joint
+    }
+
+    #[test]
+    fn a_joint_the_photo_shows_past_its_limits_is_not_determined_and_the_answer_not_complete() {
+        let catalog = catalog();
+        let params = ChainParams::default();
+        let limit = catalog.types["I"].joint.as_ref().unwrap().upper;
+        // Every joint at the angle: just inside the I joints' limit, then 2.5° past it (far
+        // more than the exact corners' σ). Both links of an I module carry tags, so the
+        // photo shows its angle whatever its limits.
+        for (angle, past) in [(limit - 0.04, false), (limit + 0.044, true)] {
+            let (robot, angles, camera, observed) = seen(&catalog, "I-I0-A0-g0", angle, 0.6);
+            let expect = Expectation::Modules(robot.modules.len());
+            let result = identify(
+                &one(&camera),
+                &observed,
+                &catalog,
+                &params,
+                Some("I-000"),
+                Some(&expect),
+            );
+            assert_eq!(result.tree.as_ref().unwrap().robot.chain(), robot.chain());
+            let refined = result.refined.as_ref().unwrap();
+            for i in [0, 1] {
+                let joint = joint_at_truth(refined, &angles, i);
+                assert_eq!(joint.beyond_limits, past, "joint {i} at {angle}");
+                assert_eq!(joint.determined, !past, "joint {i} at {angle}");
+            }
+            let warned = result
+                .warnings
+                .iter()
+                .filter(|w| w.contains("beyond its limits"))
+                .count();
+            if past {
+                assert_eq!(result.status, ChainStatus::Partial, "{:?}", result.warnings);
+                assert_eq!(warned, 2, "{:?}", result.warnings);
+                assert!(result.warnings.iter().any(|w| w.contains("I-001 reads")));
+            } else {
+                assert_complete_and_exact(&result, &robot);
+                assert_eq!(warned, 0);
+            }
+        }
+    }
+
+    #[test]
+    fn an_angle_within_a_joints_range_a_revolution_round_is_within_its_limits() {
+        let mut joint = catalog().types["I"].joint.clone().unwrap();
+        (joint.lower, joint.upper) = (0.5, 6.0);
+        // The refinement reports angles in (−π, π]: −1.28 is 5.0 a revolution round.
+        assert!(!refine::beyond_limits(
+            &joint,
+            refine::wrap(5.0),
+            Some(0.01)
+        ));
+        assert!(
+            refine::beyond_limits(&joint, 0.2, Some(0.05)),
+            "6 σ short of 0.5"
+        );
+        assert!(
+            !refine::beyond_limits(&joint, 0.2, Some(0.2)),
+            "1.5 σ short"
+        );
+        assert!(refine::beyond_limits(&joint, 0.45, None), "no σ: no slack");
     }
 
     #[test]

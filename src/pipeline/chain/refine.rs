@@ -34,6 +34,25 @@ pub struct JointEstimate {
     pub sigma: Option<f64>,
     pub determined: bool,
     pub source: AngleSource,
+    /// The angle lies beyond the joint's limits by more than [`LIMIT_SIGMAS`] σ: the robot
+    /// cannot stand so, so the reading is wrong (a connection or install direction misread)
+    /// or the catalog's limits are not this module's. Never `determined`.
+    pub beyond_limits: bool,
+}
+
+/// How many standard deviations past a joint's limit its refined angle may lie and still be
+/// a reading of a joint at that limit (the noise of the corners, not the robot).
+pub const LIMIT_SIGMAS: f64 = 3.0;
+
+/// Whether `angle` (wrapped to (−π, π]) with standard deviation `sigma` lies past `joint`'s
+/// limits by more than [`LIMIT_SIGMAS`] σ. A turn of a whole revolution is no turn: an angle
+/// within the range a revolution round is within it.
+pub fn beyond_limits(joint: &crate::catalog::Joint, angle: f64, sigma: Option<f64>) -> bool {
+    let slack = LIMIT_SIGMAS * sigma.filter(|s| s.is_finite()).unwrap_or(0.0);
+    ![0.0, -1.0, 1.0]
+        .map(|n| angle + n * std::f64::consts::TAU)
+        .iter()
+        .any(|a| (joint.lower - slack..=joint.upper + slack).contains(a))
 }
 
 /// One observed tag's fit after refinement.
@@ -379,13 +398,18 @@ pub fn refine(
     let free = &problem.free;
     let joints = (0..robot.modules.len())
         .map(|i| {
-            robot.modules[i].spec.joint.as_ref()?;
+            let joint = robot.modules[i].spec.joint.as_ref()?;
             let s = sigma[i];
-            let determined =
-                free.contains(&i) && !ambiguous[i] && s.is_some_and(|s| s <= max_joint_sigma);
+            let angle = wrap(best.point.angles[i]);
+            let beyond = free.contains(&i) && beyond_limits(joint, angle, s);
+            let determined = free.contains(&i)
+                && !ambiguous[i]
+                && !beyond
+                && s.is_some_and(|s| s <= max_joint_sigma);
             Some(JointEstimate {
-                angle: wrap(best.point.angles[i]),
+                angle,
                 sigma: s,
+                beyond_limits: beyond,
                 determined,
                 source: if free.contains(&i) {
                     start[i].1
