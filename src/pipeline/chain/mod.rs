@@ -1206,6 +1206,30 @@ mod tests {
         (camera, camera_pose, observed)
     }
 
+    /// `identify` on one photo told the base (`robot`'s first module) and how many modules
+    /// the robot has, its tree asserted to be `robot`'s chain.
+    fn identify_whole(
+        robot: &Robot,
+        camera: &Camera,
+        observed: &[ObservedModule],
+        catalog: &Catalog,
+        params: &ChainParams,
+    ) -> ChainResult {
+        let result = identify(
+            &one(camera),
+            observed,
+            catalog,
+            params,
+            robot.modules[0].serial.as_deref(),
+            Some(&Expectation::Modules(robot.modules.len())),
+        );
+        assert_eq!(
+            result.tree.as_ref().expect("a tree").robot.chain(),
+            robot.chain()
+        );
+        result
+    }
+
     /// `result` is `complete` and the chain of `robot`.
     fn assert_complete_and_exact(result: &ChainResult, robot: &Robot) {
         assert_eq!(
@@ -1594,17 +1618,7 @@ mod tests {
             .iter_mut()
             .for_each(|c| c[0] += 30.0);
         let params = ChainParams::default();
-        let expect = Expectation::Modules(robot.modules.len());
-        let views = one(&camera);
-        let result = identify(
-            &views,
-            &observed,
-            &catalog,
-            &params,
-            Some("I-000"),
-            Some(&expect),
-        );
-        assert_eq!(result.tree.as_ref().unwrap().robot.chain(), robot.chain());
+        let result = identify_whole(&robot, &camera, &observed, &catalog, &params);
         let refined = result.refined.as_ref().unwrap();
         assert!(refined.rms > params.max_fit_rms, "fit {} px", refined.rms);
         assert_eq!(result.status, ChainStatus::Partial);
@@ -1662,16 +1676,7 @@ mod tests {
         // photo shows its angle whatever its limits.
         for (angle, past) in [(limit - 0.04, false), (limit + 0.044, true)] {
             let (robot, angles, camera, observed) = seen(&catalog, "I-I0-A0-g0", angle, 0.6);
-            let expect = Expectation::Modules(robot.modules.len());
-            let result = identify(
-                &one(&camera),
-                &observed,
-                &catalog,
-                &params,
-                Some("I-000"),
-                Some(&expect),
-            );
-            assert_eq!(result.tree.as_ref().unwrap().robot.chain(), robot.chain());
+            let result = identify_whole(&robot, &camera, &observed, &catalog, &params);
             let refined = result.refined.as_ref().unwrap();
             for i in [0, 1] {
                 let joint = joint_at_truth(refined, &angles, i);
@@ -2125,17 +2130,8 @@ mod tests {
             ambiguity_margin: 1e6,
             ..ChainParams::default()
         };
-        let base = robot.modules[0].serial.as_deref();
-        let result = identify(
-            &one(&camera),
-            &observed,
-            &catalog,
-            &params,
-            base,
-            Some(&Expectation::Modules(robot.modules.len())),
-        );
-        let tree = result.tree.as_ref().expect("a tree");
-        assert_eq!(tree.robot.chain(), robot.chain());
+        let result = identify_whole(&robot, &camera, &observed, &catalog, &params);
+        let tree = result.tree.as_ref().unwrap();
         // Eq. 3 alone leaves other trees within the margin ...
         let (forests, _) = search::best_forests(
             &observed,
@@ -2148,7 +2144,7 @@ mod tests {
             &result.candidates,
             &forests,
             tree,
-            base,
+            robot.modules[0].serial.as_deref(),
             &catalog,
             &params,
         );
