@@ -3105,7 +3105,8 @@ components:
             tag fits its mirror pose too, so either pose would place the camera; left out.
             `settled_by_chain`: as `one_ambiguous_link`, but placed each way only one way (or
             ways that agree on every connection and joint) let the chain fit every photo within
-            the fit limit, with the photos placed before keeping their fit, and place more
+            the fit limit (all corners together, and this photo's own corners unless the others fit as
+            poorly), with the photos placed before keeping their fit, and place more
             modules than without it: placed that way.
             `moved`: two or more shared links do not fit where the
             other photos put them (or fewer than two fit): the robot moved between photos, or

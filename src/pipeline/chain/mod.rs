@@ -1606,6 +1606,31 @@ mod tests {
     }
 
     #[test]
+    fn a_photo_the_chain_would_settle_is_left_out_when_its_own_tags_do_not_fit() {
+        let catalog = catalog();
+        let (_, first, mut second) = a_photo_and_one_sharing_only_the_adapter(&catalog);
+        give_the_adapter_a_mirror_pose(&mut second);
+        // The gripper's tags in the second photo read 9 px aside (its link pose as it was):
+        // the chain joins it as before, and over all corners fits within the limit, but that
+        // photo's own tags it cannot place.
+        let gripper = second.2.iter_mut().find(|m| m.spec.code == "g").unwrap();
+        for tag in gripper.links.values_mut().flat_map(|l| l.tags.iter_mut()) {
+            tag.observation.corners.iter_mut().for_each(|c| c[0] += 9.0);
+        }
+        let photos = seen_by(&[&first, &second]);
+        let params = ChainParams::default();
+        let fused = fuse::fuse(&photos, &params);
+        let (fused, result) =
+            fuse::identify(&photos, fused, &catalog, &params, Some("I-000"), None);
+        assert_eq!(
+            fused.photos[1].registration,
+            fuse::Registration::OneAmbiguousLink
+        );
+        assert_eq!(result.status, ChainStatus::Partial, "{:?}", result.warnings);
+        assert!(result.tree.as_ref().unwrap().observed.len() < 5);
+    }
+
+    #[test]
     fn a_fit_too_poor_to_be_complete_asks_for_a_photo_of_the_module_that_fits_worst() {
         let catalog = catalog();
         let (robot, _, camera, mut observed) = seen(&catalog, "I-T0-T90-A0-g0", 0.3, 0.9);

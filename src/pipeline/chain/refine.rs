@@ -14,7 +14,7 @@ use crate::model::kinematics::KinematicPlan;
 use crate::pipeline::pose::{self, TagObservation, perturb, pose_difference_step, rms};
 
 /// Pixels: the floor on the corner noise used for the joint angles' σ.
-const MIN_CORNER_SIGMA: f64 = 0.1;
+pub const MIN_CORNER_SIGMA: f64 = 0.1;
 
 /// Where a joint angle's first estimate came from.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
@@ -120,7 +120,7 @@ const SCAN_PASSES: usize = 4;
 const VALLEY_SEPARATION: f64 = 0.2;
 /// A runner-up valley within this many residual variances of the best makes the joint
 /// ambiguous (about three standard deviations).
-const RIVAL_CHI2: f64 = 9.0;
+pub const RIVAL_CHI2: f64 = 9.0;
 /// A chain has more parameters than a link and starts further off; it stops a little sooner
 /// relative to its cost.
 const CHAIN_SOLVER: least_squares::Settings = least_squares::Settings {
