@@ -1743,6 +1743,14 @@ mod tests {
             "1.5 σ short"
         );
         assert!(refine::beyond_limits(&joint, 0.45, None), "no σ: no slack");
+        assert!(
+            !refine::beyond_limits(&joint, 6.0 + 1e-12, None),
+            "on the limit"
+        );
+        // Solved onto its limit with nothing in the image to fix it, a hair past by rounding.
+        let unfixed = Some(f64::INFINITY);
+        assert!(!refine::beyond_limits(&joint, 6.0 + 1e-12, unfixed));
+        assert!(!refine::beyond_limits(&joint, 0.2, unfixed));
     }
 
     #[test]

@@ -46,9 +46,15 @@ pub const LIMIT_SIGMAS: f64 = 3.0;
 
 /// Whether `angle` (wrapped to (−π, π]) with standard deviation `sigma` lies past `joint`'s
 /// limits by more than [`LIMIT_SIGMAS`] σ. A turn of a whole revolution is no turn: an angle
-/// within the range a revolution round is within it.
+/// within the range a revolution round is within it. An angle the image does not fix (σ
+/// infinite) says nothing of where the joint stands: it is not past them (the matings solve
+/// such a joint within its limits, and it may rest on one).
 pub fn beyond_limits(joint: &crate::catalog::Joint, angle: f64, sigma: Option<f64>) -> bool {
-    let slack = LIMIT_SIGMAS * sigma.filter(|s| s.is_finite()).unwrap_or(0.0);
+    if sigma.is_some_and(|s| !s.is_finite()) {
+        return false;
+    }
+    // Rounding, where no σ gives slack: an angle solved onto a limit reads a hair past it.
+    let slack = (LIMIT_SIGMAS * sigma.unwrap_or(0.0)).max(1e-9);
     ![0.0, -1.0, 1.0]
         .map(|n| angle + n * std::f64::consts::TAU)
         .iter()
