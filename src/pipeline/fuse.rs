@@ -429,33 +429,6 @@ pub fn identify(
             .as_ref()
             .is_some_and(|r| r.rms <= params.max_fit_rms)
     };
-    // A photo placed only by the chain's say-so is held to the fit in itself, not only as
-    // part of all the corners: its tags are the one check that the chain it settled is right.
-    // It must not fit both over the limit and worse than the other photos by more than
-    // `refine::RIVAL_CHI2` of their corner variance (a noisy photo fits no better than its
-    // noise, and its siblings share that noise). Five far photos of a robot with two small
-    // links unseen between two others had joined those two at 1.8 px RMS over all,
-    // `complete`, while the photo settled that way, the one to show both ends of the gap, fit
-    // 3.7 px off, against 0.1–0.3 px for the others.
-    let fits_photo = |on_trial: &Fused, c: &ChainResult, photo: usize| {
-        let (Some(view), Some(r)) = (on_trial.photos[photo].view, c.refined.as_ref()) else {
-            return false;
-        };
-        let mean_square = |of: &dyn Fn(usize) -> bool| {
-            let squares: Vec<f64> = r
-                .tag_rms
-                .iter()
-                .filter(|t| of(t.view))
-                .map(|t| t.rms * t.rms)
-                .collect();
-            (!squares.is_empty()).then(|| squares.iter().sum::<f64>() / squares.len() as f64)
-        };
-        let (Some(own), others) = (mean_square(&|v| v == view), mean_square(&|v| v != view)) else {
-            return false;
-        };
-        let others = others.unwrap_or(0.0).max(refine::MIN_CORNER_SIGMA.powi(2));
-        own.sqrt() <= params.max_fit_rms || own / others <= refine::RIVAL_CHI2
-    };
     let first = read(&fused);
     let (mut fused, mut chain) = match first
         .refined
@@ -493,7 +466,7 @@ pub fn identify(
             })
             .filter(|(_, on_trial, reading)| {
                 fits(reading)
-                    && fits_photo(on_trial, reading, photo)
+                    && fits_itself(on_trial, reading, photo, params.max_fit_rms)
                     && placed(reading) > placed(&chain)
                     && keeps_fit((&fused, &chain), (on_trial, reading))
             })
@@ -511,6 +484,35 @@ pub fn identify(
         }
     }
     (fused, chain)
+}
+
+/// Whether `photo`, placed only by the chain's say-so, fits the chain `after` in itself, not
+/// only as part of all the corners: its tags are the one check that the chain it settled is
+/// right. It must not fit both over `max_fit_rms` and worse than the other photos by more than
+/// `refine::RIVAL_CHI2` of their corner variance (a noisy photo fits no better than its
+/// noise, and its siblings share that noise). Five far photos of a robot with two small links
+/// unseen between two others had joined those two at 1.8 px RMS over all, `complete`, while
+/// the photo settled that way, the one to show both ends of the gap, fit 3.7 px off, against
+/// 0.1–0.3 px for the others.
+fn fits_itself(after: &Fused, chain: &ChainResult, photo: usize, max_fit_rms: f64) -> bool {
+    let (Some(view), Some(r)) = (after.photos[photo].view, chain.refined.as_ref()) else {
+        return false;
+    };
+    // Every tag has its four corners, so the mean of the tags' squared RMS is the corners'.
+    let mean_square = |of: &dyn Fn(usize) -> bool| {
+        let squares: Vec<f64> = r
+            .tag_rms
+            .iter()
+            .filter(|t| of(t.view))
+            .map(|t| t.rms * t.rms)
+            .collect();
+        (!squares.is_empty()).then(|| squares.iter().sum::<f64>() / squares.len() as f64)
+    };
+    let (Some(own), others) = (mean_square(&|v| v == view), mean_square(&|v| v != view)) else {
+        return false;
+    };
+    let others = others.unwrap_or(0.0).max(refine::MIN_CORNER_SIGMA.powi(2));
+    own.sqrt() <= max_fit_rms || own / others <= refine::RIVAL_CHI2
 }
 
 /// Whether the photos placed `before` fit the chain `after` (with one more photo placed) about

@@ -55,10 +55,16 @@ pub fn beyond_limits(joint: &crate::catalog::Joint, angle: f64, sigma: Option<f6
     }
     // Rounding, where no σ gives slack: an angle solved onto a limit reads a hair past it.
     let slack = (LIMIT_SIGMAS * sigma.unwrap_or(0.0)).max(1e-9);
-    ![0.0, -1.0, 1.0]
+    within_turns(angle, joint.lower - slack, joint.upper + slack).is_none()
+}
+
+/// `angle` taken a whole revolution or two round, where that lies within `[lower, upper]`
+/// (a turn of a whole revolution is no turn; a joint's range need not lie within ±π).
+fn within_turns(angle: f64, lower: f64, upper: f64) -> Option<f64> {
+    [0.0, -1.0, 1.0, -2.0, 2.0]
         .map(|n| angle + n * std::f64::consts::TAU)
-        .iter()
-        .any(|a| (joint.lower - slack..=joint.upper + slack).contains(a))
+        .into_iter()
+        .find(|a| (lower..=upper).contains(a))
 }
 
 /// One observed tag's fit after refinement.
@@ -774,12 +780,8 @@ fn scan_joint(
                 // where its range holds it, whichever revolution that is.
                 let turned = here.angles[k] - sign * (theta - here.angles[j]);
                 let limits = problem.robot.modules[k].spec.joint.as_ref();
-                let Some(within) = limits.and_then(|l| {
-                    [0.0, -1.0, 1.0, -2.0, 2.0]
-                        .map(|n| turned + n * std::f64::consts::TAU)
-                        .into_iter()
-                        .find(|a| (l.lower..=l.upper).contains(a))
-                }) else {
+                let Some(within) = limits.and_then(|l| within_turns(turned, l.lower, l.upper))
+                else {
                     return (here.clone(), f64::INFINITY);
                 };
                 angles[k] = within;
