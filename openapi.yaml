@@ -3312,7 +3312,11 @@ components:
         `deblurred`. When no photo measured a blur, each photo on which no tag decodes is in
         turn deconvolved by 2.2, 2.9, 3.9, 5.3 and 7.1 px and read at decimate 2 (one pass
         each, with the σ tried as `deblurred`) until a tag decodes; the blur measured on that
-        tag then reads every such photo as above. With `decimate`, one pass at that decimation over the whole image.
+        tag then reads every such photo as above. A photo larger than 4 MP whose sharpest
+        edges are blurred over several pixels is read by this rule on a copy reduced by 2, 3
+        or 4 (`reduced`; sharpened where bits read faintly, never deconvolved), and its tags
+        then read again at full resolution in a window each (a last pass without `reduced`).
+        With `decimate`, one pass at that decimation over the whole image.
       type: array
       items:
         type: object
@@ -3359,6 +3363,15 @@ components:
               the σ tried in the search for a blur when no photo measured one.
             type: number
             exclusiveMinimum: 0
+          reduced:
+            description: |
+              Present on a pass over a copy of the photo reduced by this factor (each pixel the
+              mean of a square of them), because its sharpest edges showed no detail finer
+              (the README's "Automatic decimation", step 0). The pass's `decimate`, `regions`
+              and `sharpened` are in the photo's terms (the copy's decimation times this).
+            type: integer
+            minimum: 2
+            maximum: 4
     DetectionAnswer:
       type: object
       additionalProperties: false

@@ -33,6 +33,25 @@ pub fn scene_in(
     distance: Option<f64>,
     seed: u64,
 ) -> BenchScene {
+    scene_with(
+        catalog,
+        chain,
+        (width, height),
+        distance,
+        seed,
+        Nuisances::default(),
+    )
+}
+
+/// A scene of `chain` built from `catalog`, with `nuisances`.
+pub fn scene_with(
+    catalog: &Catalog,
+    chain: &str,
+    (width, height): (u32, u32),
+    distance: Option<f64>,
+    seed: u64,
+    nuisances: Nuisances,
+) -> BenchScene {
     let robot = Robot::from_assembly(&parse(chain).unwrap().assembly, catalog).unwrap();
     let tags = numbered_tags(&robot);
     let angles: Vec<f64> = (0..robot.modules.len())
@@ -51,7 +70,7 @@ pub fn scene_in(
         tags,
         camera,
         camera_pose,
-        nuisances: Nuisances::default(),
+        nuisances,
         distractor_ids: Vec::new(),
         supersample: 2,
         seed,

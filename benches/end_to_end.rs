@@ -22,6 +22,7 @@ use chainsight::pipeline::detect::{
 use chainsight::pipeline::intake::{Limits, intake};
 use chainsight::pipeline::lookup::{Resolved, TagInventory};
 use chainsight::pipeline::{self, Cancel, Context, PhotoOptions, View};
+use chainsight::render::Nuisances;
 use serde_json::{Value, json};
 
 const LIMITS: Limits = Limits {
@@ -69,7 +70,19 @@ fn base_of(robot: &chainsight::model::Robot) -> String {
 }
 
 fn rendered(label: &str, chain: &str, size: (u32, u32), distance: Option<f64>, seed: u64) -> Case {
-    let scene = common::scene(chain, size.0, size.1, distance, seed);
+    rendered_with(label, chain, size, distance, seed, Nuisances::default())
+}
+
+fn rendered_with(
+    label: &str,
+    chain: &str,
+    size: (u32, u32),
+    distance: Option<f64>,
+    seed: u64,
+    nuisances: Nuisances,
+) -> Case {
+    let catalog: Catalog = DefaultCatalog::load().unwrap().into();
+    let scene = common::scene_with(&catalog, chain, size, distance, seed, nuisances);
     let tags = common::numbered_tags(&scene.robot);
     let corners = scene
         .truth
@@ -352,6 +365,18 @@ fn main() {
             rendered("12 MP arm, far", arm, (4000, 3000), Some(2.0), 1),
             rendered("12 MP biped, near", biped, (4000, 3000), Some(0.8), 2),
             rendered("12 MP biped, far", biped, (4000, 3000), Some(2.5), 3),
+            // Defocused: a photo whose optics carry less than its pixel count.
+            rendered_with(
+                "12 MP arm, near, defocused 3 px",
+                arm,
+                (4000, 3000),
+                Some(0.45),
+                0,
+                Nuisances {
+                    defocus_sigma: 3.0,
+                    ..Nuisances::default()
+                },
+            ),
             rendered("1 MP arm", arm, (1152, 864), None, 4),
             rendered("1 MP biped", biped, (1152, 864), None, 5),
         ];

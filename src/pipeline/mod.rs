@@ -213,6 +213,7 @@ fn examine_decoded(
                 tags: found.len(),
                 sharpened: None,
                 deblurred: None,
+                reduced: None,
             };
             (found, vec![pass])
         }

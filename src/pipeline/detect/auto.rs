@@ -66,7 +66,8 @@ use image::GrayImage;
 use serde::Serialize;
 
 use super::{
-    AprilTagDetector, Detection, LIBRARY_CONTRAST, deblur, sharpen, sort_detections, upscale,
+    AprilTagDetector, Detection, LIBRARY_CONTRAST, deblur, reduce, sharpen, sort_detections,
+    upscale,
 };
 use crate::model::Catalog;
 
@@ -139,6 +140,30 @@ pub struct DetectionPass {
     /// The blur's σ in pixels, for a pass over a copy deconvolved by it (see `deblur`).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub deblurred: Option<f64>,
+    /// The factor the photo was reduced by before this pass, where its edges said it could be
+    /// (see `reduce`); the pass's figures are then the photo's (regions and widths in its
+    /// pixels, the decimation times this).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub reduced: Option<u32>,
+}
+
+impl DetectionPass {
+    /// The same pass over a copy reduced by `f`, in the photo's terms.
+    fn enlarged(self, f: u32) -> Self {
+        let scale = f64::from(f);
+        DetectionPass {
+            decimate: self.decimate * f as f32,
+            regions: self
+                .regions
+                .into_iter()
+                .map(|Region(r)| Region(r.map(|v| v * f)))
+                .collect(),
+            sharpened: self.sharpened.map(|w| w * scale),
+            deblurred: self.deblurred.map(|s| s * scale),
+            reduced: Some(f),
+            ..self
+        }
+    }
 }
 
 /// What the catalog says of the sizes of tags and modules, the rule's scale.
@@ -317,6 +342,7 @@ fn pass(
         tags: found.len(),
         sharpened: None,
         deblurred: None,
+        reduced: None,
     });
     found
 }
@@ -324,35 +350,101 @@ fn pass(
 /// Tags of the image at the decimation chosen from the tags found (see the module's text), with
 /// the passes that found them. `sizes` gives the side in metres of the IDs the inventory knows
 /// among those it is asked. The detector's other settings are the configured ones.
+///
+/// A photo too large to deconvolve whole whose sharpest edges are blurred over several pixels
+/// is read by that rule, without its blur check, on a copy reduced to the resolution its
+/// sharpness carries (see `reduce`), and its tags and passes are taken back to its pixels.
 pub fn detect(
     detector: &mut AprilTagDetector,
     gray: &GrayImage,
     scale: Option<TagScale>,
     sizes: &mut dyn FnMut(&[u32]) -> HashMap<u32, f64>,
 ) -> (Vec<Detection>, Vec<DetectionPass>) {
-    read(detector, gray, scale, sizes, true)
+    // A photo small enough to deconvolve is read at its own resolution, its blur undone there.
+    let f = if deblurrable(gray) {
+        1
+    } else {
+        reduce::factor(gray)
+    };
+    if f == 1 {
+        let (found, passes) = read(detector, gray, scale, sizes, COARSE_DECIMATE, Blur::Undo);
+        return (sorted(found), passes);
+    }
+    // The first pass at the photo's coarse decimation still (the copy holds what that reading
+    // saw), or the copy's full resolution where it is reduced further. Bits read faintly are
+    // sharpened, as on a photo too large to deconvolve, which the copy stands for: blur mixes
+    // cells however many pixels they span (and on the real photos scaled up five times a
+    // Wiener pass over the copy took 100–200 ms for one tag more).
+    let copy = reduce::reduced(gray, f);
+    let first = (COARSE_DECIMATE / f as f32).max(1.0);
+    let (found, passes) = read(detector, &copy, scale, sizes, first, Blur::Sharpen);
+    let mut passes: Vec<DetectionPass> = passes.into_iter().map(|p| p.enlarged(f)).collect();
+    // Coarse to fine again: each tag read once more at the photo's full resolution in a window
+    // around it, at the lowest floor the copy was read at, so that its corners are those of a
+    // full-resolution reading wherever one decodes it (the copy's elsewhere); but not those
+    // found on the sharpened copy, whose corners are the nearer (see `sharpen`).
+    let mut found: Vec<(Detection, f32)> = found
+        .into_iter()
+        .map(|(t, read_at)| (reduce::enlarged(t, f), read_at))
+        .collect();
+    let contrast = passes.iter().map(|p| p.contrast).min();
+    let unfiltered: Vec<usize> = (0..found.len())
+        .filter(|&k| found[k].1 != FILTERED)
+        .collect();
+    read_again(
+        detector,
+        gray,
+        &mut found,
+        &unfiltered,
+        contrast.unwrap_or(LIBRARY_CONTRAST),
+        &mut passes,
+    );
+    detector.detector.set_decimation(detector.config.decimate);
+    detector.set_min_contrast(LIBRARY_CONTRAST);
+    (sorted(found), passes)
 }
 
-/// [`detect`], with the blur check (the last step) only where `check_blur`: a copy already
-/// deconvolved is not deconvolved again.
+/// The mark [`read`] gives a tag found on a sharpened or deconvolved copy (its corners are the
+/// copy's and are not read again; a decimation is never 0).
+const FILTERED: f32 = 0.0;
+
+/// What [`read`] does when the tags found read their bits faintly (see the module's text).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Blur {
+    /// Nothing: the image is a deconvolved copy already.
+    Leave,
+    /// Reads a sharpened copy of the robot's part.
+    Sharpen,
+    /// Reads a copy deconvolved by the blur measured, where the part is small enough, and a
+    /// sharpened one elsewhere.
+    Undo,
+}
+
+/// [`detect`]'s rule on `gray` as it is, the first pass at decimate `first` (the coarse
+/// decimation, or finer on a reduced copy) and the blur check (the last step) only where
+/// `blur` says so (a copy already deconvolved is not deconvolved again). Each tag with the
+/// decimation it was read at, [`FILTERED`] for those found on a sharpened or deconvolved copy.
 fn read(
     detector: &mut AprilTagDetector,
     gray: &GrayImage,
     scale: Option<TagScale>,
     sizes: &mut dyn FnMut(&[u32]) -> HashMap<u32, f64>,
-    check_blur: bool,
-) -> (Vec<Detection>, Vec<DetectionPass>) {
+    first: f32,
+    blur: Blur,
+) -> (Vec<(Detection, f32)>, Vec<DetectionPass>) {
     let configured = detector.config.decimate;
     let whole = Region::whole(gray);
     let mut passes = Vec::new();
     // The decimation and contrast floor of the last whole-image pass, and each tag found with
     // the decimation it was read at.
-    let mut read_at = (COARSE_DECIMATE, CLEAR_CONTRAST);
+    let mut read_at = (first, CLEAR_CONTRAST);
     let mut found = pass(detector, gray, read_at, vec![whole], &mut passes);
     // Nothing found leaves nothing to scale from: the whole image is read finer, at the
     // library's floor, in turn until a reading finds a tag, and the rule then scales from what
-    // that reading found.
-    for finer in FINER_DECIMATIONS {
+    // that reading found. (A first pass at decimate 1 is read again there at that floor.)
+    let mut retries = FINER_DECIMATIONS.map(|d| d.min(first)).to_vec();
+    retries.dedup();
+    for finer in retries {
         if !found.is_empty() {
             break;
         }
@@ -371,12 +463,13 @@ fn read(
         contrast = needed_contrast(&robot, gray);
         let region = robot_region(&robot, scale, gray).aligned();
         let mut region_read_at = read_at.0;
-        if needed < f64::from(read_at.0) || contrast < read_at.1 {
-            let fine = match needed {
-                n if n >= f64::from(read_at.0) => read_at.0,
-                n if n >= 1.5 => 1.5,
-                _ => 1.0,
-            };
+        let fine = match needed {
+            n if n >= f64::from(read_at.0) => read_at.0,
+            n if n >= 1.5 => 1.5,
+            _ => 1.0,
+        };
+        // (Not again at the same settings: a first pass at decimate 1 is already the finest.)
+        if fine < read_at.0 || contrast < read_at.1 {
             let finer = pass(detector, gray, (fine, contrast), vec![region], &mut passes);
             found.retain(|(c, _)| !finer.iter().any(|(f, _)| same_tag(f, c)));
             found.extend(finer);
@@ -398,11 +491,12 @@ fn read(
                 tags: new.len(),
                 sharpened: None,
                 deblurred: None,
+                reduced: None,
             });
             // Their corners are the copy's: finer than a full-resolution reading of the image.
             found.extend(new.into_iter().map(|d| (d, 1.0)));
         }
-        blur_check = check_blur.then_some((region, region_read_at, needed));
+        blur_check = (blur != Blur::Leave).then_some((region, region_read_at, needed));
     }
     // Coarse to fine: every tag not read at full resolution is read again there, in a window
     // around it, so that its corners are those of a full-resolution pass.
@@ -432,7 +526,7 @@ fn read(
             // The blur measured on the least clear tag is undone by its Wiener filter where
             // the region and the tag are small enough to deconvolve and to measure it on;
             // elsewhere the unsharp mask steepens it.
-            let sigma = deblur::affordable(region, gray)
+            let sigma = (blur == Blur::Undo && deblur::affordable(region, gray))
                 .then(|| deblur::blur_sigma(least_clear, gray))
                 .flatten();
             // Deconvolved, the copy is sharp again: read as finely as the region was.
@@ -457,18 +551,24 @@ fn read(
                 tags: new.len(),
                 sharpened: sigma.is_none().then_some(width),
                 deblurred: sigma,
+                reduced: None,
             });
             // With the copy's corners: on a blurred image they are nearer the truth than a
             // reading of the unaltered image's (see `sharpen` and `deblur`), so they are not
             // read again there.
-            found.extend(new.into_iter().map(|d| (d, 1.0)));
+            found.extend(new.into_iter().map(|d| (d, FILTERED)));
         }
     }
     detector.detector.set_decimation(configured);
     detector.set_min_contrast(LIBRARY_CONTRAST);
+    (found, passes)
+}
+
+/// The tags `read` found, in one order.
+fn sorted(found: Vec<(Detection, f32)>) -> Vec<Detection> {
     let mut tags: Vec<Detection> = found.into_iter().map(|(d, _)| d).collect();
     sort_detections(&mut tags);
-    (tags, passes)
+    tags
 }
 
 /// Whether a photo on which no tag decoded can be read again deconvolved by a blur measured
@@ -496,11 +596,11 @@ pub fn detect_deblurred(
     let Some(copy) = copy else {
         return (Vec::new(), Vec::new());
     };
-    let (tags, mut passes) = read(detector, &copy, scale, sizes, false);
+    let (found, mut passes) = read(detector, &copy, scale, sizes, COARSE_DECIMATE, Blur::Leave);
     for pass in &mut passes {
         pass.deblurred = Some(sigma);
     }
-    (tags, passes)
+    (sorted(found), passes)
 }
 
 /// The blurs, pixels, a photo on which nothing decodes is deconvolved by in turn when no photo
@@ -587,6 +687,7 @@ fn read_again(
         tags: read_again,
         sharpened: None,
         deblurred: None,
+        reduced: None,
     });
 }
 
@@ -925,9 +1026,18 @@ pub(super) mod tests {
         // both allow decimate 4 (the smaller tag's 80 px clear the limit there, seen as
         // steeply as the rule provides for), and the copy read there finds the tag the blur
         // hid.
+        // Sharp bars in a corner keep the photo at full resolution (see `reduce`).
         let (pair, mut detector) = blurred_pair(100.0, 80.0, 6.25);
         let mut image = GrayImage::from_pixel(2100, 2100, image::Luma([140]));
         image::imageops::replace(&mut image, &pair, 600, 900);
+        for x in (40..240).step_by(10) {
+            imageproc::drawing::draw_filled_rect_mut(
+                &mut image,
+                imageproc::rect::Rect::at(x, 40).of_size(4, 200),
+                image::Luma([20]),
+            );
+        }
+        assert_eq!(reduce::factor(&image), 1);
         let (found, passes) = detect(&mut detector, &image, None, &mut |_| HashMap::new());
         let ids: Vec<u32> = found.iter().map(|d| d.id).collect();
         assert_eq!(ids, vec![3, 5], "passes: {passes:?}");
@@ -949,6 +1059,41 @@ pub(super) mod tests {
         assert_eq!(ids, vec![3, 5], "passes: {passes:?}");
         let sharpened = passes.iter().find(|p| p.sharpened.is_some()).unwrap();
         assert_eq!(sharpened.decimate, 2.0, "passes: {passes:?}");
+    }
+
+    #[test]
+    fn a_blurred_photo_too_large_to_deconvolve_is_read_reduced_with_full_resolution_corners() {
+        // The same blurred pair alone in the large photo: nothing in it is sharper than the
+        // blur, so it is read on a copy a quarter its width, where the sharpened pass still
+        // finds the tag the blur hid; the tag that decodes at full resolution has the corners
+        // of a full-resolution reading.
+        let (pair, mut detector) = blurred_pair(100.0, 80.0, 6.25);
+        let mut image = GrayImage::from_pixel(2100, 2100, image::Luma([140]));
+        image::imageops::replace(&mut image, &pair, 600, 900);
+        assert_eq!(reduce::factor(&image), 4);
+        let (found, passes) = detect(&mut detector, &image, None, &mut |_| HashMap::new());
+        let ids: Vec<u32> = found.iter().map(|d| d.id).collect();
+        assert_eq!(ids, vec![3, 5], "passes: {passes:?}");
+        let (windows, copy) = passes.split_last().unwrap();
+        assert!(copy.iter().all(|p| p.reduced == Some(4)), "{passes:?}");
+        assert!(copy.iter().any(|p| p.sharpened.is_some()), "{passes:?}");
+        // In the photo's terms: the first pass at the photo's coarse decimation or coarser.
+        assert!(copy[0].decimate >= COARSE_DECIMATE, "{passes:?}");
+        assert_eq!(copy[0].regions, vec![Region([0, 0, 2100, 2100])]);
+        // Only tag 3 was read again, at full resolution (tag 5, found on the sharpened copy,
+        // keeps its corners from there).
+        assert_eq!((windows.decimate, windows.reduced), (1.0, None));
+        assert_eq!((windows.regions.len(), windows.tags), (1, 1), "{passes:?}");
+        detector.detector.set_decimation(1.0);
+        let full = detector.detect(&image);
+        assert_eq!(full.len(), 1);
+        let distance = (0..4)
+            .map(|k| side(full[0].corners[k], found[0].corners[k]))
+            .fold(0.0, f64::max);
+        assert!(
+            distance < 0.1,
+            "tag 3's corners {distance} px from full resolution"
+        );
     }
 
     #[test]

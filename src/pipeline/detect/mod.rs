@@ -3,6 +3,7 @@
 
 pub mod auto;
 pub mod deblur;
+pub mod reduce;
 pub mod sharpen;
 pub mod upscale;
 
