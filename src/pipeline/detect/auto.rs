@@ -56,6 +56,16 @@
 //! ([`detect_deblurred`]), or, where none measured one, by the blur searched for on it
 //! ([`search_blur`]).
 //!
+//! A large blurred photo. A photo too large to deconvolve whole whose sharpest edges are
+//! blurred over several pixels holds no detail that a copy reduced by about that much loses
+//! (see `reduce`, which measures it): the rule reads that copy instead, its first pass at the
+//! photo's coarse decimation (the copy's 1 where it is reduced by 2 or more: the same
+//! decimated image), faint bits sharpened, never deconvolved (the copy stands for a photo too
+//! large for the filter). Then every tag not found on the sharpened copy is read again at the
+//! photo's full resolution in a window around it, so that its corners are a full-resolution
+//! reading's wherever one decodes it (on a render defocused 3 px, half the corner error of the
+//! copy's own).
+//!
 //! Tags farther from the camera than the farthest found, or seen more steeply than
 //! [`STEEPEST_VIEW_DEG`], may be missed; send `decimate` to read the whole image at one
 //! decimation.
@@ -352,8 +362,8 @@ fn pass(
 /// among those it is asked. The detector's other settings are the configured ones.
 ///
 /// A photo too large to deconvolve whole whose sharpest edges are blurred over several pixels
-/// is read by that rule, without its blur check, on a copy reduced to the resolution its
-/// sharpness carries (see `reduce`), and its tags and passes are taken back to its pixels.
+/// is read by that rule on a copy reduced to the resolution its sharpness carries (see
+/// `reduce` and the module's text), and its tags and passes are taken back to its pixels.
 pub fn detect(
     detector: &mut AprilTagDetector,
     gray: &GrayImage,
