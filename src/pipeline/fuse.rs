@@ -498,21 +498,20 @@ fn fits_itself(after: &Fused, chain: &ChainResult, photo: usize, max_fit_rms: f6
     let (Some(view), Some(r)) = (after.photos[photo].view, chain.refined.as_ref()) else {
         return false;
     };
-    // Every tag has its four corners, so the mean of the tags' squared RMS is the corners'.
-    let mean_square = |of: &dyn Fn(usize) -> bool| {
-        let squares: Vec<f64> = r
-            .tag_rms
-            .iter()
-            .filter(|t| of(t.view))
-            .map(|t| t.rms * t.rms)
-            .collect();
-        (!squares.is_empty()).then(|| squares.iter().sum::<f64>() / squares.len() as f64)
-    };
-    let (Some(own), others) = (mean_square(&|v| v == view), mean_square(&|v| v != view)) else {
+    let Some(own) = r.view_rms.get(view).copied().flatten() else {
         return false;
     };
-    let others = others.unwrap_or(0.0).max(refine::MIN_CORNER_SIGMA.powi(2));
-    own.sqrt() <= max_fit_rms || own / others <= refine::RIVAL_CHI2
+    // The other photos' corners together: every tag has its four, so the mean of their tags'
+    // squared RMS is the corners'.
+    let squares: Vec<f64> = r
+        .tag_rms
+        .iter()
+        .filter(|t| t.view != view)
+        .map(|t| t.rms * t.rms)
+        .collect();
+    let others = (squares.iter().sum::<f64>() / squares.len().max(1) as f64)
+        .max(refine::MIN_CORNER_SIGMA.powi(2));
+    own <= max_fit_rms || own * own / others <= refine::RIVAL_CHI2
 }
 
 /// Whether the photos placed `before` fit the chain `after` (with one more photo placed) about

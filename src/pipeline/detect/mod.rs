@@ -25,6 +25,18 @@ pub struct Detection {
     pub center: [f64; 2],
 }
 
+impl Detection {
+    /// The same tag with its corners and centre taken to other pixels by `to`: from a copy of
+    /// the image (shifted, enlarged or reduced) back to the image's.
+    pub fn mapped(self, to: impl Fn([f64; 2]) -> [f64; 2]) -> Self {
+        Detection {
+            corners: self.corners.map(&to),
+            center: to(self.center),
+            ..self
+        }
+    }
+}
+
 /// Detector settings; the defaults are the ones measured best in the README's sweep.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
@@ -340,11 +352,7 @@ impl AprilTagDetector {
     ) -> Vec<Detection> {
         self.detect_region(copy, Region::whole(copy))
             .into_iter()
-            .map(|d| Detection {
-                corners: d.corners.map(&to_image),
-                center: to_image(d.center),
-                ..d
-            })
+            .map(|d| d.mapped(&to_image))
             .collect()
     }
 

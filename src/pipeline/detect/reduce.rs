@@ -164,12 +164,7 @@ pub fn reduced(gray: &GrayImage, f: u32) -> GrayImage {
 /// pixels `f k` to `f (k + 1)` of the photo).
 pub fn enlarged(tag: Detection, f: u32) -> Detection {
     let f = f64::from(f);
-    let up = |p: [f64; 2]| [p[0] * f, p[1] * f];
-    Detection {
-        corners: tag.corners.map(up),
-        center: up(tag.center),
-        ..tag
-    }
+    tag.mapped(|p| [p[0] * f, p[1] * f])
 }
 
 #[cfg(test)]
