@@ -134,28 +134,46 @@ fn ten_to_ninety(run: &[u8]) -> f64 {
 /// `gray` reduced by `f`: each pixel the rounded mean of an `f` × `f` square (the last
 /// partial row and column of squares left out).
 pub fn reduced(gray: &GrayImage, f: u32) -> GrayImage {
-    let f = f.clamp(1, MAX_FACTOR) as usize;
-    let (w, h) = (gray.width() as usize / f, gray.height() as usize / f);
+    // One loop per factor, so that each square's sum and mean are unrolled and divided by a
+    // constant (a division by a variable per pixel was most of the time).
+    match f.clamp(1, MAX_FACTOR) {
+        1 => gray.clone(),
+        2 => reduced_by::<2>(gray),
+        3 => reduced_by::<3>(gray),
+        _ => reduced_by::<4>(gray),
+    }
+}
+const _: () = assert!(
+    MAX_FACTOR == 4,
+    "`reduced` has a loop for each factor up to 4"
+);
+
+fn reduced_by<const F: usize>(gray: &GrayImage) -> GrayImage {
+    let (w, h) = (gray.width() as usize / F, gray.height() as usize / F);
     if w == 0 || h == 0 {
         return GrayImage::new(w as u32, h as u32);
     }
     let full = gray.width() as usize;
-    // The `f` rows of a band summed first, pixel by pixel (a loop the compiler vectorises),
-    // then each `f` columns of the sums.
+    // The `F` rows of a band summed first, pixel by pixel (a loop the compiler vectorises),
+    // then each `F` columns of the sums.
     let mut rows = vec![0u16; full];
-    let mut out = Vec::with_capacity(w * h);
-    let (n, half) = ((f * f) as u32, (f * f / 2) as u32);
-    for band in gray.as_raw().chunks_exact(full * f).take(h) {
+    let mut out = vec![0u8; w * h];
+    let (n, half) = ((F * F) as u16, (F * F / 2) as u16);
+    for (band, means) in gray
+        .as_raw()
+        .chunks_exact(full * F)
+        .zip(out.chunks_exact_mut(w))
+    {
         rows.fill(0);
         for row in band.chunks_exact(full) {
             for (s, &v) in rows.iter_mut().zip(row) {
                 *s += u16::from(v);
             }
         }
-        out.extend(rows.chunks_exact(f).take(w).map(|square| {
-            let sum: u32 = square.iter().map(|&v| u32::from(v)).sum();
-            ((sum + half) / n) as u8
-        }));
+        for (mean, square) in means.iter_mut().zip(rows.chunks_exact(F)) {
+            let sum: u16 = square.iter().sum();
+            *mean = ((sum + half) / n) as u8;
+        }
     }
     GrayImage::from_raw(w as u32, h as u32, out).expect("w × h pixels")
 }
@@ -225,6 +243,22 @@ mod tests {
         assert_eq!(reduced(&GrayImage::new(3, 1), 2).dimensions(), (1, 0));
         // (0 + 10 + 100 + 110) / 4 = 55, (20 + 30 + 120 + 130) / 4 = 75.
         assert_eq!(copy.as_raw(), &vec![55, 75]);
+        // Every factor against the mean written out, on levels up to white (no sum overflows).
+        let noisy = GrayImage::from_fn(23, 17, |x, y| {
+            image::Luma([((x * 7919 + y * 104_729) % 256) as u8])
+        });
+        for f in 1..=MAX_FACTOR {
+            let copy = reduced(&noisy, f);
+            assert_eq!(copy.dimensions(), (23 / f, 17 / f));
+            for (x, y, p) in copy.enumerate_pixels() {
+                let sum: u32 = (0..f * f)
+                    .map(|k| u32::from(noisy.get_pixel(f * x + k % f, f * y + k / f)[0]))
+                    .sum();
+                assert_eq!(u32::from(p[0]), (sum + f * f / 2) / (f * f), "factor {f}");
+            }
+        }
+        let white = GrayImage::from_pixel(8, 8, image::Luma([255]));
+        assert!(reduced(&white, MAX_FACTOR).iter().all(|&v| v == 255));
         let found = Detection {
             family: "tag36h11".into(),
             id: 3,

@@ -212,9 +212,21 @@ pub(super) fn read(
     width: f64,
 ) -> Vec<Detection> {
     let [x0, y0, x1, y1] = region.clamped(gray.width(), gray.height()).0;
-    let mut sharpened = image::imageops::crop_imm(gray, x0, y0, x1 - x0, y1 - y0).to_image();
+    // Row by row: image's `crop_imm(..).to_image()` copies pixel by pixel, 7 ms of a 3 MP copy.
+    let (x0, x1) = (x0 as usize, x1 as usize);
+    let mut pixels = Vec::with_capacity((x1 - x0) * (y1 - y0) as usize);
+    for row in gray
+        .as_raw()
+        .chunks_exact(gray.width() as usize)
+        .take(y1 as usize)
+        .skip(y0 as usize)
+    {
+        pixels.extend_from_slice(&row[x0..x1]);
+    }
+    let mut sharpened =
+        GrayImage::from_raw((x1 - x0) as u32, y1 - y0, pixels).expect("the region's pixels");
     unsharp(&mut sharpened, width);
-    let shift = |p: [f64; 2]| [p[0] + f64::from(x0), p[1] + f64::from(y0)];
+    let shift = |p: [f64; 2]| [p[0] + x0 as f64, p[1] + f64::from(y0)];
     detector.detect_copy(&sharpened, shift)
 }
 
