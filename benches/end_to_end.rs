@@ -6,7 +6,8 @@
 //! grows with the number of modules.
 //!
 //! `cargo bench --bench end_to_end` (medians of 7 runs; `-- --runs N` for another count;
-//! `-- --chain-only` for the growth table alone).
+//! `-- --chain-only` for the growth table alone; `-- --only TEXT` for the scenes whose label
+//! contains it, e.g. to profile one under callgrind, with the growth table still after them).
 
 mod common;
 
@@ -69,11 +70,7 @@ fn base_of(robot: &chainsight::model::Robot) -> String {
         .unwrap_or_else(|| format!("{}-0", first.code()))
 }
 
-fn rendered(label: &str, chain: &str, size: (u32, u32), distance: Option<f64>, seed: u64) -> Case {
-    rendered_with(label, chain, size, distance, seed, Nuisances::default())
-}
-
-fn rendered_with(
+fn rendered(
     label: &str,
     chain: &str,
     size: (u32, u32),
@@ -101,6 +98,12 @@ fn rendered_with(
         jpeg: scene.jpeg,
         expected: Expected { corners },
     }
+}
+
+/// A real photo's row: the first digits of its name and its scale.
+fn real_label(path: &Path, scale: f64) -> String {
+    let name = path.file_stem().unwrap().to_string_lossy();
+    format!("real {} ×{scale}", &name[..8])
 }
 
 /// The real photos of the tests, as they are and scaled up to 12 MP (real texture and real
@@ -135,9 +138,8 @@ fn real(path: &Path, scale: f64) -> Case {
             .unwrap();
         out
     };
-    let name = path.file_stem().unwrap().to_string_lossy();
     Case {
-        label: format!("real {} ×{scale}", &name[..8]),
+        label: real_label(path, scale),
         jpeg,
         options: PhotoOptions::default(),
         inventory: HashMap::new(),
@@ -334,6 +336,7 @@ fn main() {
         .nth(1)
         .and_then(|n| n.parse().ok())
         .unwrap_or(7);
+    let only = std::env::args().skip_while(|a| a != "--only").nth(1);
     let catalog: Catalog = DefaultCatalog::load().unwrap().into();
     let arm = "I-T'0-T'0-A0-t0-i0-g0";
     let biped = "G'-I0-T'0-L0-T'0-T0-I'0-G0";
@@ -360,29 +363,58 @@ fn main() {
         println!(
             "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"
         );
-        let mut cases = vec![
-            rendered("12 MP arm, near", arm, (4000, 3000), Some(0.45), 0),
-            rendered("12 MP arm, far", arm, (4000, 3000), Some(2.0), 1),
-            rendered("12 MP biped, near", biped, (4000, 3000), Some(0.8), 2),
-            rendered("12 MP biped, far", biped, (4000, 3000), Some(2.5), 3),
-            // Defocused: a photo whose optics carry less than its pixel count.
-            rendered_with(
+        // Each scene built only when wanted (`--only`): a render takes a while, far longer under
+        // a profiler.
+        let wanted = |label: &str| only.as_ref().is_none_or(|o| label.contains(o.as_str()));
+        let sharp = Nuisances::default;
+        // Defocused: a photo whose optics carry less than its pixel count.
+        let defocused = Nuisances {
+            defocus_sigma: 3.0,
+            ..Nuisances::default()
+        };
+        let scenes = [
+            ("12 MP arm, near", arm, (4000, 3000), Some(0.45), 0, sharp()),
+            ("12 MP arm, far", arm, (4000, 3000), Some(2.0), 1, sharp()),
+            (
+                "12 MP biped, near",
+                biped,
+                (4000, 3000),
+                Some(0.8),
+                2,
+                sharp(),
+            ),
+            (
+                "12 MP biped, far",
+                biped,
+                (4000, 3000),
+                Some(2.5),
+                3,
+                sharp(),
+            ),
+            (
                 "12 MP arm, near, defocused 3 px",
                 arm,
                 (4000, 3000),
                 Some(0.45),
                 0,
-                Nuisances {
-                    defocus_sigma: 3.0,
-                    ..Nuisances::default()
-                },
+                defocused,
             ),
-            rendered("1 MP arm", arm, (1152, 864), None, 4),
-            rendered("1 MP biped", biped, (1152, 864), None, 5),
+            ("1 MP arm", arm, (1152, 864), None, 4, sharp()),
+            ("1 MP biped", biped, (1152, 864), None, 5, sharp()),
         ];
+        let mut cases: Vec<Case> = scenes
+            .into_iter()
+            .filter(|scene| wanted(scene.0))
+            .map(|(label, chain, size, distance, seed, nuisances)| {
+                rendered(label, chain, size, distance, seed, nuisances)
+            })
+            .collect();
         for path in &real_photos {
-            cases.push(real(path, 1.0));
-            cases.push(real(path, 5.0));
+            for scale in [1.0, 5.0] {
+                if wanted(&real_label(path, scale)) {
+                    cases.push(real(path, scale));
+                }
+            }
         }
         for case in &cases {
             run_case(case, &catalog, runs);
