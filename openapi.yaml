@@ -3301,8 +3301,9 @@ components:
         found under 4 × 20 grey levels from border to quiet zone), a pass there at the library's
         contrast, 5; when even decimate 1 would miss its smallest tags and the robot's part is a
         quarter of the image or less, a pass over that part enlarged twice (`decimate` 0.5); and every tag not yet read at full
-        resolution is read again at decimate 1 in a window around it (the README's "Automatic
-        decimation"). A first pass that finds nothing is followed by whole-image passes at 1.5
+        resolution is read again at decimate 1 in a window around it, skipping the parts of
+        the window that differ by less than half that tag's own contrast (the README's
+        "Automatic decimation"). A first pass that finds nothing is followed by whole-image passes at 1.5
         and then 1 until one finds a tag. When the tags found read their bits faintly (blur),
         a pass over a copy of the robot's part of the image with the blur measured on the least
         clear tag undone (`deblurred`), or, over a part larger than 4 MP, sharpened
@@ -3330,7 +3331,9 @@ components:
             description: |
               Grey levels (of 255) a tag's border and quiet zone had to differ by for this pass
               to find it: the detector skips parts of the image whose levels differ by less
-              within a few pixels. 5 (the C library's own) with `decimate`.
+              within a few pixels. 5 (the C library's own) with `decimate`. For the windows
+              around tags read again, the lowest of their floors (each window at half its tag's
+              own contrast, or at the floor the robot's part was read at where that is higher).
             type: integer
             minimum: 0
             maximum: 255

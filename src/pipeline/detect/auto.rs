@@ -38,7 +38,11 @@
 //! is at least [`FAINTER`] times that floor, every later pass keeps it; when it is fainter (dim
 //! light, a shaded face), the robot's part of the image is read again at the library's own
 //! floor, at the decimation the scale calls for, and so are the windows. The whole-image passes
-//! after a first pass that found nothing read at the library's floor too.
+//! after a first pass that found nothing read at the library's floor too. A window, there for
+//! one tag found, is read at [`WINDOW_FLOOR_SHARE`] of that tag's own contrast where that is
+//! higher: its edges still read in full, and the background's fainter texture, most of a
+//! window's work, is skipped (on the real photo 34139872 scaled up five times, its 16 windows
+//! took 38 % fewer instructions, with the same corners).
 //!
 //! Blur. A defocused photo (or a tag only a few pixels per cell) mixes neighbouring cells, and
 //! the detector reads a tag's bits fainter than its border: [`sharpen::bit_clarity`] measures
@@ -139,7 +143,7 @@ pub struct DetectionPass {
     /// 0.5 for a pass over a copy enlarged twice (see `upscale`).
     pub decimate: f32,
     /// The grey levels a tag's border and quiet zone had to differ by to be found
-    /// ([`AprilTagDetector::set_min_contrast`]).
+    /// ([`AprilTagDetector::set_min_contrast`]); for windows, the lowest of their floors.
     pub contrast: u8,
     /// The parts of the image read (one, or a window around each tag read again).
     pub regions: Vec<Region>,
@@ -665,9 +669,9 @@ pub fn search_blur(
     measured
 }
 
-/// Tags `which` of `found` read again at decimate 1 and `contrast` in a window around each; a
-/// tag the window reading finds takes its corners from there. Noted in `passes` when there
-/// are any.
+/// Tags `which` of `found` read again at decimate 1 in a window around each, at the floor
+/// [`window_floor`] gives it (`contrast` at least); a tag the window reading finds takes its
+/// corners from there. Noted in `passes` when there are any, with the lowest of those floors.
 fn read_again(
     detector: &mut AprilTagDetector,
     gray: &GrayImage,
@@ -680,10 +684,14 @@ fn read_again(
         return;
     }
     detector.detector.set_decimation(1.0);
-    detector.set_min_contrast(contrast);
     let windows: Vec<Region> = which.iter().map(|&k| window(&found[k].0, gray)).collect();
+    let floors: Vec<u8> = which
+        .iter()
+        .map(|&k| window_floor(&found[k].0, gray, contrast))
+        .collect();
     let mut read_again = 0;
-    for (&k, &region) in which.iter().zip(&windows) {
+    for ((&k, &region), &floor) in which.iter().zip(&windows).zip(&floors) {
+        detector.set_min_contrast(floor);
         let again = detector.detect_region(gray, region);
         if let Some(full) = again.into_iter().find(|f| same_tag(f, &found[k].0)) {
             found[k] = (full, 1.0);
@@ -692,13 +700,28 @@ fn read_again(
     }
     passes.push(DetectionPass {
         decimate: 1.0,
-        contrast,
+        contrast: floors.iter().copied().min().unwrap_or(contrast),
         regions: windows,
         tags: read_again,
         sharpened: None,
         deblurred: None,
         reduced: None,
     });
+}
+
+/// The share of a tag's own contrast (border against quiet zone) that its window is read at:
+/// the window is there for that one tag, whose outer edge spans its whole contrast within the
+/// few pixels the floor is judged over, so the parts of the window fainter than half of it (the
+/// background's texture, most of a window's work) are skipped, and the tag's edges, and so its
+/// quad and corners, are read as at the lower floor.
+const WINDOW_FLOOR_SHARE: f64 = 0.5;
+
+/// The floor a window around `tag` is read at: [`WINDOW_FLOOR_SHARE`] of the tag's contrast
+/// where its rings can be read, never under `floor` (that of the pass that found it).
+fn window_floor(tag: &Detection, gray: &GrayImage, floor: u8) -> u8 {
+    sharpen::ring_contrast(tag, gray).map_or(floor, |c| {
+        (WINDOW_FLOOR_SHARE * c).clamp(f64::from(floor), f64::from(u8::MAX)) as u8
+    })
 }
 
 /// Pixels a region's corner is moved up and left to, so that the detector's tiles (4 pixels
@@ -1129,22 +1152,59 @@ pub(super) mod tests {
         let (found, passes) = detect(&mut detector, &faint, None, &mut |_| HashMap::new());
         let ids: Vec<u32> = found.iter().map(|d| d.id).collect();
         assert_eq!(ids, vec![3, 5], "passes: {passes:?}");
+        // The windows at half their tag's own contrast: the fainter one's 14 levels give 7.
         let read: Vec<(f32, u8)> = passes.iter().map(|p| (p.decimate, p.contrast)).collect();
         assert_eq!(
-            read,
-            [
-                (2.0, CLEAR_CONTRAST),
-                (2.0, LIBRARY_CONTRAST),
-                (1.0, LIBRARY_CONTRAST)
-            ]
+            read[..2],
+            [(2.0, CLEAR_CONTRAST), (2.0, LIBRARY_CONTRAST)],
+            "passes: {passes:?}"
         );
-        // The same tags in good light are read at the floor throughout.
+        assert_eq!(read[2].0, 1.0);
+        assert!((6..=8).contains(&read[2].1), "passes: {passes:?}");
+        // The same tags in good light are read at the floor throughout, and their windows at
+        // half their 205 levels.
         let clear = side_by_side(&[drawn_tag(3, 60.0, 0.2, 1.0), drawn_tag(5, 60.0, 0.2, 1.0)]);
         let (found, passes) = detect(&mut detector, &clear, None, &mut |_| HashMap::new());
         assert_eq!(found.len(), 2, "passes: {passes:?}");
+        let (windows, others) = passes.split_last().unwrap();
         assert!(
-            passes.iter().all(|p| p.contrast == CLEAR_CONTRAST),
+            others.iter().all(|p| p.contrast == CLEAR_CONTRAST),
             "passes: {passes:?}"
         );
+        assert_eq!((windows.decimate, windows.tags), (1.0, 2));
+        assert!((95..=105).contains(&windows.contrast), "{windows:?}");
+    }
+
+    #[test]
+    fn a_window_skips_texture_fainter_than_its_tag_and_reads_the_same_corners() {
+        // A tag large enough for decimate 2 on a background of blotches 40 grey levels apart
+        // (3-pixel squares), fainter than the tag's 205 levels from border to quiet zone.
+        let tag = drawn_tag(7, 80.0, 0.3, 1.0);
+        let mut photo = GrayImage::from_fn(480, 400, |x, y| {
+            let blotch = (x / 3).wrapping_mul(7919) ^ (y / 3).wrapping_mul(104_729);
+            image::Luma([120 + (blotch % 41) as u8])
+        });
+        image::imageops::replace(&mut photo, &tag, 150, 90);
+        let tag_contrast = {
+            let mut full = full_resolution();
+            let plain = full.detect(&photo);
+            assert_eq!(plain.len(), 1);
+            sharpen::ring_contrast(&plain[0], &photo).unwrap()
+        };
+        assert!(tag_contrast > 180.0, "{tag_contrast}");
+        // Read by the rule: found at decimate 2, then read again in a window at half its
+        // contrast, with the corners of a full-resolution reading at the first pass's floor.
+        let mut detector = AprilTagDetector::new(DetectorConfig::default()).unwrap();
+        let (found, passes) = detect(&mut detector, &photo, None, &mut |_| HashMap::new());
+        assert_eq!(found.len(), 1, "{passes:?}");
+        let windows = passes.last().unwrap();
+        assert_eq!((windows.decimate, windows.tags), (1.0, 1), "{passes:?}");
+        assert_eq!(windows.contrast, (tag_contrast / 2.0) as u8);
+        let mut full = full_resolution();
+        full.set_min_contrast(CLEAR_CONTRAST);
+        let at_floor = full.detect_region(&photo, windows.regions[0]);
+        assert_eq!(at_floor.len(), 1);
+        let moved = corner_error(&found[0].corners, &at_floor[0].corners);
+        assert!(moved < 0.01, "corners {moved:.4} px from the lower floor's");
     }
 }
