@@ -3333,7 +3333,8 @@ components:
               to find it: the detector skips parts of the image whose levels differ by less
               within a few pixels. 5 (the C library's own) with `decimate`. For the windows
               around tags read again, the lowest of their floors (each window at half its tag's
-              own contrast, or at the floor the robot's part was read at where that is higher).
+              own contrast, or at the floor the robot's part was read at where that is higher
+              or where the tag's own floor loses it).
             type: integer
             minimum: 0
             maximum: 255

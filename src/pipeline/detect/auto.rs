@@ -42,7 +42,8 @@
 //! one tag found, is read at [`WINDOW_FLOOR_SHARE`] of that tag's own contrast where that is
 //! higher: its edges still read in full, and the background's fainter texture, most of a
 //! window's work, is skipped (on the real photo 34139872 scaled up five times, its 16 windows
-//! took 38 % fewer instructions, with the same corners).
+//! took 38 % fewer instructions, with the same corners). A tag that floor loses (lit from one
+//! side, part of its edge fainter) is read at the pass's floor.
 //!
 //! Blur. A defocused photo (or a tag only a few pixels per cell) mixes neighbouring cells, and
 //! the detector reads a tag's bits fainter than its border: [`sharpen::bit_clarity`] measures
@@ -670,8 +671,9 @@ pub fn search_blur(
 }
 
 /// Tags `which` of `found` read again at decimate 1 in a window around each, at the floor
-/// [`window_floor`] gives it (`contrast` at least); a tag the window reading finds takes its
-/// corners from there. Noted in `passes` when there are any, with the lowest of those floors.
+/// [`window_floor`] gives it, or at `contrast` where that reading loses the tag; a tag the
+/// window reading finds takes its corners from there. Noted in `passes` when there are any,
+/// with the lowest of the floors read at.
 fn read_again(
     detector: &mut AprilTagDetector,
     gray: &GrayImage,
@@ -685,14 +687,21 @@ fn read_again(
     }
     detector.detector.set_decimation(1.0);
     let windows: Vec<Region> = which.iter().map(|&k| window(&found[k].0, gray)).collect();
-    let floors: Vec<u8> = which
+    let mut floors: Vec<u8> = which
         .iter()
         .map(|&k| window_floor(&found[k].0, gray, contrast))
         .collect();
     let mut read_again = 0;
-    for ((&k, &region), &floor) in which.iter().zip(&windows).zip(&floors) {
-        detector.set_min_contrast(floor);
-        let again = detector.detect_region(gray, region);
+    for ((&k, &region), floor) in which.iter().zip(&windows).zip(&mut floors) {
+        detector.set_min_contrast(*floor);
+        let mut again = detector.detect_region(gray, region);
+        // A tag its own floor loses (lit unevenly, part of its edge fainter than that) is read
+        // at the pass's.
+        if *floor > contrast && !again.iter().any(|f| same_tag(f, &found[k].0)) {
+            *floor = contrast;
+            detector.set_min_contrast(contrast);
+            again = detector.detect_region(gray, region);
+        }
         if let Some(full) = again.into_iter().find(|f| same_tag(f, &found[k].0)) {
             found[k] = (full, 1.0);
             read_again += 1;
@@ -716,8 +725,8 @@ fn read_again(
 /// quad and corners, are read as at the lower floor.
 const WINDOW_FLOOR_SHARE: f64 = 0.5;
 
-/// The floor a window around `tag` is read at: [`WINDOW_FLOOR_SHARE`] of the tag's contrast
-/// where its rings can be read, never under `floor` (that of the pass that found it).
+/// The floor a window around `tag` is read at first: [`WINDOW_FLOOR_SHARE`] of the tag's
+/// contrast where its rings can be read, never under `floor` (that of the robot's part).
 fn window_floor(tag: &Detection, gray: &GrayImage, floor: u8) -> u8 {
     sharpen::ring_contrast(tag, gray).map_or(floor, |c| {
         (WINDOW_FLOOR_SHARE * c).clamp(f64::from(floor), f64::from(u8::MAX)) as u8
@@ -1206,5 +1215,35 @@ pub(super) mod tests {
         assert_eq!(at_floor.len(), 1);
         let moved = corner_error(&found[0].corners, &at_floor[0].corners);
         assert!(moved < 0.01, "corners {moved:.4} px from the lower floor's");
+    }
+
+    #[test]
+    fn a_tag_its_own_floor_loses_in_its_window_is_read_at_the_passs() {
+        // Lit from one side: the tag's levels fade to a tenth of themselves across it, so the
+        // dim part of its edge is fainter than half its rings' median contrast.
+        let lit = drawn_tag(7, 80.0, 0.3, 1.0);
+        let left = f64::from(lit.width()) / 2.0 - 40.0;
+        let tag = GrayImage::from_fn(lit.width(), lit.height(), |x, y| {
+            let light = (0.1 + 0.9 * (f64::from(x) - left) / 80.0).clamp(0.1, 1.0);
+            image::Luma([(f64::from(lit.get_pixel(x, y)[0]) * light) as u8])
+        });
+        let mut full = full_resolution();
+        let plain = full.detect(&tag);
+        assert_eq!(plain.len(), 1);
+        let own = window_floor(&plain[0], &tag, CLEAR_CONTRAST);
+        full.set_min_contrast(own);
+        let region = window(&plain[0], &tag);
+        assert!(
+            full.detect_region(&tag, region).is_empty(),
+            "the scene is meant to lose the tag at its floor {own}"
+        );
+        let mut detector = AprilTagDetector::new(DetectorConfig::default()).unwrap();
+        let (found, passes) = detect(&mut detector, &tag, None, &mut |_| HashMap::new());
+        let windows = passes.last().unwrap();
+        assert_eq!(found.len(), 1, "{passes:?}");
+        assert_eq!((windows.decimate, windows.tags), (1.0, 1), "{passes:?}");
+        // Read at the floor of the robot's part (the library's: the tag is faint), not its own.
+        assert_eq!(windows.contrast, LIBRARY_CONTRAST, "{passes:?}");
+        assert!(corner_error(&found[0].corners, &plain[0].corners) < 0.1);
     }
 }
