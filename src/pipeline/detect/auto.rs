@@ -42,8 +42,8 @@
 //! one tag found, is read at [`WINDOW_FLOOR_SHARE`] of that tag's own contrast where that is
 //! higher: its edges still read in full, and the background's fainter texture, most of a
 //! window's work, is skipped (on the real photo 34139872 scaled up five times, its 16 windows
-//! took 38 % fewer instructions, with the same corners). A tag that floor loses (lit from one
-//! side, part of its edge fainter) is read at the pass's floor.
+//! took 27 % fewer instructions, with the same corners). A tag that floor loses (lit from one
+//! side, part of its edge fainter) is read again at the pass's floor.
 //!
 //! Blur. A defocused photo (or a tag only a few pixels per cell) mixes neighbouring cells, and
 //! the detector reads a tag's bits fainter than its border: [`sharpen::bit_clarity`] measures
