@@ -414,8 +414,7 @@ pub fn detect(
         contrast.unwrap_or(LIBRARY_CONTRAST),
         &mut passes,
     );
-    detector.detector.set_decimation(detector.config.decimate);
-    detector.set_min_contrast(LIBRARY_CONTRAST);
+    detector.restore_configured();
     (sorted(found), passes)
 }
 
@@ -447,7 +446,6 @@ fn read(
     first: f32,
     blur: Blur,
 ) -> (Vec<(Detection, f32)>, Vec<DetectionPass>) {
-    let configured = detector.config.decimate;
     let whole = Region::whole(gray);
     let mut passes = Vec::new();
     // The decimation and contrast floor of the last whole-image pass, and each tag found with
@@ -574,8 +572,7 @@ fn read(
             found.extend(new.into_iter().map(|d| (d, FILTERED)));
         }
     }
-    detector.detector.set_decimation(configured);
-    detector.set_min_contrast(LIBRARY_CONTRAST);
+    detector.restore_configured();
     (found, passes)
 }
 
@@ -637,7 +634,6 @@ pub fn search_blur(
     if !deblurrable(gray) {
         return None;
     }
-    let configured = detector.config.decimate;
     let whole = Region::whole(gray);
     let mut measured = None;
     for sigma in SEARCHED_SIGMAS {
@@ -665,8 +661,7 @@ pub fn search_blur(
             .or(Some(sigma));
         break;
     }
-    detector.detector.set_decimation(configured);
-    detector.set_min_contrast(LIBRARY_CONTRAST);
+    detector.restore_configured();
     measured
 }
 

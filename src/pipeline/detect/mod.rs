@@ -311,6 +311,13 @@ impl AprilTagDetector {
         self.config = config.clone();
     }
 
+    /// Back to the configured decimation and the library's floor, after readings that set
+    /// their own (the automatic decimation's passes).
+    pub(super) fn restore_configured(&mut self) {
+        self.detector.set_decimation(self.config.decimate);
+        self.set_min_contrast(LIBRARY_CONTRAST);
+    }
+
     /// Grey levels by which the pixels around a point must differ for the quad search to read
     /// it (the C library's `min_white_black_diff`): it skips the parts of the image whose
     /// levels within three of its 4-pixel tiles (of the decimated image) differ by less, so it
