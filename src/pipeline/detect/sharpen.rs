@@ -147,37 +147,56 @@ fn unsharp(image: &mut GrayImage, width: f64) {
 /// Dividing by a window's pixel count `n` (odd) as a multiplication: shifted right by `SHIFT`,
 /// `sum · per_pixel(n) + HALF` is `sum / n` rounded, exactly, for windows under 4096 pixels
 /// (wider than half a cell of any tag in an admitted image; a division per pixel was most of
-/// the blur's time).
-fn per_pixel(n: u32) -> u64 {
-    ((1u64 << SHIFT) + u64::from(n) / 2) / u64::from(n)
+/// the blur's time). The factor fits 32 bits, so the product is one of 32 by 32 bits, which
+/// the compiler does for several pixels at once.
+fn per_pixel(n: u32) -> u32 {
+    (((1u64 << SHIFT) + u64::from(n) / 2) / u64::from(n)) as u32
 }
 const SHIFT: u32 = 32;
 const HALF: u64 = 1 << (SHIFT - 1);
 
-// The box blurs by hand, as running sums of bytes: imageproc's `box_filter` and image's
-// `fast_blur` took 140 and 200 ms for one blur of a 10 MP photo here, where the whole unsharp
-// mask (two blurs and the difference) takes 115 ms; imageproc's `sharpen_gaussian` works on
-// f32 copies (8 bytes a pixel) with a kernel as wide as the blur. Edges repeat the border pixel.
+/// A window's sum of `n` pixels divided by `n`, rounded (see [`per_pixel`]).
+#[inline(always)]
+fn mean(sum: u32, scale: u32) -> u8 {
+    ((u64::from(sum) * u64::from(scale) + HALF) >> SHIFT) as u8
+}
+
+// The box blurs by hand, as sums of bytes: imageproc's `box_filter` and image's `fast_blur`
+// took 140 and 200 ms for one blur of a 10 MP photo here, where the whole unsharp mask (two
+// blurs and the difference) took 115 ms with running sums, and less since the rows are summed
+// by prefix; imageproc's `sharpen_gaussian` works on f32 copies (8 bytes a pixel) with a kernel
+// as wide as the blur. Edges repeat the border pixel.
 
 /// Each row of `src` (`w` wide) averaged over a window of `2 radius + 1` pixels into `dst`.
 fn box_rows(src: &[u8], dst: &mut [u8], w: usize, radius: usize) {
-    let scale = per_pixel((2 * radius + 1) as u32);
-    // The row with its end pixels repeated `radius + 1` times each way, so the window slides
-    // without bounds checks.
-    let mut padded = vec![0u8; w + 2 * radius + 2];
+    let n = 2 * radius + 1;
+    let scale = per_pixel(n as u32);
+    // The row with its end pixels repeated `radius` times each way, and its prefix sums: the
+    // window of pixel x is `sums[x + n] - sums[x]`, a difference the compiler takes for several
+    // pixels at once (a running sum carries each pixel's sum into the next, a chain it cannot).
+    let mut padded = vec![0u8; w + 2 * radius];
+    let mut sums = vec![0u32; w + n];
     for (row, out) in src.chunks_exact(w).zip(dst.chunks_exact_mut(w)) {
-        padded[..=radius].fill(row[0]);
-        padded[radius + 1..radius + 1 + w].copy_from_slice(row);
-        padded[radius + 1 + w..].fill(row[w - 1]);
-        let mut sum: u32 = padded[1..=2 * radius + 1]
-            .iter()
-            .map(|&v| u32::from(v))
-            .sum();
-        for (x, o) in out.iter_mut().enumerate() {
-            *o = ((u64::from(sum) * scale + HALF) >> SHIFT) as u8;
-            // The window of pixel x + 1: padded[x + 2 ..= x + 2 radius + 2].
-            sum = sum + u32::from(padded[x + 2 * radius + 2]) - u32::from(padded[x + 1]);
+        padded[..radius].fill(row[0]);
+        padded[radius..radius + w].copy_from_slice(row);
+        padded[radius + w..].fill(row[w - 1]);
+        let mut total = 0u32;
+        for (s, &v) in sums[1..].iter_mut().zip(&padded) {
+            total += u32::from(v);
+            *s = total;
         }
+        for ((o, &hi), &lo) in out.iter_mut().zip(&sums[n..]).zip(&sums[..w]) {
+            *o = mean(hi - lo, scale);
+        }
+    }
+}
+
+/// Each of `sums` divided by a window's pixel count, into `out` (a function of its own: inside
+/// `box_columns`' loop the compiler left it one pixel at a time).
+#[inline(never)]
+fn means(sums: &[u32], out: &mut [u8], scale: u32) {
+    for (o, &s) in out.iter_mut().zip(sums) {
+        *o = mean(s, scale);
     }
 }
 
@@ -194,9 +213,7 @@ fn box_columns(src: &[u8], dst: &mut [u8], w: usize, h: usize, radius: usize) {
         }
     }
     for y in 0..h as isize {
-        for (o, &s) in dst[y as usize * w..][..w].iter_mut().zip(&sums) {
-            *o = ((u64::from(s) * scale + HALF) >> SHIFT) as u8;
-        }
+        means(&sums, &mut dst[y as usize * w..][..w], scale);
         for ((s, &add), &sub) in sums.iter_mut().zip(row(y + r + 1)).zip(row(y - r)) {
             *s = *s + u32::from(add) - u32::from(sub);
         }
@@ -277,8 +294,53 @@ mod tests {
         for n in (3..=201u32).step_by(2) {
             let scale = per_pixel(n);
             for sum in 0..=255 * n {
-                let by_multiplying = (u64::from(sum) * scale + HALF) >> SHIFT;
-                assert_eq!(by_multiplying, u64::from((sum + n / 2) / n), "{sum} / {n}");
+                assert_eq!(
+                    u32::from(mean(sum, scale)),
+                    (sum + n / 2) / n,
+                    "{sum} / {n}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn the_box_blurs_are_each_windows_rounded_mean_with_the_edges_repeated() {
+        // Pixels from a small linear congruential sequence: every level, no pattern.
+        let (w, h) = (37usize, 23usize);
+        let mut state = 12345u32;
+        let image: Vec<u8> = (0..w * h)
+            .map(|_| {
+                state = state.wrapping_mul(1_103_515_245).wrapping_add(12345);
+                (state >> 24) as u8
+            })
+            .collect();
+        let at = |x: isize, y: isize| {
+            u32::from(
+                image
+                    [y.clamp(0, h as isize - 1) as usize * w + x.clamp(0, w as isize - 1) as usize],
+            )
+        };
+        for radius in [1usize, 2, 5, 20] {
+            let (n, r) = (2 * radius as u32 + 1, radius as isize);
+            let (mut rows, mut columns) = (vec![0u8; w * h], vec![0u8; w * h]);
+            box_rows(&image, &mut rows, w, radius);
+            box_columns(&image, &mut columns, w, h, radius);
+            for y in 0..h as isize {
+                for x in 0..w as isize {
+                    let across: u32 = (-r..=r).map(|d| at(x + d, y)).sum();
+                    let down: u32 = (-r..=r).map(|d| at(x, y + d)).sum();
+                    let k = y as usize * w + x as usize;
+                    assert_eq!(
+                        u32::from(rows[k]),
+                        (across + n / 2) / n,
+                        "row, r {r}, ({x}, {y})"
+                    );
+                    assert_eq!(
+                        u32::from(columns[k]),
+                        (down + n / 2) / n,
+                        "column, r {r}, ({x}, {y})"
+                    );
+                }
             }
         }
     }
