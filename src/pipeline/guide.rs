@@ -1,12 +1,13 @@
 //! Guide: where to take the next photo from. For every item the photos leave open (a free
-//! port at an end, unless `expect` is met; a joint nothing seen depends on, two readings
-//! within the margin, a module not attached, a probable gap) it names the module and the side
-//! that would settle it, and a camera direction computed from the model: 45° off the outward
-//! axis of the port, or the normal of the tag slot on the needed side, whichever of those the
-//! photos so far have seen least. A module `expect` names that no photo shows is looked for
-//! from the way round the robot the photos have covered least. The direction is given in the
-//! robot's base frame (z up from the base flange) and as a walk from the last photo's camera,
-//! in words a person can follow. Nothing open, nothing suggested.
+//! port at an end, unless `expect` is met; a joint nothing seen depends on: its far link, or
+//! its near one where only the far one was seen; two readings within the margin, a module not
+//! attached, a probable gap) it names the module and the side that would settle it, and a
+//! camera direction computed from the model: 45° off the outward axis of the port, or the
+//! normal of the tag slot on the needed side, whichever of those the photos so far have seen
+//! least. A module `expect` names that no photo shows is looked for from the way round the
+//! robot the photos have covered least. The direction is given in the robot's base frame (z up
+//! from the base flange) and as a walk from the last photo's camera, in words a person can
+//! follow. Nothing open, nothing suggested.
 //! A view the robot's own bodies hide (a ray from the slot or port to a camera at the last
 //! photo's distance meets a body at the refined joint angles) is taken only when no other is
 //! left. A view that serves several items (within 30° of theirs) comes first, and one a photo
@@ -280,16 +281,33 @@ pub fn suggest(scene: &Scene) -> Vec<Suggestion> {
         if joint.determined {
             continue;
         }
-        let Some((_, far, _)) = robot.modules[i].joint_motion(0.0) else {
+        let Some((near, far, _)) = robot.modules[i].joint_motion(0.0) else {
             continue;
         };
-        let normals = slots_beyond(robot, &kinematics, i, &far);
-        push(
-            "undetermined_joint",
-            serial_of(i),
-            format!("link `{far}` and what is bolted beyond it"),
-            least_seen(normals),
-        );
+        // A joint is read from the turn between its links. Mostly the far one is what no photo
+        // showed; but where it was seen and the near one was not, the near link's pose comes
+        // only through the connection to the parent, which on a module whose joint turns about
+        // the flange's axis (an `I`) turns the same way: the near link is what is needed.
+        let serial = serial_of(i);
+        let seen = |link: &str| {
+            scene
+                .observed
+                .iter()
+                .any(|m| m.serial == serial && m.links.contains_key(link))
+        };
+        let near_slots = slot_normals(robot, &kinematics, i, Some(&near));
+        let (side, normals) = if seen(&far) && !seen(&near) && !near_slots.is_empty() {
+            (
+                format!("link `{near}`, where it meets its parent"),
+                near_slots,
+            )
+        } else {
+            (
+                format!("link `{far}` and what is bolted beyond it"),
+                slots_beyond(robot, &kinematics, i, &far),
+            )
+        };
+        push("undetermined_joint", serial, side, least_seen(normals));
     }
     for alternative in &result.alternatives {
         for i in super::chain::differing_modules(tree, alternative) {

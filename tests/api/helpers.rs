@@ -564,12 +564,19 @@ pub async fn add_hub(app: &TestApp) {
 /// Paints over every tag of the modules `modules` (indices in the truth, by its corners), as if
 /// something stood in front of them.
 pub fn hide_modules(png: &[u8], truth: &Value, modules: &[usize]) -> Vec<u8> {
-    let mut image = image::load_from_memory(png).unwrap().to_rgb8();
-    for tag in truth["tags"].as_array().unwrap() {
-        if !modules
+    hide_tags(png, truth, |tag| {
+        modules
             .iter()
             .any(|m| tag["module"] == serde_json::json!(m))
-        {
+    })
+}
+
+/// Paints over every tag of the truth that `hidden` picks (by its corners), as if something
+/// stood in front of it.
+pub fn hide_tags(png: &[u8], truth: &Value, hidden: impl Fn(&Value) -> bool) -> Vec<u8> {
+    let mut image = image::load_from_memory(png).unwrap().to_rgb8();
+    for tag in truth["tags"].as_array().unwrap() {
+        if !hidden(tag) {
             continue;
         }
         let corners = tag["corners"].as_array().unwrap();

@@ -3,7 +3,9 @@
 
 use serde_json::{Value, json};
 
-use crate::helpers::{TestApp, hide_modules, render, render_args, serials_of, spawn_app};
+use crate::helpers::{
+    TestApp, hide_modules, hide_tags, render, render_args, serials_of, spawn_app,
+};
 
 const BIPED: &str = "G'-I0-T'0-L0-T'0-T0-I'0-G0";
 
@@ -319,6 +321,64 @@ async fn the_suggested_next_photo_names_the_hidden_side_and_settles_it() {
     assert!(open["walk_deg"].is_number());
 
     let second = arm_photo_from(&app, dir.path(), truth, open).await;
+    let both = app
+        .send_photos("/v1/identify", &[first, second], Some(options))
+        .await;
+    assert_eq!(both.status, 200, "{}", both.body);
+    assert_eq!(both.body["chain"], ARM, "{}", summary(&both.body));
+    assert_eq!(both.body["status"], "complete", "{}", summary(&both.body));
+    assert_eq!(both.body["next_photo"], json!([]));
+}
+
+/// The arm with the tags of its small `i` module's input link hidden: that link's pose comes
+/// only through its connection to the `t` before it, which turns about the same axis as the
+/// `i`'s own joint, so the photo cannot tell the connection angle from the joint angle. The
+/// next photo asked for names the `i` and its input link (the side not seen; its output link
+/// was), and a photo from there, sent with the first, settles both.
+#[tokio::test]
+async fn an_i_modules_unseen_input_link_is_the_side_asked_for() {
+    let app = spawn_app().await;
+    let dir = tempfile::tempdir().unwrap();
+    let (photos, truths) = views(&app, dir.path(), ARM, 2, &[camera(0.4, 0.5)], None).await;
+    let truth = &truths[0];
+    let serials = serials_of(truth);
+    let i = serials.len() - 2;
+    let first = hide_tags(&photos[0], truth, |tag| {
+        tag["module"] == json!(i) && tag["slot"].as_str().unwrap().starts_with("input")
+    });
+    let mut options = options(truth);
+    options["expect"] = json!(serials.join(","));
+
+    let alone = app
+        .send_photos(
+            "/v1/identify",
+            std::slice::from_ref(&first),
+            Some(options.clone()),
+        )
+        .await;
+    assert_eq!(alone.status, 200, "{}", alone.body);
+    assert_eq!(
+        alone.body["status"],
+        "ambiguous",
+        "{}",
+        summary(&alone.body)
+    );
+    assert_eq!(
+        alone.body["modules"][i]["joint_angle"]["determined"], false,
+        "{}",
+        alone.body["modules"][i]
+    );
+    let suggestions = alone.body["next_photo"].as_array().unwrap();
+    let joint = suggestions
+        .iter()
+        .find(|s| s["item"] == "undetermined_joint" && s["serial"] == serials[i])
+        .unwrap_or_else(|| panic!("nothing asks for {}'s joint: {suggestions:?}", serials[i]));
+    assert!(
+        joint["side"].as_str().unwrap().contains("link `input`"),
+        "{joint}"
+    );
+
+    let second = arm_photo_from(&app, dir.path(), truth, joint).await;
     let both = app
         .send_photos("/v1/identify", &[first, second], Some(options))
         .await;
