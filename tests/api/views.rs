@@ -284,6 +284,26 @@ async fn arm_photo_from(
     render(app, &args).await.0
 }
 
+/// `first` and a photo of the arm from where `suggestion` says, sent together: the whole arm,
+/// `complete`. The answer.
+async fn arm_settled_from(
+    app: &TestApp,
+    dir: &std::path::Path,
+    truth: &Value,
+    first: Vec<u8>,
+    suggestion: &Value,
+    options: Value,
+) -> Value {
+    let second = arm_photo_from(app, dir, truth, suggestion).await;
+    let both = app
+        .send_photos("/v1/identify", &[first, second], Some(options))
+        .await;
+    assert_eq!(both.status, 200, "{}", both.body);
+    assert_eq!(both.body["chain"], ARM, "{}", summary(&both.body));
+    assert_eq!(both.body["status"], "complete", "{}", summary(&both.body));
+    both.body
+}
+
 /// The arm with its gripper's tags hidden: the answer is `partial` with an open end, and the
 /// next photo it suggests names the module before the gripper and the port it lacks. A photo
 /// from the suggested direction, sent with the first, gives the whole arm; then nothing more
@@ -320,14 +340,8 @@ async fn the_suggested_next_photo_names_the_hidden_side_and_settles_it() {
     );
     assert!(open["walk_deg"].is_number());
 
-    let second = arm_photo_from(&app, dir.path(), truth, open).await;
-    let both = app
-        .send_photos("/v1/identify", &[first, second], Some(options))
-        .await;
-    assert_eq!(both.status, 200, "{}", both.body);
-    assert_eq!(both.body["chain"], ARM, "{}", summary(&both.body));
-    assert_eq!(both.body["status"], "complete", "{}", summary(&both.body));
-    assert_eq!(both.body["next_photo"], json!([]));
+    let both = arm_settled_from(&app, dir.path(), truth, first, open, options).await;
+    assert_eq!(both["next_photo"], json!([]));
 }
 
 /// The arm with the tags of its small `i` module's input link hidden: that link's pose comes
@@ -378,14 +392,8 @@ async fn an_i_modules_unseen_input_link_is_the_side_asked_for() {
         "{joint}"
     );
 
-    let second = arm_photo_from(&app, dir.path(), truth, joint).await;
-    let both = app
-        .send_photos("/v1/identify", &[first, second], Some(options))
-        .await;
-    assert_eq!(both.status, 200, "{}", both.body);
-    assert_eq!(both.body["chain"], ARM, "{}", summary(&both.body));
-    assert_eq!(both.body["status"], "complete", "{}", summary(&both.body));
-    assert_eq!(both.body["next_photo"], json!([]));
+    let both = arm_settled_from(&app, dir.path(), truth, first, joint, options).await;
+    assert_eq!(both["next_photo"], json!([]));
 }
 
 /// The arm with its gripper's tags hidden and `expect` naming every serial: the gripper is
@@ -433,14 +441,8 @@ async fn a_module_expected_but_never_seen_is_looked_for_where_the_photos_have_no
         "{missing}"
     );
 
-    let second = arm_photo_from(&app, dir.path(), truth, missing).await;
-    let both = app
-        .send_photos("/v1/identify", &[first, second], Some(options))
-        .await;
-    assert_eq!(both.status, 200, "{}", both.body);
-    assert_eq!(both.body["chain"], ARM, "{}", summary(&both.body));
-    assert_eq!(both.body["status"], "complete", "{}", summary(&both.body));
-    assert_eq!(both.body["expectation"]["met"], true);
+    let both = arm_settled_from(&app, dir.path(), truth, first, missing, options).await;
+    assert_eq!(both["expectation"]["met"], true);
 }
 
 /// A scan of the biped, photo by photo: each answer from all photos so far, guidance until it
