@@ -344,6 +344,29 @@ async fn the_suggested_next_photo_names_the_hidden_side_and_settles_it() {
     assert_eq!(both["next_photo"], json!([]));
 }
 
+/// The arm (seed 2) from one side, `hide` painting over some of its tags, sent alone with
+/// `expect` naming every serial: its truth, that photo, the options sent and the answer.
+async fn arm_sent_alone(
+    app: &TestApp,
+    dir: &std::path::Path,
+    hide: impl FnOnce(&[u8], &Value) -> Vec<u8>,
+) -> (Value, Vec<u8>, Value, Value) {
+    let (photos, mut truths) = views(app, dir, ARM, 2, &[camera(0.4, 0.5)], None).await;
+    let truth = truths.remove(0);
+    let first = hide(&photos[0], &truth);
+    let mut options = options(&truth);
+    options["expect"] = json!(serials_of(&truth).join(","));
+    let alone = app
+        .send_photos(
+            "/v1/identify",
+            std::slice::from_ref(&first),
+            Some(options.clone()),
+        )
+        .await;
+    assert_eq!(alone.status, 200, "{}", alone.body);
+    (truth, first, options, alone.body)
+}
+
 /// The arm with the tags of its small `i` module's input link hidden: that link's pose comes
 /// only through its connection to the `t` before it, which turns about the same axis as the
 /// `i`'s own joint, so the photo cannot tell the connection angle from the joint angle. The
@@ -353,36 +376,22 @@ async fn the_suggested_next_photo_names_the_hidden_side_and_settles_it() {
 async fn an_i_modules_unseen_input_link_is_the_side_asked_for() {
     let app = spawn_app().await;
     let dir = tempfile::tempdir().unwrap();
-    let (photos, truths) = views(&app, dir.path(), ARM, 2, &[camera(0.4, 0.5)], None).await;
-    let truth = &truths[0];
-    let serials = serials_of(truth);
+    let (truth, first, options, alone) = arm_sent_alone(&app, dir.path(), |png, truth| {
+        let i = serials_of(truth).len() - 2;
+        hide_tags(png, truth, |tag| {
+            tag["module"] == json!(i) && tag["slot"].as_str().unwrap().starts_with("input")
+        })
+    })
+    .await;
+    let serials = serials_of(&truth);
     let i = serials.len() - 2;
-    let first = hide_tags(&photos[0], truth, |tag| {
-        tag["module"] == json!(i) && tag["slot"].as_str().unwrap().starts_with("input")
-    });
-    let mut options = options(truth);
-    options["expect"] = json!(serials.join(","));
-
-    let alone = app
-        .send_photos(
-            "/v1/identify",
-            std::slice::from_ref(&first),
-            Some(options.clone()),
-        )
-        .await;
-    assert_eq!(alone.status, 200, "{}", alone.body);
+    assert_eq!(alone["status"], "ambiguous", "{}", summary(&alone));
     assert_eq!(
-        alone.body["status"],
-        "ambiguous",
+        alone["modules"][i]["joint_angle"]["determined"], false,
         "{}",
-        summary(&alone.body)
+        alone["modules"][i]
     );
-    assert_eq!(
-        alone.body["modules"][i]["joint_angle"]["determined"], false,
-        "{}",
-        alone.body["modules"][i]
-    );
-    let suggestions = alone.body["next_photo"].as_array().unwrap();
+    let suggestions = alone["next_photo"].as_array().unwrap();
     let joint = suggestions
         .iter()
         .find(|s| s["item"] == "undetermined_joint" && s["serial"] == serials[i])
@@ -392,7 +401,7 @@ async fn an_i_modules_unseen_input_link_is_the_side_asked_for() {
         "{joint}"
     );
 
-    let both = arm_settled_from(&app, dir.path(), truth, first, joint, options).await;
+    let both = arm_settled_from(&app, dir.path(), &truth, first, joint, options).await;
     assert_eq!(both["next_photo"], json!([]));
 }
 
@@ -404,28 +413,15 @@ async fn an_i_modules_unseen_input_link_is_the_side_asked_for() {
 async fn a_module_expected_but_never_seen_is_looked_for_where_the_photos_have_not_been() {
     let app = spawn_app().await;
     let dir = tempfile::tempdir().unwrap();
-    let (photos, truths) = views(&app, dir.path(), ARM, 2, &[camera(0.4, 0.5)], None).await;
-    let truth = &truths[0];
-    let serials = serials_of(truth);
+    let (truth, first, options, alone) = arm_sent_alone(&app, dir.path(), |png, truth| {
+        hide_modules(png, truth, &[serials_of(truth).len() - 1])
+    })
+    .await;
+    let serials = serials_of(&truth);
     let gripper = serials.len() - 1;
-    let first = hide_modules(&photos[0], truth, &[gripper]);
-    let mut options = options(truth);
-    options["expect"] = json!(serials.join(","));
-
-    let alone = app
-        .send_photos(
-            "/v1/identify",
-            std::slice::from_ref(&first),
-            Some(options.clone()),
-        )
-        .await;
-    assert_eq!(alone.status, 200, "{}", alone.body);
-    assert_eq!(alone.body["status"], "partial", "{}", summary(&alone.body));
-    assert_eq!(
-        alone.body["expectation"]["missing"],
-        json!([serials[gripper]])
-    );
-    let suggestions = alone.body["next_photo"].as_array().unwrap();
+    assert_eq!(alone["status"], "partial", "{}", summary(&alone));
+    assert_eq!(alone["expectation"]["missing"], json!([serials[gripper]]));
+    let suggestions = alone["next_photo"].as_array().unwrap();
     let missing = suggestions
         .iter()
         .find(|s| s["item"] == "missing" && s["serial"] == serials[gripper])
@@ -441,7 +437,7 @@ async fn a_module_expected_but_never_seen_is_looked_for_where_the_photos_have_no
         "{missing}"
     );
 
-    let both = arm_settled_from(&app, dir.path(), truth, first, missing, options).await;
+    let both = arm_settled_from(&app, dir.path(), &truth, first, missing, options).await;
     assert_eq!(both["expectation"]["met"], true);
 }
 
