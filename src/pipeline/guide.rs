@@ -284,19 +284,27 @@ pub fn suggest(scene: &Scene) -> Vec<Suggestion> {
         let Some((near, far, _)) = robot.modules[i].joint_motion(0.0) else {
             continue;
         };
-        // A joint is read from the turn between its links. Mostly the far one is what no photo
-        // showed; but where it was seen and the near one was not, the near link's pose comes
-        // only through the connection to the parent, which on a module whose joint turns about
-        // the flange's axis (an `I`) turns the same way: the near link is what is needed.
+        // A joint is read from the turn between its links. Mostly the far side (its far link
+        // and what is bolted beyond it) is what no photo showed; but where that was seen and
+        // the near link was not, the near link's pose comes only through the connection to
+        // the parent, which on a module whose joint turns about the flange's axis (an `I`)
+        // turns the same way: the near link is what is needed.
         let serial = serial_of(i);
-        let seen = |link: &str| {
+        let seen = |module: usize, link: Option<&str>| {
+            let serial = serial_of(module);
             scene
                 .observed
                 .iter()
-                .any(|m| m.serial == serial && m.links.contains_key(link))
+                .any(|m| m.serial == serial && link.is_none_or(|l| m.links.contains_key(l)))
         };
+        let mut beyond = robot.modules[i].children.clone();
+        let mut far_side_seen = seen(i, Some(&far));
+        while let Some(next) = beyond.pop() {
+            far_side_seen |= seen(next, None);
+            beyond.extend(&robot.modules[next].children);
+        }
         let near_slots = slot_normals(robot, &kinematics, i, Some(&near));
-        let (side, normals) = if seen(&far) && !seen(&near) && !near_slots.is_empty() {
+        let (side, normals) = if far_side_seen && !seen(i, Some(&near)) && !near_slots.is_empty() {
             (
                 format!("link `{near}`, where it meets its parent"),
                 near_slots,
