@@ -73,6 +73,33 @@ pub async fn resolve(
     .bind(list)
     .fetch_all(pool)
     .await?;
+    resolved_rows(pool, rows).await
+}
+
+/// Every tag of one family on the modules `serials` names, by ID.
+pub async fn tags_of(
+    pool: &SqlitePool,
+    family: &str,
+    serials: &[&str],
+) -> Result<std::collections::HashMap<u32, Resolved>> {
+    let list = serde_json::to_string(serials).expect("a list of strings serialises");
+    let rows = sqlx::query(
+        "SELECT t.tag_id, t.slot, m.serial, m.type_code, m.status, m.bus_id FROM tags t
+         JOIN modules m ON m.id = t.module_id
+         WHERE t.family = ? AND m.serial IN (SELECT value FROM json_each(?))",
+    )
+    .bind(family)
+    .bind(list)
+    .fetch_all(pool)
+    .await?;
+    resolved_rows(pool, rows).await
+}
+
+/// Tag rows (tag_id, slot, serial, type_code, status, bus_id) with their slots' geometry.
+async fn resolved_rows(
+    pool: &SqlitePool,
+    rows: Vec<sqlx::sqlite::SqliteRow>,
+) -> Result<std::collections::HashMap<u32, Resolved>> {
     let mut types = std::collections::HashMap::new();
     let mut out = std::collections::HashMap::new();
     for row in rows {
@@ -129,6 +156,16 @@ impl TagInventory for BlockingInventory {
     ) -> std::result::Result<std::collections::HashMap<u32, Resolved>, String> {
         self.runtime
             .block_on(resolve(&self.pool, family, ids))
+            .map_err(|e| e.to_string())
+    }
+
+    fn tags_of(
+        &self,
+        family: &str,
+        serials: &[&str],
+    ) -> std::result::Result<std::collections::HashMap<u32, Resolved>, String> {
+        self.runtime
+            .block_on(tags_of(&self.pool, family, serials))
             .map_err(|e| e.to_string())
     }
 }

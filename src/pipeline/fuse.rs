@@ -28,6 +28,7 @@ use super::chain::{
     self, ChainParams, ChainResult, Expectation, LinkTag, ObservedLink, ObservedModule, SeenIn,
     ViewCamera, refine,
 };
+use super::discern::Evidence;
 use super::pose::{self, TagObservation, perturb, pose_difference_step, weighted_residuals};
 use crate::camera::Camera;
 use crate::least_squares;
@@ -420,8 +421,32 @@ pub fn identify(
     base: Option<&str>,
     expect: Option<&Expectation>,
 ) -> (Fused, ChainResult) {
+    identify_discerning(photos, fused, catalog, params, base, expect, None)
+}
+
+/// [`identify`], with readings that the detected tags fit equally told apart by the photos'
+/// pixels where `evidence` is given (see `discern`).
+pub fn identify_discerning(
+    photos: &[Option<(Camera, Vec<ObservedModule>)>],
+    fused: Fused,
+    catalog: &Catalog,
+    params: &ChainParams,
+    base: Option<&str>,
+    expect: Option<&Expectation>,
+    evidence: Option<&Evidence>,
+) -> (Fused, ChainResult) {
     let read = |fused: &Fused| {
-        chain::identify(&fused.views, &fused.modules, catalog, params, base, expect)
+        let pixels = evidence.map(|e| e.in_views(&fused.photo_of_view));
+        let discern = pixels.as_ref().map(|p| p as &dyn chain::Discern);
+        chain::identify_discerning(
+            &fused.views,
+            &fused.modules,
+            catalog,
+            params,
+            base,
+            expect,
+            discern,
+        )
     };
     let placed = |c: &ChainResult| c.tree.as_ref().map_or(0, |t| t.observed.len());
     let fits = |c: &ChainResult| {

@@ -51,6 +51,9 @@ pub struct Resolved {
 pub trait TagInventory {
     /// Every ID of `ids` the inventory has; absent IDs are unknown.
     fn resolve(&self, family: &str, ids: &[u32]) -> Result<HashMap<u32, Resolved>, String>;
+
+    /// Every tag of `family` on the modules `serials` names, by ID.
+    fn tags_of(&self, family: &str, serials: &[&str]) -> Result<HashMap<u32, Resolved>, String>;
 }
 
 impl TagInventory for HashMap<u32, Resolved> {
@@ -58,6 +61,14 @@ impl TagInventory for HashMap<u32, Resolved> {
         Ok(ids
             .iter()
             .filter_map(|id| self.get(id).map(|r| (*id, r.clone())))
+            .collect())
+    }
+
+    fn tags_of(&self, _family: &str, serials: &[&str]) -> Result<HashMap<u32, Resolved>, String> {
+        Ok(self
+            .iter()
+            .filter(|(_, r)| serials.contains(&r.serial.as_str()))
+            .map(|(id, r)| (*id, r.clone()))
             .collect())
     }
 }

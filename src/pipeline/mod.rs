@@ -20,6 +20,7 @@ pub mod answer;
 pub mod camera;
 pub mod chain;
 pub mod detect;
+pub mod discern;
 pub mod fuse;
 pub mod guide;
 pub mod intake;
@@ -277,6 +278,28 @@ fn examine_decoded(
     })
 }
 
+/// The photos' pixels and every tag of the modules they show, for telling apart readings the
+/// detected tags fit equally (`discern`); `None` where the inventory cannot list the tags.
+fn pixel_evidence<'p>(
+    photos: &'p [Photo],
+    fused: &fuse::Fused,
+    options: &PhotoOptions,
+    context: &Context,
+) -> Option<discern::Evidence<'p>> {
+    let family = options.detector().family;
+    let serials: Vec<&str> = fused.modules.iter().map(|m| m.serial.as_str()).collect();
+    let tags = context.inventory.tags_of(&family, &serials).ok()?;
+    let read = photos
+        .iter()
+        .map(|p| {
+            let ids = p.located.iter().map(|t| t.detection.id);
+            let ids = ids.chain(p.rejected.iter().map(|t| t.id)).collect();
+            (&p.intake.gray, ids)
+        })
+        .collect();
+    discern::Evidence::new(&family, read, &tags)
+}
+
 /// The `/v1/detections` answer for one photo.
 pub fn detections(
     view: &View,
@@ -351,13 +374,15 @@ pub fn identify(
     let (fused, chain) = if fused.views.is_empty() {
         (fused, None)
     } else {
-        let (fused, chain) = fuse::identify(
+        let evidence = pixel_evidence(&photos, &fused, options, context);
+        let (fused, chain) = fuse::identify_discerning(
             &seen,
             fused,
             context.catalog,
             &params,
             options.base.as_deref(),
             expect.as_ref(),
+            evidence.as_ref(),
         );
         (fused, Some(chain))
     };

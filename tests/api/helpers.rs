@@ -603,6 +603,48 @@ pub fn hide_tags(png: &[u8], truth: &Value, hidden: impl Fn(&Value) -> bool) -> 
     out.into_inner()
 }
 
+/// Paints over one corner of every tag of the truth that `covered` picks: the part of the
+/// square within `share` of its side from its first corner, and a little of the quiet border
+/// beyond, as if something stood in front of that corner.
+pub fn cover_corner_of_tags(
+    png: &[u8],
+    truth: &Value,
+    share: f64,
+    covered: impl Fn(&Value) -> bool,
+) -> Vec<u8> {
+    let mut image = image::load_from_memory(png).unwrap().to_rgb8();
+    for tag in truth["tags"].as_array().unwrap() {
+        if !covered(tag) {
+            continue;
+        }
+        let c: Vec<[f64; 2]> = tag["corners"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|c| [c[0].as_f64().unwrap(), c[1].as_f64().unwrap()])
+            .collect();
+        // Where a pixel lies along the square's first two sides (affine: the tag is small).
+        let (u, v) = (
+            [c[1][0] - c[0][0], c[1][1] - c[0][1]],
+            [c[3][0] - c[0][0], c[3][1] - c[0][1]],
+        );
+        let det = u[0] * v[1] - u[1] * v[0];
+        for y in 0..image.height() {
+            for x in 0..image.width() {
+                let (dx, dy) = (x as f64 + 0.5 - c[0][0], y as f64 + 0.5 - c[0][1]);
+                let a = (dx * v[1] - dy * v[0]) / det;
+                let b = (u[0] * dy - u[1] * dx) / det;
+                if (-0.2..share).contains(&a) && (-0.2..share).contains(&b) {
+                    image.put_pixel(x, y, image::Rgb([120, 120, 120]));
+                }
+            }
+        }
+    }
+    let mut out = std::io::Cursor::new(Vec::new());
+    image.write_to(&mut out, image::ImageFormat::Png).unwrap();
+    out.into_inner()
+}
+
 /// The `serials` of a scene's truth or of an answer, in order (a truth's base first).
 pub fn serials_of(value: &serde_json::Value) -> Vec<&str> {
     value["serials"]

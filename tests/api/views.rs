@@ -4,7 +4,8 @@
 use serde_json::{Value, json};
 
 use crate::helpers::{
-    TestApp, hide_modules, hide_tags, render, render_args, serials_of, spawn_app,
+    TestApp, cover_corner_of_tags, hide_modules, hide_tags, render, render_args, serials_of,
+    spawn_app,
 };
 
 const BIPED: &str = "G'-I0-T'0-L0-T'0-T0-I'0-G0";
@@ -403,6 +404,65 @@ async fn an_i_modules_unseen_input_link_is_the_side_asked_for() {
 
     let both = arm_settled_from(&app, dir.path(), &truth, first, joint, options).await;
     assert_eq!(both["next_photo"], json!([]));
+}
+
+/// The same arm with a corner of each of the `i`'s input-link tags covered, so that the
+/// detector reads none of them: the readings the detected tags fit equally (its connection
+/// angle against its joint) put different tags where those stand, and the pixels that still
+/// show tell which. The answer is the exact arm, `complete`, the joint determined and right.
+#[tokio::test]
+async fn tags_too_covered_to_decode_still_tell_an_i_modules_readings_apart() {
+    let app = spawn_app().await;
+    let dir = tempfile::tempdir().unwrap();
+    let input_of_i = |truth: &Value, tag: &Value| {
+        let i = serials_of(truth).len() - 2;
+        tag["module"] == json!(i) && tag["slot"].as_str().unwrap().starts_with("input")
+    };
+    let (truth, _, _, alone) = arm_sent_alone(&app, dir.path(), |png, truth| {
+        cover_corner_of_tags(png, truth, 0.4, |tag| input_of_i(truth, tag))
+    })
+    .await;
+    let covered: Vec<&Value> = truth["tags"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|t| input_of_i(&truth, t) && t["visible"] == true)
+        .map(|t| &t["id"])
+        .collect();
+    assert!(!covered.is_empty(), "no input-link tag of the i in view");
+    let detected: Vec<&Value> = alone["tags"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|t| &t["id"])
+        .collect();
+    assert!(
+        covered.iter().all(|id| !detected.contains(id)),
+        "a covered tag was still detected: {covered:?} in {detected:?}"
+    );
+    assert_eq!(alone["status"], "complete", "{}", summary(&alone));
+    assert_eq!(alone["chain"], truth["chain"]);
+    assert_eq!(serials_of(&alone), serials_of(&truth));
+    let i = serials_of(&truth).len() - 2;
+    let joint = &alone["modules"][i]["joint_angle"];
+    assert_eq!(joint["determined"], true, "{joint}");
+    let serial = serials_of(&truth)[i];
+    let truth_angle = truth["joints"][serial].as_f64().unwrap();
+    let angle = joint["value"].as_f64().unwrap();
+    let off = (angle - truth_angle + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU)
+        - std::f64::consts::PI;
+    assert!(
+        off.abs() < 2f64.to_radians(),
+        "{angle} against {truth_angle}"
+    );
+    assert!(
+        alone["warnings"].as_array().unwrap().iter().any(|w| w
+            .as_str()
+            .unwrap()
+            .contains("readings that the detected tags fit equally")),
+        "{}",
+        alone["warnings"]
+    );
 }
 
 /// The arm with its gripper's tags hidden and `expect` naming every serial: the gripper is

@@ -484,16 +484,14 @@ fn main_component(
     (0..components.len()).max_by_key(|k| (components[*k].len(), std::cmp::Reverse(*k)))
 }
 
-/// The chain from the observed modules:
-///
-/// 1. candidate connections between every pair of nearby modules (`matings`),
-/// 2. the best forests over them (`search`),
-/// 3. the main tree, oriented from its base,
-/// 4. the modules left out, and gaps where a hidden module would fit,
-/// 5. a different tree nearly as good (ambiguity),
-/// 6. joint angles and the chain-wide refinement (`refine`),
-/// 7. where the tree ends: its open ends, or the client's expectation,
-/// 8. the status.
+/// Tells apart readings of the chain that the detected tags fit equally, from what else the
+/// photos show (their pixels: see `pipeline::discern`).
+pub trait Discern {
+    /// Per reading (a tree and its refinement, the best first): whether the photos refute it.
+    fn refuted(&self, views: &[ViewCamera], readings: &[(&Tree, &Refined)]) -> Vec<bool>;
+}
+
+/// [`identify_discerning`] with nothing but the detected tags to go on.
 pub fn identify(
     views: &[ViewCamera],
     observed: &[ObservedModule],
@@ -501,6 +499,29 @@ pub fn identify(
     params: &ChainParams,
     base: Option<&str>,
     expect: Option<&Expectation>,
+) -> ChainResult {
+    identify_discerning(views, observed, catalog, params, base, expect, None)
+}
+
+/// The chain from the observed modules:
+///
+/// 1. candidate connections between every pair of nearby modules (`matings`),
+/// 2. the best forests over them (`search`),
+/// 3. the main tree, oriented from its base,
+/// 4. the modules left out, and gaps where a hidden module would fit,
+/// 5. a different tree nearly as good (ambiguity); with `discern`, the readings it refutes
+///    dropped (the best of those left is the tree),
+/// 6. joint angles and the chain-wide refinement (`refine`),
+/// 7. where the tree ends: its open ends, or the client's expectation,
+/// 8. the status.
+pub fn identify_discerning(
+    views: &[ViewCamera],
+    observed: &[ObservedModule],
+    catalog: &Catalog,
+    params: &ChainParams,
+    base: Option<&str>,
+    expect: Option<&Expectation>,
+    discern: Option<&dyn Discern>,
 ) -> ChainResult {
     let mut warnings = Vec::new();
     let (candidates, nearest) = matings::candidates(views, observed, &catalog.sizes, params);
@@ -565,21 +586,73 @@ pub fn identify(
     // against the next connection angle), and a refinement that fits it worse only stopped
     // short of its best.
     let mut alternatives = Vec::new();
+    let mut tree = tree;
+    // A reading the pixels prefer to the tree found (which of readings that tie is first is
+    // arbitrary): it becomes the tree.
+    let mut preferred: Option<(Tree, Refined)> = None;
     if let (Some(t), Some(r)) = (&tree, &refined) {
+        // With something to discern by, each reading left keeps its refinement.
+        let mut readings: Vec<(Tree, Refined)> = Vec::new();
         for (other, forest) in
             alternative_trees(observed, &candidates, &forests, t, base, catalog, params)
         {
             let ties = (other.cost - t.cost).abs() <= 1e-9 * t.cost.abs().max(1.0);
-            let refuted = !ties
-                && same_tags(t, &other)
-                && r.refutes(
-                    &refine_tree(views, &other, observed, &candidates, forest, params),
-                    params.max_fit_rms,
-                );
-            if !refuted {
-                alternatives.push(other);
+            let own = (!ties && same_tags(t, &other))
+                .then(|| refine_tree(views, &other, observed, &candidates, forest, params));
+            if own
+                .as_ref()
+                .is_some_and(|o| r.refutes(o, params.max_fit_rms))
+            {
+                continue;
+            }
+            match discern {
+                Some(_) => {
+                    let own = own.unwrap_or_else(|| {
+                        refine_tree(views, &other, observed, &candidates, forest, params)
+                    });
+                    readings.push((other, own));
+                }
+                None => alternatives.push(other),
             }
         }
+        let refuted = match discern.filter(|_| !readings.is_empty()) {
+            Some(discern) => {
+                let all: Vec<(&Tree, &Refined)> = std::iter::once((t, r))
+                    .chain(readings.iter().map(|(a, b)| (a, b)))
+                    .collect();
+                discern.refuted(views, &all)
+            }
+            None => vec![false; readings.len() + 1],
+        };
+        let kept = refuted.iter().filter(|r| !**r).count();
+        // Every reading refuted is no verdict: the pixels contradict themselves.
+        let refuted = if kept == 0 {
+            vec![false; refuted.len()]
+        } else {
+            refuted
+        };
+        if kept > 0 && kept < refuted.len() {
+            warnings.push(format!(
+                "of {} readings that the detected tags fit equally, {} put tags the detector did not read where the pixels show other tags, or none",
+                refuted.len(),
+                refuted.len() - kept
+            ));
+        }
+        let mut left = readings
+            .into_iter()
+            .zip(&refuted[1..])
+            .filter(|(_, refuted)| !**refuted)
+            .map(|(reading, _)| reading);
+        if refuted[0] {
+            preferred = left.next();
+        }
+        alternatives.extend(left.map(|(other, _)| other));
+    }
+    if let Some((first, own)) = preferred {
+        tree = Some(first);
+        refined = Some(own);
+    }
+    if let Some(t) = &tree {
         alternatives.extend(lone_module_flipped(t, catalog));
     }
     // A joint is determined only where every reading within the margin agrees on it.
@@ -2245,6 +2318,90 @@ mod tests {
         assert!(result.refined.as_ref().unwrap().rms > 1.0);
         assert_eq!(result.status, ChainStatus::Partial, "{:?}", result.warnings);
         assert!(result.warnings.iter().any(|w| w.contains("px RMS")));
+    }
+
+    /// Refutes every reading but the one whose chain it names (`None`: every reading).
+    struct Keep(Option<String>);
+
+    impl Discern for Keep {
+        fn refuted(&self, _: &[ViewCamera], readings: &[(&Tree, &Refined)]) -> Vec<bool> {
+            readings
+                .iter()
+                .map(|(tree, _)| self.0.as_ref() != Some(&tree.chain()))
+                .collect()
+        }
+    }
+
+    /// An `I` whose output link shows no tag: its joint traded against the next connection
+    /// angle fits the corners equally, so the answer is `ambiguous` whatever the order the
+    /// readings come in. What discerns them decides: keeping only the truth's reading makes it
+    /// the tree (though another reading came first) and the answer `complete` with the joint
+    /// determined; refuting them all is no verdict (still `ambiguous`).
+    #[test]
+    fn readings_the_corners_fit_equally_are_settled_only_by_what_discerns_one() {
+        let catalog = catalog();
+        let (robot, angles, camera, mut observed) = seen(&catalog, "T-I0-T90-A0-g0", 0.4, 0.9);
+        observed[1].links.remove("output");
+        let params = ChainParams::default();
+        let (base, expect) = (Some("T-000"), Some(&Expectation::Modules(5)));
+        let views = one(&camera);
+        let plain = identify(&views, &observed, &catalog, &params, base, expect);
+        assert_eq!(plain.status, ChainStatus::Ambiguous);
+        let mut truth = robot.clone();
+        for m in &mut truth.modules {
+            m.serial = None;
+        }
+        let truth = truth.chain();
+        let readings: Vec<String> = std::iter::once(plain.tree.as_ref().unwrap())
+            .chain(&plain.alternatives)
+            .map(Tree::chain)
+            .collect();
+        assert!(
+            readings.len() >= 2 && readings.contains(&truth),
+            "{readings:?}"
+        );
+        let first = readings[0].clone();
+        let wanted = readings.iter().find(|r| **r != first).unwrap().clone();
+
+        for keep in [truth.clone(), wanted] {
+            let judge = Keep(Some(keep.clone()));
+            let settled = identify_discerning(
+                &views,
+                &observed,
+                &catalog,
+                &params,
+                base,
+                expect,
+                Some(&judge),
+            );
+            assert_eq!(settled.tree.as_ref().unwrap().chain(), keep);
+            assert!(settled.alternatives.is_empty());
+            assert_eq!(
+                settled.status,
+                ChainStatus::Complete,
+                "{:?}",
+                settled.warnings
+            );
+            let joint = settled.refined.as_ref().unwrap().joints[1]
+                .as_ref()
+                .unwrap();
+            assert!(joint.determined);
+            if keep == truth {
+                assert!((joint.angle - angles[1]).abs() < 1e-3, "{}", joint.angle);
+            }
+        }
+        let none = Keep(None);
+        let contradicted = identify_discerning(
+            &views,
+            &observed,
+            &catalog,
+            &params,
+            base,
+            expect,
+            Some(&none),
+        );
+        assert_eq!(contradicted.status, ChainStatus::Ambiguous);
+        assert_eq!(contradicted.alternatives.len(), plain.alternatives.len());
     }
 
     #[test]
