@@ -136,6 +136,7 @@ impl Discern for InViews<'_, '_> {
         // evidence[m][k]: how much better reading m's pictures fit than reading k's.
         let mut evidence = vec![vec![0.0; n]; n];
         let mut pictures = Pictures::default();
+        let disagree = links_that_differ(readings);
         for (v, view) in views.iter().enumerate() {
             let Some(&photo) = self.photo_of_view.get(v) else {
                 continue;
@@ -143,7 +144,7 @@ impl Discern for InViews<'_, '_> {
             let Some((gray, detected)) = self.evidence.photos.get(photo) else {
                 continue;
             };
-            let placed = self.placed_in_view(v, &view.camera, detected, readings);
+            let placed = self.placed_in_view(v, &view.camera, detected, readings, &disagree);
             for group in same_places(&placed) {
                 let members: Vec<&Placed> = group.iter().map(|&k| &placed[k]).collect();
                 if let Some(rss) = fits(&members, &view.camera, gray, &mut pictures) {
@@ -206,9 +207,9 @@ impl InViews<'_, '_> {
         camera: &Camera,
         detected: &HashSet<u32>,
         readings: &[(&Tree, &Refined)],
+        disagree: &HashSet<(&str, &str)>,
     ) -> Vec<Placed> {
         let family = &self.evidence.family;
-        let disagree = links_that_differ(readings);
         let mut out = Vec::new();
         for (r, (tree, refined)) in readings.iter().enumerate() {
             let Some(view_pose) = refined.view_poses.get(v) else {
