@@ -398,27 +398,21 @@ fn fits(
         .iter()
         .map(|(x, y)| camera.project(&(first.pose * Point3::new(*x, *y, 0.0))))
         .collect::<Option<_>>()?;
-    let (w, hgt) = (gray.width() as f64, gray.height() as f64);
-    let x0 = drawing
-        .iter()
-        .map(|p| p.x)
-        .fold(f64::INFINITY, f64::min)
-        .max(0.0);
-    let x1 = drawing
-        .iter()
-        .map(|p| p.x)
-        .fold(f64::NEG_INFINITY, f64::max)
-        .min(w);
-    let y0 = drawing
-        .iter()
-        .map(|p| p.y)
-        .fold(f64::INFINITY, f64::min)
-        .max(0.0);
-    let y1 = drawing
-        .iter()
-        .map(|p| p.y)
-        .fold(f64::NEG_INFINITY, f64::max)
-        .min(hgt);
+    // The drawing's bounding box, within the image.
+    let (x0, y0, x1, y1) = drawing.iter().fold(
+        (
+            f64::INFINITY,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::NEG_INFINITY,
+        ),
+        |(x0, y0, x1, y1), p| (x0.min(p.x), y0.min(p.y), x1.max(p.x), y1.max(p.y)),
+    );
+    let (x0, y0) = (x0.max(0.0), y0.max(0.0));
+    let (x1, y1) = (
+        x1.min(f64::from(gray.width())),
+        y1.min(f64::from(gray.height())),
+    );
     let cell_px = members
         .iter()
         .map(|m| m.cell_px)
