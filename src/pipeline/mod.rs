@@ -7,7 +7,8 @@
 //! 5. pose — every link's pose from all its tags (`pose`)
 //! 6. fuse — several photos' cameras registered through the links they share, and their links
 //!    in one frame (`fuse`; the identity for one photo)
-//! 7. chain — which module bolts to which, joint angles, refinement over every photo (`chain`)
+//! 7. chain — which module bolts to which, joint angles, refinement over every photo (`chain`);
+//!    readings the detected tags fit equally told apart by the pixels (`discern`)
 //! 8. guide — where to take the next photo from, for whatever is left open (`guide`)
 //! 9. answer — the JSON, the URDF and the Xacro (`answer`)
 //!
