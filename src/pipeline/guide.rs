@@ -2,21 +2,23 @@
 //! port at an end, unless `expect` is met; a joint nothing seen depends on: its far link, or
 //! its near one where only the far one was seen; two readings within the margin, a module not
 //! attached, a probable gap) it names the module and the side that would settle it, and a
-//! camera direction computed from the model: 45° off the outward axis of the port, or the
-//! normal of the tag slot on the needed side, whichever of those the photos so far have seen
-//! least. A module `expect` names that no photo shows is looked for from the way round the
-//! robot the photos have covered least. The direction is given in the robot's base frame (z up
-//! from the base flange) and as a walk from the last photo's camera, in words a person can
-//! follow. Nothing open, nothing suggested.
+//! camera direction computed from the model: 45° off the outward axis of the port or square
+//! on to the sides of a module bolted there, or the normal of the tag slot on the needed side,
+//! whichever of those the photos so far have seen least. A module `expect` names that no photo
+//! shows stands on a free port (the robot is one piece): it is looked for at those, or, with
+//! none, from the way round the robot the photos have covered least. The direction is given in
+//! the robot's base frame (z up from the base flange) and as a walk from the last photo's
+//! camera, in words a person can follow. Nothing open, nothing suggested.
 //! A view the robot's own bodies hide (a ray from the slot or port to a camera at the last
 //! photo's distance meets a body at the refined joint angles) is taken only when no other is
-//! left. A view that serves several items (within 30° of theirs) comes first, and one a photo
-//! was already taken from after those none was.
+//! left, and of those unhidden, one that also shows a tag the photos have read (so that the
+//! new photo can be placed among the others) first. A view that serves several items (within
+//! 30° of theirs) comes first, and one a photo was already taken from after those none was.
 
 use nalgebra::{Isometry3, Point3, Vector3};
 use serde::Serialize;
 
-use super::chain::{ChainResult, ChainStatus, ObservedModule};
+use super::chain::{ChainResult, ChainStatus, ObservedModule, OpenEnd};
 use crate::model::{Kinematics, Robot};
 
 /// The steepest view a person holding a phone is asked for, above and below the base's
@@ -25,6 +27,9 @@ const HIGHEST: f64 = 70.0 * std::f64::consts::PI / 180.0;
 const LOWEST: f64 = -15.0 * std::f64::consts::PI / 180.0;
 /// Turns and height changes smaller than this are "stay", degrees.
 const SMALL_DEG: f64 = 15.0;
+
+/// A point of the robot and the direction to see it from, base frame.
+type View = (Vector3<f64>, Vector3<f64>);
 
 /// One suggested photo.
 #[derive(Debug, Clone, Serialize)]
@@ -203,34 +208,64 @@ pub fn suggest(scene: &Scene) -> Vec<Suggestion> {
             crate::render::raster::ray_hit(&target, &t).is_some_and(|h| h < 1.0 - 1e-3)
         })
     };
+    // The tags the photos have read (the slots of every link they show): a photo that shows
+    // none of them shares nothing with the others and cannot be placed among them.
+    let anchors: Vec<View> = (0..robot.modules.len())
+        .flat_map(|i| {
+            let serial = serial_of(i);
+            let seen = scene.observed.iter().find(|m| m.serial == serial);
+            slot_poses(robot, &kinematics, i)
+                .filter(move |(link, _)| seen.is_some_and(|m| m.links.contains_key(*link)))
+                .map(|(_, view)| view)
+        })
+        .collect();
+    let anchored = |direction: &Vector3<f64>| {
+        let d = direction.normalize();
+        anchors
+            .iter()
+            .any(|(at, n)| n.dot(&d) >= ANCHOR_DEG.to_radians().cos() && unhidden(at, &d))
+    };
     // Of several views (a point and the direction to see it from), the one the photos so far
-    // have seen least, among those a person can take (not from under the floor) that no body
-    // hides, when there are any; else among those a person can take.
+    // have seen least, among the first of these kinds that has any: views a person can take
+    // (not from under the floor) that no body hides and that also show a tag the photos have
+    // read; the same without that tag; those a person can take; any.
     // How near a photo so far came to looking from `direction` (the largest cosine).
     let cover = |direction: &Vector3<f64>| cover(&seen_from, direction);
-    let least_seen = |views: Vec<(Vector3<f64>, Vector3<f64>)>| {
-        let takeable = |(_, n): &(Vector3<f64>, Vector3<f64>)| {
-            (LOWEST..=HIGHEST).contains(&vertical.angles(n).1)
+    let least_seen_of = |views: &[View]| -> Option<usize> {
+        let takeable = |(_, n): &View| (LOWEST..=HIGHEST).contains(&vertical.angles(n).1);
+        let clear = |v: &View| takeable(v) && unhidden(&v.0, &v.1);
+        let tiers: [&dyn Fn(&View) -> bool; 4] =
+            [&|v| clear(v) && anchored(&v.1), &clear, &takeable, &|_| {
+                true
+            }];
+        tiers.iter().find_map(|keep| {
+            (0..views.len())
+                .filter(|&k| keep(&views[k]))
+                .max_by(|&a, &b| cover(&views[b].1).total_cmp(&cover(&views[a].1)))
+        })
+    };
+    let least_seen = |views: Vec<View>| least_seen_of(&views).map(|k| views[k].1);
+    // A module bolted to a free port would show its tags on its sides: the port is seen at
+    // 45° to its axis, or square on to those sides, from each side round it.
+    // A free port is an output, whose z points out, or the first module's own flange (where a
+    // parent would meet it), whose attach frame's z points into the module.
+    let port_views = |i: usize, port: &str| {
+        let (p, axis) = match robot.port_pose(&kinematics, i, port) {
+            Some(p) => (p, p.rotation * Vector3::z()),
+            None => {
+                let p = robot.attach_pose(&kinematics, i)?;
+                (p, -(p.rotation * Vector3::z()))
+            }
         };
-        let clear: Vec<_> = views
-            .iter()
-            .copied()
-            .filter(|v| takeable(v) && unhidden(&v.0, &v.1))
-            .collect();
-        let reachable: Vec<_> = views.iter().copied().filter(takeable).collect();
-        let normals: Vec<Vector3<f64>> = if !clear.is_empty() {
-            clear
-        } else if !reachable.is_empty() {
-            reachable
-        } else {
-            views
-        }
-        .into_iter()
-        .map(|(_, n)| n)
-        .collect();
-        normals
-            .into_iter()
-            .max_by(|a, b| cover(b).total_cmp(&cover(a)))
+        let at = p.translation.vector;
+        let sides = [Vector3::x(), -Vector3::x(), Vector3::y(), -Vector3::y()]
+            .map(|side| p.rotation * side);
+        Some(
+            sides
+                .iter()
+                .flat_map(|side| [(at, axis + side), (at, *side)])
+                .collect::<Vec<_>>(),
+        )
     };
     let mut out = Vec::new();
     let mut push = |item: &'static str, serial: String, side: String, d: Option<Vector3<f64>>| {
@@ -258,22 +293,11 @@ pub fn suggest(scene: &Scene) -> Vec<Suggestion> {
         let Some(i) = index_of(&end.serial) else {
             continue;
         };
-        // A module bolted to the port would show its tags on its sides: the port is seen at
-        // 45° to its axis, from whichever side the photos have seen least.
-        let around = robot.port_pose(&kinematics, i, &end.port).map(|p| {
-            let (axis, x, y) = (
-                p.rotation * Vector3::z(),
-                p.rotation * Vector3::x(),
-                p.rotation * Vector3::y(),
-            );
-            let at = p.translation.vector;
-            [x, -x, y, -y].map(|side| (at, axis + side)).to_vec()
-        });
         push(
             "open_end",
             end.serial.clone(),
             format!("port `{}`", end.port),
-            around.and_then(least_seen),
+            port_views(i, &end.port).and_then(least_seen),
         );
     }
     for (i, joint) in refined.joints.iter().enumerate() {
@@ -382,25 +406,54 @@ pub fn suggest(scene: &Scene) -> Vec<Suggestion> {
             least_seen(slot_normals(robot, &kinematics, i, None)),
         );
     }
-    // Modules `expect` names that no photo has shown: where they are is unknown, so the view
-    // asked for is the way round the robot the photos have covered least, at the last photo's
-    // height (a module hidden behind the robot shows from the far side).
+    // Modules `expect` names that no photo has shown. The robot is one piece, so each stands on
+    // a port the photos show free (an open end) or beyond one: the view asked for is the one
+    // of those ports the photos have seen least. With no free port (only a gap or another
+    // module's side could hold it) it is the way round the robot the photos have covered
+    // least, at the last photo's height (a module hidden behind the robot shows from the far
+    // side).
     if let Some(check) = &result.expectation {
-        let height = last.map_or(DEFAULT_ELEVATION, |l| {
-            vertical.angles(&l).1.clamp(LOWEST, HIGHEST)
-        });
-        let around = (0..36).map(|k| vertical.direction(f64::from(k) * 10f64.to_radians(), height));
-        let least_covered = around.min_by(|a, b| cover(a).total_cmp(&cover(b)));
+        let free_ports: Vec<(&OpenEnd, View)> = result
+            .open_ends
+            .iter()
+            .filter_map(|end| {
+                let views = port_views(index_of(&end.serial)?, &end.port)?;
+                Some(views.into_iter().map(move |v| (end, v)))
+            })
+            .flatten()
+            .collect();
+        let views: Vec<_> = free_ports.iter().map(|(_, v)| *v).collect();
+        let (direction, place) = match least_seen_of(&views) {
+            Some(k) => {
+                let (end, (_, d)) = free_ports[k];
+                (
+                    Some(d),
+                    format!(
+                        ", and it can only be on a port the photos show free, such as port `{}` of {}",
+                        end.port, end.serial
+                    ),
+                )
+            }
+            None => {
+                let height = last.map_or(DEFAULT_ELEVATION, |l| {
+                    vertical.angles(&l).1.clamp(LOWEST, HIGHEST)
+                });
+                let around =
+                    (0..36).map(|k| vertical.direction(f64::from(k) * 10f64.to_radians(), height));
+                (
+                    around.min_by(|a, b| cover(a).total_cmp(&cover(b))),
+                    String::new(),
+                )
+            }
+        };
         // Expected serials that were seen but not placed are `unattached` above.
         let unseen = check
             .missing
             .iter()
             .filter(|serial| !scene.observed.iter().any(|m| &m.serial == *serial));
         for serial in unseen {
-            if let Some(d) = least_covered {
-                let goal = format!(
-                    "where the photos have seen the robot least: no photo has shown {serial}"
-                );
+            if let Some(d) = direction {
+                let goal = format!("to look for {serial}: no photo has shown it{place}");
                 out.push(suggestion(
                     "missing",
                     serial.clone(),
@@ -443,42 +496,47 @@ fn in_order(suggestions: &mut Vec<Suggestion>, seen_from: &[Vector3<f64>]) {
 /// of its normal is seen nearly square on.
 const SHARED_VIEW_DEG: f64 = 30.0;
 
+/// A tag seen within this of its normal is read by the detector (most photos of the robot show
+/// tags up to about this oblique), degrees.
+const ANCHOR_DEG: f64 = 60.0;
+
 /// The height a first suggestion for a module no photo has shown is asked from, radians above
 /// the base's horizon (the usual standing view of a robot on a bench).
 const DEFAULT_ELEVATION: f64 = 20.0 * std::f64::consts::PI / 180.0;
 
-/// Centres and normals (base frame) of module `i`'s tag slots, those on `link` only when given.
-fn slot_normals(
-    robot: &Robot,
-    kinematics: &Kinematics,
+/// Module `i`'s tag slots: each one's link, and its centre and normal (base frame).
+fn slot_poses<'a>(
+    robot: &'a Robot,
+    kinematics: &'a Kinematics,
     i: usize,
-    link: Option<&str>,
-) -> Vec<(Vector3<f64>, Vector3<f64>)> {
-    robot.modules[i]
-        .spec
-        .tag_slots
-        .iter()
-        .filter(|s| link.is_none_or(|l| s.link == l))
-        .filter_map(|s| robot.tag_pose(kinematics, i, &s.name))
-        .map(|p| (p.translation.vector, p.rotation * Vector3::z()))
+) -> impl Iterator<Item = (&'a str, View)> + 'a {
+    robot.modules[i].spec.tag_slots.iter().filter_map(move |s| {
+        let p = robot.tag_pose(kinematics, i, &s.name)?;
+        Some((
+            s.link.as_str(),
+            (p.translation.vector, p.rotation * Vector3::z()),
+        ))
+    })
+}
+
+/// Centres and normals (base frame) of module `i`'s tag slots, those on `link` only when given.
+fn slot_normals(robot: &Robot, kinematics: &Kinematics, i: usize, link: Option<&str>) -> Vec<View> {
+    slot_poses(robot, kinematics, i)
+        .filter(|(l, _)| link.is_none_or(|link| *l == link))
+        .map(|(_, view)| view)
         .collect()
 }
 
 /// The slots that turn with module `i`'s joint: on its far link, else on the first modules
 /// beyond it that carry any.
-fn slots_beyond(
-    robot: &Robot,
-    kinematics: &Kinematics,
-    i: usize,
-    far: &str,
-) -> Vec<(Vector3<f64>, Vector3<f64>)> {
+fn slots_beyond(robot: &Robot, kinematics: &Kinematics, i: usize, far: &str) -> Vec<View> {
     let own = slot_normals(robot, kinematics, i, Some(far));
     if !own.is_empty() {
         return own;
     }
     let mut next = robot.modules[i].children.clone();
     while !next.is_empty() {
-        let normals: Vec<(Vector3<f64>, Vector3<f64>)> = next
+        let normals: Vec<View> = next
             .iter()
             .flat_map(|c| slot_normals(robot, kinematics, *c, None))
             .collect();

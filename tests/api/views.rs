@@ -466,11 +466,11 @@ async fn tags_too_covered_to_decode_still_tell_an_i_modules_readings_apart() {
 }
 
 /// The arm with its gripper's tags hidden and `expect` naming every serial: the gripper is
-/// `missing`, and the next photo asked for it is from the way round the robot the one photo
-/// has not covered (the far side, at its height). A photo from there, sent with the first,
-/// gives the whole arm.
+/// `missing`, and the next photo asked for it looks at the one port the photo shows free (the
+/// output of the module before the gripper), from a side the photo has not seen. A photo from
+/// there, sent with the first, gives the whole arm.
 #[tokio::test]
-async fn a_module_expected_but_never_seen_is_looked_for_where_the_photos_have_not_been() {
+async fn a_module_expected_but_never_seen_is_looked_for_at_the_free_port_it_must_stand_on() {
     let app = spawn_app().await;
     let dir = tempfile::tempdir().unwrap();
     let (truth, first, options, alone) = arm_sent_alone(&app, dir.path(), |png, truth| {
@@ -490,11 +490,73 @@ async fn a_module_expected_but_never_seen_is_looked_for_where_the_photos_have_no
         missing["say"].as_str().unwrap().contains(serials[gripper]),
         "{missing}"
     );
-    let walk = missing["walk_deg"].as_f64().unwrap();
-    assert!(walk.abs() >= 170.0, "{missing}");
+    let open_end = &alone["open_ends"][0];
+    assert_eq!(
+        open_end["serial"],
+        serials[gripper - 1],
+        "{}",
+        alone["open_ends"]
+    );
+    let port = format!(
+        "port `{}` of {}",
+        open_end["port"].as_str().unwrap(),
+        serials[gripper - 1]
+    );
     assert!(
-        missing["raise_deg"].as_f64().unwrap().abs() < 1.0,
+        missing["say"].as_str().unwrap().contains(&port),
         "{missing}"
+    );
+    // Not from where the photo was taken: that photo showed no gripper there.
+    assert!(
+        missing["walk_deg"].as_f64().unwrap().abs() >= 15.0,
+        "{missing}"
+    );
+
+    let both = arm_settled_from(&app, dir.path(), &truth, first, missing, options).await;
+    assert_eq!(both["expectation"]["met"], true);
+}
+
+/// The arm with its base's tags hidden: the requested base is not seen, so the answer starts
+/// from another module by the default rule, and nothing is seen on that module's own flange.
+/// The base `expect` names is looked for there (the flange faces the floor: from the side, at
+/// a height a person can hold the camera), and a photo from there, sent with the first, gives
+/// the whole arm.
+#[tokio::test]
+async fn a_base_never_seen_is_looked_for_under_the_module_the_answer_starts_from() {
+    let app = spawn_app().await;
+    let dir = tempfile::tempdir().unwrap();
+    let (truth, first, options, alone) = arm_sent_alone(&app, dir.path(), |png, truth| {
+        hide_modules(png, truth, &[0])
+    })
+    .await;
+    let serials = serials_of(&truth);
+    assert_eq!(alone["status"], "partial", "{}", summary(&alone));
+    assert_eq!(alone["expectation"]["missing"], json!([serials[0]]));
+    assert_eq!(alone["base"]["rule"], "default", "{}", alone["base"]);
+    let root = alone["base"]["serial"].as_str().unwrap();
+    let flange = alone["open_ends"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|end| end["serial"] == root)
+        .unwrap_or_else(|| panic!("no open end at {root}: {}", alone["open_ends"]));
+    let suggestions = alone["next_photo"].as_array().unwrap();
+    let missing = suggestions
+        .iter()
+        .find(|s| s["item"] == "missing" && s["serial"] == serials[0])
+        .unwrap_or_else(|| panic!("nothing asks for {}: {suggestions:?}", serials[0]));
+    let port = format!("port `{}` of {root}", flange["port"].as_str().unwrap());
+    assert!(
+        missing["say"].as_str().unwrap().contains(&port),
+        "{missing}"
+    );
+    let elevation = missing["elevation_deg"].as_f64().unwrap();
+    assert!((-15.0..=70.0).contains(&elevation), "{missing}");
+    assert!(
+        suggestions
+            .iter()
+            .any(|s| s["item"] == "open_end" && s["serial"] == root),
+        "{suggestions:?}"
     );
 
     let both = arm_settled_from(&app, dir.path(), &truth, first, missing, options).await;
