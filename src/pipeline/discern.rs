@@ -30,7 +30,7 @@ use super::chain::refine::Refined;
 use super::chain::{Discern, Tree, ViewCamera, differing_modules};
 use super::lookup::Resolved;
 use crate::camera::Camera;
-use crate::render::{body_triangles, raster::ray_hit};
+use crate::render::{body_triangles, raster::Bodies};
 use crate::tagfamily::{TagBitmap, TagFamilyCodes};
 
 /// How much better (in cell-counted squared residuals over the noise) one reading's pictures
@@ -127,7 +127,7 @@ struct Placed {
     /// Pixels a cell spans along the shorter side.
     cell_px: f64,
     /// The robot's bodies as this reading places them, camera frame.
-    bodies: Arc<Vec<Body>>,
+    bodies: Arc<Bodies>,
 }
 
 impl Discern for InViews<'_, '_> {
@@ -218,12 +218,11 @@ impl InViews<'_, '_> {
             let camera_from_base = view_pose * refined.base_pose;
             let angles = angles(refined);
             let kinematics = tree.robot.forward(&angles);
-            let bodies = Arc::new(Body::bunches(
-                body_triangles(&tree.robot, &kinematics)
-                    .into_iter()
-                    .map(|t| t.map(|p| camera_from_base * p))
-                    .collect(),
-            ));
+            let in_camera: Vec<_> = body_triangles(&tree.robot, &kinematics)
+                .into_iter()
+                .map(|t| t.map(|p| camera_from_base * p))
+                .collect();
+            let bodies = Arc::new(Bodies::new(&in_camera));
             for (i, module) in tree.robot.modules.iter().enumerate() {
                 let Some(serial) = module.serial.as_deref() else {
                     continue;
@@ -314,7 +313,7 @@ fn place(
     size: f64,
     bitmap: TagBitmap,
     camera: &Camera,
-    bodies: &Arc<Vec<Body>>,
+    bodies: &Arc<Bodies>,
 ) -> Option<Placed> {
     let normal = pose.rotation * Vector3::z();
     let toward = -pose.translation.vector.normalize();
@@ -513,54 +512,10 @@ fn hidden_cells(m: &Placed) -> Vec<bool> {
             let x = ((cx as f64 + 0.5) / cells - 0.5) * edge;
             let y = (0.5 - (cy as f64 + 0.5) / cells) * edge;
             let p = m.pose * Point3::new(x, y, 0.0);
-            out.push(m.bodies.iter().any(|body| body.hides(&p)));
+            out.push(m.bodies.hide(&Point3::origin(), &p));
         }
     }
     out
-}
-
-/// Some of the robot's body triangles, with a sphere about them, so that a line of sight far
-/// from them skips them.
-struct Body {
-    triangles: Vec<[Point3<f64>; 3]>,
-    centre: Point3<f64>,
-    radius: f64,
-}
-
-impl Body {
-    /// The triangles in bunches of `BUNCH` as they come (a primitive's triangles come
-    /// together), each bunch one body.
-    fn bunches(triangles: Vec<[Point3<f64>; 3]>) -> Vec<Body> {
-        const BUNCH: usize = 12;
-        triangles
-            .chunks(BUNCH)
-            .map(|bunch| {
-                let points = bunch.iter().flatten();
-                let count = (bunch.len() * 3) as f64;
-                let centre =
-                    Point3::from(points.clone().map(|p| p.coords).sum::<Vector3<f64>>() / count);
-                let radius = points.map(|p| (p - centre).norm()).fold(0.0, f64::max);
-                Body {
-                    triangles: bunch.to_vec(),
-                    centre,
-                    radius,
-                }
-            })
-            .collect()
-    }
-
-    /// Whether one of its triangles stands between the camera (the origin) and `p`.
-    fn hides(&self, p: &Point3<f64>) -> bool {
-        // The nearest point to the centre on the segment from the camera to p.
-        let d = p.coords;
-        let t = (self.centre.coords.dot(&d) / d.norm_squared()).clamp(0.0, 1.0);
-        if (self.centre.coords - d * t).norm() > self.radius {
-            return false;
-        }
-        self.triangles
-            .iter()
-            .any(|t| ray_hit(p, t).is_some_and(|hit| hit < 1.0 - 1e-4))
-    }
 }
 
 /// The least squared residual of `levels` against the member's picture at `spots`, over the

@@ -20,6 +20,7 @@ use serde::Serialize;
 
 use super::chain::{ChainResult, ChainStatus, ObservedModule, OpenEnd};
 use crate::model::{Kinematics, Robot};
+use crate::render::raster::Bodies;
 
 /// The steepest view a person holding a phone is asked for, above and below the base's
 /// horizon, radians.
@@ -195,18 +196,14 @@ pub fn suggest(scene: &Scene) -> Vec<Suggestion> {
     };
     // A point seen from `direction` at the last photo's distance: no body of the robot (at
     // its refined angles) in between.
-    let bodies = crate::render::body_triangles(robot, &kinematics);
+    let bodies = Bodies::new(&crate::render::body_triangles(robot, &kinematics));
     let distance = scene
         .cameras
         .last()
         .map_or(1.0, |c| (c.translation.vector - centre).norm().max(0.2));
     let unhidden = |point: &Vector3<f64>, direction: &Vector3<f64>| {
         let eye = point + direction.normalize() * distance;
-        let target = Point3::from(point - eye);
-        !bodies.iter().any(|t| {
-            let t = t.map(|v| Point3::from(v.coords - eye));
-            crate::render::raster::ray_hit(&target, &t).is_some_and(|h| h < 1.0 - 1e-3)
-        })
+        !bodies.hide(&Point3::from(eye), &Point3::from(*point))
     };
     // The tags the photos have read (the slots of every link they show): a photo that shows
     // none of them shares nothing with the others and cannot be placed among them.

@@ -402,6 +402,7 @@ pub fn render(scene: &Scene, image_name: &str) -> Result<Rendered, String> {
             }
         }
     }
+    let solids = raster::Bodies::new(&solid_triangles);
 
     // Tags on modules, then distractors floating about the robot.
     let mut truths: Vec<TagTruth> = Vec::new();
@@ -584,9 +585,7 @@ pub fn render(scene: &Scene, image_name: &str) -> Result<Rendered, String> {
                 );
                 let p = tag.pose * local;
                 let in_image = camera.project(&p).is_some_and(|q| camera.contains(&q));
-                let hidden = solid_triangles
-                    .iter()
-                    .any(|t| raster::ray_hit(&p, t).is_some_and(|h| h < 1.0 - 1e-4));
+                let hidden = solids.hide(&Point3::origin(), &p);
                 if truth.facing && in_image && !hidden {
                     seen += 1;
                 }

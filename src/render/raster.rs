@@ -267,10 +267,62 @@ fn clip_near(v: &[Point3<f64>; 3], uv: &[[f32; 2]; 3]) -> Vec<Textured> {
         .collect()
 }
 
-/// Where a ray from the camera centre through `target` first meets the triangle, as a
-/// fraction of the way to `target` (Möller–Trumbore).
-pub fn ray_hit(target: &Point3<f64>, t: &[Point3<f64>; 3]) -> Option<f64> {
-    let dir = target.coords;
+/// The robot's bodies as triangles, in bunches with a sphere about each, so that a line of
+/// sight far from a bunch skips its triangles. Used for what the camera sees of a tag (the
+/// renderer's truth, the pixels that tell readings apart) and for which views the robot hides
+/// (the guide).
+pub struct Bodies {
+    bunches: Vec<Bunch>,
+}
+
+struct Bunch {
+    triangles: Vec<[Point3<f64>; 3]>,
+    centre: Point3<f64>,
+    radius: f64,
+}
+
+/// Triangles per bunch, as they come (a box's twelve come together).
+const BUNCH: usize = 12;
+
+impl Bodies {
+    pub fn new(triangles: &[[Point3<f64>; 3]]) -> Self {
+        let bunches = triangles
+            .chunks(BUNCH)
+            .map(|bunch| {
+                let points = bunch.iter().flatten();
+                let count = (bunch.len() * 3) as f64;
+                let centre =
+                    Point3::from(points.clone().map(|p| p.coords).sum::<Vector3<f64>>() / count);
+                let radius = points.map(|p| (p - centre).norm()).fold(0.0, f64::max);
+                Bunch {
+                    triangles: bunch.to_vec(),
+                    centre,
+                    radius,
+                }
+            })
+            .collect();
+        Bodies { bunches }
+    }
+
+    /// Whether a triangle stands between `eye` and `p`, short of `p` itself (the face `p`
+    /// lies on does not hide it).
+    pub fn hide(&self, eye: &Point3<f64>, p: &Point3<f64>) -> bool {
+        let d = p - eye;
+        self.bunches.iter().any(|b| {
+            // The nearest point to the centre on the segment from the eye to p.
+            let t = ((b.centre - eye).dot(&d) / d.norm_squared()).clamp(0.0, 1.0);
+            (b.centre - (eye + d * t)).norm() <= b.radius
+                && b.triangles
+                    .iter()
+                    .any(|t| ray_hit(eye, p, t).is_some_and(|hit| hit < 1.0 - 1e-4))
+        })
+    }
+}
+
+/// Where a ray from `eye` through `target` first meets the triangle, as a fraction of the way
+/// to `target` (Möller–Trumbore).
+fn ray_hit(eye: &Point3<f64>, target: &Point3<f64>, t: &[Point3<f64>; 3]) -> Option<f64> {
+    let dir = target - eye;
     let e1 = t[1] - t[0];
     let e2 = t[2] - t[0];
     let p = dir.cross(&e2);
@@ -279,7 +331,7 @@ pub fn ray_hit(target: &Point3<f64>, t: &[Point3<f64>; 3]) -> Option<f64> {
         return None;
     }
     let inv = 1.0 / det;
-    let s = -t[0].coords;
+    let s = eye - t[0];
     let u = s.dot(&p) * inv;
     if !(0.0..=1.0).contains(&u) {
         return None;
