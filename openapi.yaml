@@ -2996,7 +2996,7 @@ components:
           items:
             type: object
             additionalProperties: false
-            required: [item, serial, side, direction, azimuth_deg, elevation_deg, walk_deg, raise_deg, say]
+            required: [item, serial, side, direction, azimuth_deg, elevation_deg, walk_deg, raise_deg, from_photo, say]
             properties:
               item:
                 type: string
@@ -3020,11 +3020,14 @@ components:
                 description: Its elevation above the base's x-y plane, held between −15° and 70°.
                 type: number
               walk_deg:
-                description: From the last photo's camera, how far to walk around the robot, degrees, positive to your right as you face it; about the vertical that two level photos at least 30° apart show (the cross product of their cameras' x axes), else about the base's z, turned over when it points down the last photo.
+                description: From the camera of the photo `from_photo` names, how far to walk around the robot, degrees, positive to your right as you face it; about the vertical that two level photos at least 30° apart show (the cross product of their cameras' x axes), else about the base's z, turned over when it points down the last photo.
                 type: [number, "null"]
               raise_deg:
-                description: How much higher to look from than the last photo, degrees.
+                description: How much higher to look from than the photo `from_photo` names, degrees.
                 type: [number, "null"]
+              from_photo:
+                description: The photo (index as given, from 0) the walk is measured from, the last one placed among the others. When a later photo shows too little of the robot to place, the person is sent back to this one (`say` says so), and the next suggestion goes first (the first one's view, where that photo was likely taken, failed).
+                type: [integer, "null"]
               say:
                 description: The same in words, for a person with a phone.
                 type: string

@@ -150,13 +150,15 @@ pub fn run_scene(
         }
         if args.capture == Capture::Guided {
             // The person follows the words: walk round the robot and raise the camera by what
-            // the suggestion says, from where the last photo was taken (its base frame is the
+            // the suggestion says, from where the photo it names was taken (the last one placed) (its base frame is the
             // answer's, which need not be the truth's: another base module, or one read upside
             // down). An answer with nothing to suggest (mostly no module found, so no frame to
             // give a direction in) leaves the person to walk on round the robot, as the
             // seeded photos are spread: the next of `--views` even steps from the first photo.
-            let (first, last) = (&photographed.shots[0], &photographed.shots[used - 1]);
             let next = identification.answer.next_photo.first();
+            // From where the photo the walk is measured from was taken: the last one placed.
+            let from = next.and_then(|n| n.from_photo).unwrap_or(used - 1);
+            let (first, last) = (&photographed.shots[0], &photographed.shots[from]);
             if args.only.is_some() {
                 eprintln!(
                     "after {used} photos: {} {}; next: {}",

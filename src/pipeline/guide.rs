@@ -47,11 +47,14 @@ pub struct Suggestion {
     /// plane, degrees.
     pub azimuth_deg: f64,
     pub elevation_deg: f64,
-    /// From the last photo's camera: how far to walk around the robot (positive to your right,
+    /// From the last photo's camera (`from_photo`): how far to walk around the robot (positive to your right,
     /// as you face it) and how much higher to look from, degrees, about the vertical two level
     /// photos at least 30° apart show (else the base's z, the right way up for the last photo).
     pub walk_deg: Option<f64>,
     pub raise_deg: Option<f64>,
+    /// The photo (its index as given) whose camera the walk is from: the last one placed among
+    /// the others (later ones that show too little of the robot to place are passed over).
+    pub from_photo: Option<usize>,
     pub say: String,
 }
 
@@ -152,11 +155,16 @@ impl Vertical {
 pub struct Scene<'a> {
     pub result: &'a ChainResult,
     pub observed: &'a [ObservedModule],
-    /// T_base_view of every photo used, in the order they were given (the last is "the last
-    /// photo").
-    pub cameras: Vec<Isometry3<f64>>,
+    /// Each photo placed among the others (its index as given) and its camera, T_base_view, in
+    /// the order they were given: the last is where walks are measured from.
+    pub cameras: Vec<(usize, Isometry3<f64>)>,
+    /// How many photos were given.
+    pub photos: usize,
     /// The fit (RMS, pixels) past which the answer is never complete (`max_fit_rms`).
     pub max_fit_rms: f64,
+    /// A tag this far (RMS, pixels) from where the chain puts it is named (`tag_warning_rms`);
+    /// in two photos, the answer is not complete.
+    pub tag_warning_rms: f64,
 }
 
 /// The suggestions for everything `scene` leaves open; none when the answer is complete.
@@ -180,13 +188,20 @@ pub fn suggest(scene: &Scene) -> Vec<Suggestion> {
         .map(|p| p.translation.vector)
         .collect();
     let centre = origins.iter().sum::<Vector3<f64>>() / origins.len().max(1) as f64;
-    let seen_from: Vec<Vector3<f64>> = scene
-        .cameras
+    let cameras: Vec<Isometry3<f64>> = scene.cameras.iter().map(|(_, c)| *c).collect();
+    let seen_from: Vec<Vector3<f64>> = cameras
         .iter()
         .map(|c| (c.translation.vector - centre).normalize())
         .collect();
-    let last = seen_from.last().copied();
-    let vertical = Vertical::of(&scene.cameras);
+    let last = seen_from
+        .last()
+        .zip(scene.cameras.last())
+        .map(|(&seen_from, &(photo, _))| Last {
+            seen_from,
+            photo,
+            latest: photo + 1 == scene.photos,
+        });
+    let vertical = Vertical::of(&cameras);
     let serial_of = |i: usize| robot.modules[i].serial.clone().unwrap_or_default();
     let index_of = |serial: &str| {
         robot
@@ -197,8 +212,7 @@ pub fn suggest(scene: &Scene) -> Vec<Suggestion> {
     // A point seen from `direction` at the last photo's distance: no body of the robot (at
     // its refined angles) in between.
     let bodies = Bodies::new(&crate::render::body_triangles(robot, &kinematics));
-    let distance = scene
-        .cameras
+    let distance = cameras
         .last()
         .map_or(1.0, |c| (c.translation.vector - centre).norm().max(0.2));
     let unhidden = |point: &Vector3<f64>, direction: &Vector3<f64>| {
@@ -363,7 +377,7 @@ pub fn suggest(scene: &Scene) -> Vec<Suggestion> {
         let line = to - from;
         let side = vertical.up.cross(&line);
         match last {
-            Some(l) if side.dot(&l) < 0.0 => -side,
+            Some(l) if side.dot(&l.seen_from) < 0.0 => -side,
             _ => side,
         }
     };
@@ -387,13 +401,13 @@ pub fn suggest(scene: &Scene) -> Vec<Suggestion> {
             Some(across(a, b)),
         );
     }
-    // A fit too poor to be complete with nothing else open: some tag or pose is misread, and
-    // the module whose tags fit worst, seen from a side the photos have not, tells which.
-    if refined.rms > scene.max_fit_rms
-        && let Some(worst) = refined
-            .tag_rms
-            .iter()
-            .max_by(|a, b| a.rms.total_cmp(&b.rms))
+    // A fit too poor to be complete, or a tag far off: some tag or pose is misread, and the
+    // module whose tags fit worst, seen from a side the photos have not, tells which.
+    if let Some(worst) = refined
+        .tag_rms
+        .iter()
+        .max_by(|a, b| a.rms.total_cmp(&b.rms))
+        .filter(|w| refined.rms > scene.max_fit_rms || w.rms > scene.tag_warning_rms)
     {
         let i = worst.module;
         push(
@@ -433,7 +447,7 @@ pub fn suggest(scene: &Scene) -> Vec<Suggestion> {
             }
             None => {
                 let height = last.map_or(DEFAULT_ELEVATION, |l| {
-                    vertical.angles(&l).1.clamp(LOWEST, HIGHEST)
+                    vertical.angles(&l.seen_from).1.clamp(LOWEST, HIGHEST)
                 });
                 let around =
                     (0..36).map(|k| vertical.direction(f64::from(k) * 10f64.to_radians(), height));
@@ -464,6 +478,16 @@ pub fn suggest(scene: &Scene) -> Vec<Suggestion> {
         }
     }
     in_order(&mut out, &seen_from);
+    // Each photo after the last one placed was, most likely, taken where the first suggestion
+    // then said, and it could not be placed: the same view again would fail the same way, so
+    // the next suggestion goes first.
+    if let Some(l) = last
+        && !out.is_empty()
+    {
+        let failed = scene.photos.saturating_sub(l.photo + 1);
+        let turn = failed % out.len();
+        out.rotate_left(turn);
+    }
     out
 }
 
@@ -548,14 +572,25 @@ fn slots_beyond(robot: &Robot, kinematics: &Kinematics, i: usize, far: &str) -> 
     Vec::new()
 }
 
-/// The suggestion for looking from `direction`, in words relative to the last photo (turns
-/// and heights about `vertical`), ending with what the photo is for (`goal`).
+/// The photo walks are measured from: the last one placed among the others.
+#[derive(Clone, Copy)]
+struct Last {
+    /// Unit vector from the robot to its camera, base frame.
+    seen_from: Vector3<f64>,
+    /// Its index among the photos given.
+    photo: usize,
+    /// Whether it is the last photo given (else the later ones could not be placed).
+    latest: bool,
+}
+
+/// The suggestion for looking from `direction`, in words relative to the last photo placed
+/// (turns and heights about `vertical`), ending with what the photo is for (`goal`).
 fn suggestion(
     item: &'static str,
     serial: String,
     side: String,
     direction: Vector3<f64>,
-    last: Option<Vector3<f64>>,
+    last: Option<Last>,
     vertical: &Vertical,
     goal: &str,
 ) -> Suggestion {
@@ -566,7 +601,7 @@ fn suggestion(
     let rise = rise.clamp(LOWEST, HIGHEST);
     let (walk, raise) = match last {
         Some(l) => {
-            let (a, e) = vertical.angles(&l);
+            let (a, e) = vertical.angles(&l.seen_from);
             (
                 Some(wrap_deg(degrees(turn) - degrees(a))),
                 Some(degrees(rise - e.clamp(LOWEST, HIGHEST))),
@@ -575,10 +610,22 @@ fn suggestion(
         None => (None, None),
     };
     let el_words = degrees(rise);
+    // A person stands where the last photo was taken; where that photo could not be placed
+    // among the others, the walk is from where the last one that could was taken.
+    let (back, there) = match last {
+        Some(l) if !l.latest => (
+            format!(
+                "go back to where photo {} was taken (the photos after it show too little of the robot to place them), then ",
+                l.photo + 1
+            ),
+            format!("where photo {} was taken", l.photo + 1),
+        ),
+        _ => (String::new(), "where the last photo was taken".to_string()),
+    };
     let walking = match walk {
-        Some(w) if w.abs() < SMALL_DEG => "stay about where the last photo was taken".to_string(),
+        Some(w) if w.abs() < SMALL_DEG => format!("{back}stay about {there}"),
         Some(w) => format!(
-            "walk about {:.0}° to your {} around the robot",
+            "{back}walk about {:.0}° to your {} around the robot",
             w.abs(),
             if w > 0.0 { "right" } else { "left" }
         ),
@@ -603,6 +650,7 @@ fn suggestion(
         elevation_deg: el,
         walk_deg: walk,
         raise_deg: raise,
+        from_photo: last.map(|l| l.photo),
     }
 }
 
@@ -682,7 +730,11 @@ mod tests {
                 "x".into(),
                 "side".into(),
                 target,
-                Some(last),
+                Some(Last {
+                    seen_from: last,
+                    photo: 1,
+                    latest: true,
+                }),
                 vertical,
                 "",
             )
@@ -690,7 +742,12 @@ mod tests {
         let next = walk(&vertical);
         assert!((next.walk_deg.unwrap() - 60.0).abs() < 0.2, "{next:?}");
         assert!((next.raise_deg.unwrap() - 10.0).abs() < 0.2, "{next:?}");
-        assert!(next.say.contains("to your right"), "{}", next.say);
+        assert!(
+            next.say.starts_with("walk about 60° to your right"),
+            "{}",
+            next.say
+        );
+        assert_eq!(next.from_photo, Some(1));
         // About the flipped base's z the same walk reads as to the left.
         let naive = walk(&Vertical::base());
         assert!((naive.walk_deg.unwrap() + 60.0).abs() < 0.2, "{naive:?}");
@@ -711,5 +768,40 @@ mod tests {
             let next = walk(&vertical);
             assert!((next.walk_deg.unwrap() - 60.0).abs() < 0.2, "{next:?}");
         }
+    }
+
+    /// Where the last photo given could not be placed among the others, the person is sent
+    /// back to the last one that could, and the walk is from there.
+    #[test]
+    fn a_walk_after_a_photo_that_could_not_be_placed_starts_where_the_last_placed_one_was() {
+        let at = |azimuth_deg: f64| {
+            let a = azimuth_deg.to_radians();
+            Vector3::new(a.cos(), a.sin(), 0.0)
+        };
+        let from = |photo: usize, latest: bool| {
+            suggestion(
+                "open_end",
+                "x".into(),
+                "port".into(),
+                at(90.0),
+                Some(Last {
+                    seen_from: at(0.0),
+                    photo,
+                    latest,
+                }),
+                &Vertical::base(),
+                "",
+            )
+        };
+        let next = from(1, false);
+        assert_eq!(next.from_photo, Some(1));
+        assert!((next.walk_deg.unwrap() - 90.0).abs() < 0.2, "{next:?}");
+        assert!(
+            next.say
+                .starts_with("go back to where photo 2 was taken (the photos after it show too little of the robot to place them), then walk about 90° to your right"),
+            "{}",
+            next.say
+        );
+        assert!(from(1, true).say.starts_with("walk about 90°"));
     }
 }

@@ -403,13 +403,15 @@ pub fn identify(
                 .map(|(v, view)| (fused.photo_of_view[v], (view * r.base_pose).inverse()))
                 .collect();
             by_photo.sort_by_key(|(photo, _)| *photo);
-            by_photo.into_iter().map(|(_, camera)| camera).collect()
+            by_photo
         });
         guide::suggest(&guide::Scene {
             result,
             observed: &fused.modules,
             cameras,
+            photos: photos.len(),
             max_fit_rms: params.max_fit_rms,
+            tag_warning_rms: params.tag_warning_rms,
         })
     });
     timings.insert("guide", ms(start));

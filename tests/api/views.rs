@@ -516,6 +516,53 @@ async fn a_module_expected_but_never_seen_is_looked_for_at_the_free_port_it_must
     assert_eq!(both["expectation"]["met"], true);
 }
 
+/// The arm with its gripper hidden, then a photo that shows none of it (every module painted
+/// over): that photo cannot be placed, so the walk is from the first photo (`from_photo` 0),
+/// the person is told to go back there, and the suggestion that went first before (whose view
+/// the failed photo was most likely taken from) no longer does.
+#[tokio::test]
+async fn after_a_photo_that_cannot_be_placed_the_walk_starts_where_the_last_placed_one_was() {
+    let app = spawn_app().await;
+    let dir = tempfile::tempdir().unwrap();
+    let (truth, first, options, alone) = arm_sent_alone(&app, dir.path(), |png, truth| {
+        hide_modules(png, truth, &[serials_of(truth).len() - 1])
+    })
+    .await;
+    let before = alone["next_photo"].as_array().unwrap().clone();
+    assert!(before.len() >= 2, "{before:?}");
+    assert_eq!(before[0]["from_photo"], 0, "{}", before[0]);
+    assert!(
+        before[0]["say"].as_str().unwrap().starts_with("walk"),
+        "{}",
+        before[0]
+    );
+    let all: Vec<usize> = (0..serials_of(&truth).len()).collect();
+    let blank = hide_modules(&first, &truth, &all);
+    let both = app
+        .send_photos("/v1/identify", &[first, blank], Some(options))
+        .await;
+    assert_eq!(both.status, 200, "{}", both.body);
+    assert_eq!(
+        both.body["chain"],
+        alone["chain"],
+        "{}",
+        summary(&both.body)
+    );
+    let after = both.body["next_photo"].as_array().unwrap();
+    assert_eq!(after.len(), before.len(), "{after:?}");
+    assert_eq!(after[0]["from_photo"], 0, "{}", after[0]);
+    assert!(
+        after[0]["say"]
+            .as_str()
+            .unwrap()
+            .starts_with("go back to where photo 1 was taken"),
+        "{}",
+        after[0]
+    );
+    assert_eq!(after[0]["direction"], before[1]["direction"], "{after:?}");
+    assert_eq!(after.last().unwrap()["direction"], before[0]["direction"]);
+}
+
 /// The arm with its base's tags hidden: the requested base is not seen, so the answer starts
 /// from another module by the default rule, and nothing is seen on that module's own flange.
 /// The base `expect` names is looked for there (the flange faces the floor: from the side, at

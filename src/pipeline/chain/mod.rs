@@ -683,6 +683,11 @@ pub fn identify_discerning(
         _ => Vec::new(),
     };
     warnings.extend(beyond_limits.iter().cloned());
+    let misfits = match (&tree, &refined) {
+        (Some(t), Some(r)) => misfit_in_several_photos(t, r, params),
+        _ => Vec::new(),
+    };
+    warnings.extend(misfits.iter().cloned());
     if let Some(r) = refined.as_ref().filter(|_| bad_fit) {
         warnings.push(format!(
             "the refined chain is {:.1} px RMS from the detected corners (limit {:.1}): some connection, install direction or pose is misread, so the answer is not complete",
@@ -697,6 +702,7 @@ pub fn identify_discerning(
         || !ends_known
         || bad_fit
         || !beyond_limits.is_empty()
+        || !misfits.is_empty()
     {
         ChainStatus::Partial
     } else {
@@ -1037,6 +1043,34 @@ fn refinement_warnings(refined: &Refined, params: &ChainParams) -> Vec<String> {
         );
     }
     warnings
+}
+
+/// A warning for each tag the refined chain puts more than `tag_warning_rms` from its corners
+/// in two photos or more. One photo's misfit may be a misread tag; two photos that read it
+/// alike and both disagree with the chain say the chain is misread there (or the tag is not
+/// where the catalog puts it), so the answer is not complete.
+fn misfit_in_several_photos(tree: &Tree, refined: &Refined, params: &ChainParams) -> Vec<String> {
+    let mut photos_of: BTreeMap<(usize, u32), Vec<usize>> = BTreeMap::new();
+    for t in refined
+        .tag_rms
+        .iter()
+        .filter(|t| t.rms > params.tag_warning_rms)
+    {
+        photos_of.entry((t.module, t.id)).or_default().push(t.view);
+    }
+    photos_of
+        .into_iter()
+        .filter(|(_, views)| views.len() >= 2)
+        .map(|((module, id), views)| {
+            let m = &tree.robot.modules[module];
+            format!(
+                "tag {id} on {} is more than {:.1} px from where the refined chain puts it in {} photos (a misread tag would explain one): a connection, install direction or joint of the chain is misread there (or the tag is not where the catalog puts it), so the answer is not complete",
+                m.serial.as_deref().unwrap_or(&m.spec.code),
+                params.tag_warning_rms,
+                views.len()
+            )
+        })
+        .collect()
 }
 
 /// A warning for each joint the refinement puts past its limits (see
@@ -1724,8 +1758,10 @@ mod tests {
         let suggestions = crate::pipeline::guide::suggest(&crate::pipeline::guide::Scene {
             result: &result,
             observed: &observed,
-            cameras: vec![camera_in_base],
+            cameras: vec![(0, camera_in_base)],
+            photos: 1,
             max_fit_rms: params.max_fit_rms,
+            tag_warning_rms: params.tag_warning_rms,
         });
         let poor = suggestions.iter().find(|s| s.item == "poor_fit");
         assert_eq!(
@@ -1733,6 +1769,72 @@ mod tests {
             Some("g-004"),
             "{suggestions:?}"
         );
+    }
+
+    /// One tag read 10 px aside where the chain puts it: in one photo of two it may be a misread
+    /// tag, and the answer stays `complete` with a warning; in both photos alike the chain is
+    /// what does not fit there, and the answer is not complete.
+    #[test]
+    fn a_tag_off_where_the_chain_puts_it_in_two_photos_keeps_the_answer_from_complete() {
+        let catalog = catalog();
+        let (robot, angles, ..) = seen(&catalog, "I-T0-T90-A0-g0", 0.3, 0.9);
+        let params = ChainParams::default();
+        let everything = [0, 1, 2, 3, 4];
+        let near = photo(&robot, &angles, 0.9, &everything);
+        let far = photo(&robot, &angles, 1.6, &everything);
+        let ids = |photo: &Photo| -> Vec<u32> {
+            let t = photo.2.iter().find(|m| m.serial == "T-002").unwrap();
+            t.links
+                .values()
+                .flat_map(|l| &l.tags)
+                .map(|t| t.id)
+                .collect()
+        };
+        let shared = *ids(&near)
+            .iter()
+            .find(|id| ids(&far).contains(id))
+            .expect("a tag of T-002 in both photos");
+        let shift = |photo: &Photo| {
+            let mut photo = photo.clone();
+            let t = photo.2.iter_mut().find(|m| m.serial == "T-002").unwrap();
+            for tag in t.links.values_mut().flat_map(|l| l.tags.iter_mut()) {
+                if tag.id == shared {
+                    tag.observation
+                        .corners
+                        .iter_mut()
+                        .for_each(|c| c[0] += 10.0);
+                }
+            }
+            photo
+        };
+        let answer = |photos: &[&Photo]| {
+            let fused = fused(photos);
+            identify(
+                &fused.views,
+                &fused.modules,
+                &catalog,
+                &params,
+                Some("I-000"),
+                None,
+            )
+        };
+        let misfit = |result: &ChainResult| {
+            result
+                .warnings
+                .iter()
+                .any(|w| w.contains(&format!("tag {shared} on T-002")) && w.contains("in 2 photos"))
+        };
+
+        let clean = answer(&[&near, &far]);
+        assert_complete_and_exact(&clean, &robot);
+        let once = answer(&[&shift(&near), &far]);
+        assert_complete_and_exact(&once, &robot);
+        assert!(!misfit(&once), "{:?}", once.warnings);
+        let twice = answer(&[&shift(&near), &shift(&far)]);
+        let refined = twice.refined.as_ref().unwrap();
+        assert!(refined.rms <= params.max_fit_rms, "fit {} px", refined.rms);
+        assert_eq!(twice.status, ChainStatus::Partial, "{:?}", twice.warnings);
+        assert!(misfit(&twice), "{:?}", twice.warnings);
     }
 
     /// First angles for the refinement: the true `angles`, each module in `off` turned by its
