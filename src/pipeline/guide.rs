@@ -7,8 +7,9 @@
 //! whichever of those the photos so far have seen least. A module `expect` names that no photo
 //! shows stands on a free port (the robot is one piece): it is looked for at those, or, with
 //! none, from the way round the robot the photos have covered least. The direction is given in
-//! the robot's base frame (z up from the base flange) and as a walk from the last photo's
-//! camera, in words a person can follow. Nothing open, nothing suggested.
+//! the robot's base frame (z up from the base flange) and as a walk from the camera of the last
+//! photo placed among the others, in words a person can follow. Nothing open, nothing
+//! suggested.
 //! A view the robot's own bodies hide (a ray from the slot or port to a camera at the last
 //! photo's distance meets a body at the refined joint angles) is taken only when no other is
 //! left, and of those unhidden, one that also shows a tag the photos have read (so that the
@@ -47,9 +48,10 @@ pub struct Suggestion {
     /// plane, degrees.
     pub azimuth_deg: f64,
     pub elevation_deg: f64,
-    /// From the last photo's camera (`from_photo`): how far to walk around the robot (positive to your right,
-    /// as you face it) and how much higher to look from, degrees, about the vertical two level
-    /// photos at least 30° apart show (else the base's z, the right way up for the last photo).
+    /// From the camera of the photo `from_photo` names: how far to walk around the robot
+    /// (positive to your right, as you face it) and how much higher to look from, degrees,
+    /// about the vertical two level photos at least 30° apart show (else the base's z, the
+    /// right way up for the last photo).
     pub walk_deg: Option<f64>,
     pub raise_deg: Option<f64>,
     /// The photo (its index as given) whose camera the walk is from: the last one placed among
