@@ -12,14 +12,16 @@
 //! suggested.
 //! A view the robot's own bodies hide (a ray from the slot or port to a camera at the last
 //! photo's distance meets a body at the refined joint angles) is taken only when no other is
-//! left, and of those unhidden, one that also shows a tag the photos have read (so that the
-//! new photo can be placed among the others) first. A view that serves several items (within
+//! left, and of those unhidden, one that also shows a tag of a link the photos have read, as
+//! large in view as the smallest they read (so that the new photo can be placed among the
+//! others), first. A view that serves several items (within
 //! 30° of theirs) comes first, and one a photo was already taken from after those none was.
 
 use nalgebra::{Isometry3, Point3, Vector3};
 use serde::Serialize;
 
 use super::chain::{ChainResult, ChainStatus, ObservedModule, OpenEnd};
+use crate::catalog::TagSlot;
 use crate::model::{Kinematics, Robot};
 use crate::render::raster::Bodies;
 
@@ -153,13 +155,23 @@ impl Vertical {
     }
 }
 
+/// A photo the answer placed.
+pub struct PlacedCamera {
+    /// Its index among the photos given.
+    pub photo: usize,
+    /// Its index among the chain's views (`LinkTag::view`).
+    pub view: usize,
+    /// T_base_view.
+    pub pose: Isometry3<f64>,
+}
+
 /// What the guide needs of the answer: the tree, its refined state and the cameras.
 pub struct Scene<'a> {
     pub result: &'a ChainResult,
     pub observed: &'a [ObservedModule],
-    /// Each photo placed among the others (its index as given) and its camera, T_base_view, in
-    /// the order they were given: the last is where walks are measured from.
-    pub cameras: Vec<(usize, Isometry3<f64>)>,
+    /// Each photo placed among the others, in the order they were given: the last is where
+    /// walks are measured from.
+    pub cameras: Vec<PlacedCamera>,
     /// How many photos were given.
     pub photos: usize,
     /// The fit (RMS, pixels) past which the answer is never complete (`max_fit_rms`).
@@ -190,7 +202,7 @@ pub fn suggest(scene: &Scene) -> Vec<Suggestion> {
         .map(|p| p.translation.vector)
         .collect();
     let centre = origins.iter().sum::<Vector3<f64>>() / origins.len().max(1) as f64;
-    let cameras: Vec<Isometry3<f64>> = scene.cameras.iter().map(|(_, c)| *c).collect();
+    let cameras: Vec<Isometry3<f64>> = scene.cameras.iter().map(|c| c.pose).collect();
     let seen_from: Vec<Vector3<f64>> = cameras
         .iter()
         .map(|c| (c.translation.vector - centre).normalize())
@@ -198,10 +210,10 @@ pub fn suggest(scene: &Scene) -> Vec<Suggestion> {
     let last = seen_from
         .last()
         .zip(scene.cameras.last())
-        .map(|(&seen_from, &(photo, _))| Last {
+        .map(|(&seen_from, camera)| Last {
             seen_from,
-            photo,
-            latest: photo + 1 == scene.photos,
+            photo: camera.photo,
+            latest: camera.photo + 1 == scene.photos,
         });
     let vertical = Vertical::of(&cameras);
     let serial_of = |i: usize| robot.modules[i].serial.clone().unwrap_or_default();
@@ -221,22 +233,28 @@ pub fn suggest(scene: &Scene) -> Vec<Suggestion> {
         let eye = point + direction.normalize() * distance;
         !bodies.hide(&Point3::from(eye), &Point3::from(*point))
     };
-    // The tags the photos have read (the slots of every link they show): a photo that shows
-    // none of them shares nothing with the others and cannot be placed among them.
-    let anchors: Vec<View> = (0..robot.modules.len())
+    let read_scale = smallest_read(robot, &kinematics, scene);
+    // The tags of every link the photos show: a photo that shows none of them shares nothing
+    // with the others and cannot be placed among them. One is taken as shown from a view that
+    // no body hides, within ANCHOR_DEG of its normal, and at least as large in view (at the
+    // last photo's distance) as the smallest the photos have read.
+    let anchors: Vec<(View, f64)> = (0..robot.modules.len())
         .flat_map(|i| {
             let serial = serial_of(i);
             let seen = scene.observed.iter().find(|m| m.serial == serial);
             slot_poses(robot, &kinematics, i)
-                .filter(move |(link, _)| seen.is_some_and(|m| m.links.contains_key(*link)))
-                .map(|(_, view)| view)
+                .filter(move |(slot, _)| seen.is_some_and(|m| m.links.contains_key(&slot.link)))
+                .map(|(slot, view)| (view, slot.size))
         })
         .collect();
     let anchored = |direction: &Vector3<f64>| {
         let d = direction.normalize();
-        anchors
-            .iter()
-            .any(|(at, n)| n.dot(&d) >= ANCHOR_DEG.to_radians().cos() && unhidden(at, &d))
+        anchors.iter().any(|((at, n), size)| {
+            let facing = n.dot(&d);
+            facing >= ANCHOR_DEG.to_radians().cos()
+                && size * facing / distance >= read_scale
+                && unhidden(at, &d)
+        })
     };
     // Of several views (a point and the direction to see it from), the one the photos so far
     // have seen least, among the first of these kinds that has any: views a person can take
@@ -527,25 +545,51 @@ const ANCHOR_DEG: f64 = 60.0;
 /// the base's horizon (the usual standing view of a robot on a bench).
 const DEFAULT_ELEVATION: f64 = 20.0 * std::f64::consts::PI / 180.0;
 
-/// Module `i`'s tag slots: each one's link, and its centre and normal (base frame).
+/// How small in view a tag the detector has read in these photos: the least of its edge × the
+/// cosine of its angle to the camera ÷ its distance, over every tag read (placed by the refined
+/// chain at `kinematics`). Pixels per cell are this × the focal length ÷ the cells across.
+fn smallest_read(robot: &Robot, kinematics: &Kinematics, scene: &Scene) -> f64 {
+    let mut smallest = f64::INFINITY;
+    for m in scene.observed {
+        let Some(i) = robot
+            .modules
+            .iter()
+            .position(|r| r.serial.as_deref() == Some(m.serial.as_str()))
+        else {
+            continue;
+        };
+        for (link, observed) in &m.links {
+            for t in &observed.tags {
+                let camera = scene.cameras.iter().find(|c| c.view == t.view);
+                let (Some(camera), Some(link)) = (camera, kinematics.link(i, link)) else {
+                    continue;
+                };
+                let tag = link * t.observation.slot;
+                let to_camera = camera.pose.translation.vector - tag.translation.vector;
+                let facing = (tag.rotation * Vector3::z()).dot(&to_camera.normalize());
+                smallest = smallest.min(t.observation.size * facing / to_camera.norm());
+            }
+        }
+    }
+    smallest
+}
+
+/// Module `i`'s tag slots, each with its centre and normal (base frame).
 fn slot_poses<'a>(
     robot: &'a Robot,
     kinematics: &'a Kinematics,
     i: usize,
-) -> impl Iterator<Item = (&'a str, View)> + 'a {
+) -> impl Iterator<Item = (&'a TagSlot, View)> + 'a {
     robot.modules[i].spec.tag_slots.iter().filter_map(move |s| {
         let p = robot.tag_pose(kinematics, i, &s.name)?;
-        Some((
-            s.link.as_str(),
-            (p.translation.vector, p.rotation * Vector3::z()),
-        ))
+        Some((s, (p.translation.vector, p.rotation * Vector3::z())))
     })
 }
 
 /// Centres and normals (base frame) of module `i`'s tag slots, those on `link` only when given.
 fn slot_normals(robot: &Robot, kinematics: &Kinematics, i: usize, link: Option<&str>) -> Vec<View> {
     slot_poses(robot, kinematics, i)
-        .filter(|(l, _)| link.is_none_or(|link| *l == link))
+        .filter(|(slot, _)| link.is_none_or(|link| slot.link == link))
         .map(|(_, view)| view)
         .collect()
 }

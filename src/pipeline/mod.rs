@@ -396,13 +396,17 @@ pub fn identify(
     let next_photo = chain.as_ref().map_or_else(Vec::new, |result| {
         // T_base_view of the photos used, in the order they were given.
         let cameras = result.refined.as_ref().map_or_else(Vec::new, |r| {
-            let mut by_photo: Vec<(usize, nalgebra::Isometry3<f64>)> = r
+            let mut by_photo: Vec<guide::PlacedCamera> = r
                 .view_poses
                 .iter()
                 .enumerate()
-                .map(|(v, view)| (fused.photo_of_view[v], (view * r.base_pose).inverse()))
+                .map(|(v, view)| guide::PlacedCamera {
+                    photo: fused.photo_of_view[v],
+                    view: v,
+                    pose: (view * r.base_pose).inverse(),
+                })
                 .collect();
-            by_photo.sort_by_key(|(photo, _)| *photo);
+            by_photo.sort_by_key(|c| c.photo);
             by_photo
         });
         guide::suggest(&guide::Scene {

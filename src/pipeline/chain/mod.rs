@@ -1758,7 +1758,11 @@ mod tests {
         let suggestions = crate::pipeline::guide::suggest(&crate::pipeline::guide::Scene {
             result: &result,
             observed: &observed,
-            cameras: vec![(0, camera_in_base)],
+            cameras: vec![crate::pipeline::guide::PlacedCamera {
+                photo: 0,
+                view: 0,
+                pose: camera_in_base,
+            }],
             photos: 1,
             max_fit_rms: params.max_fit_rms,
             tag_warning_rms: params.tag_warning_rms,
