@@ -233,7 +233,7 @@ pub fn suggest(scene: &Scene) -> Vec<Suggestion> {
         let eye = point + direction.normalize() * distance;
         !bodies.hide(&Point3::from(eye), &Point3::from(*point))
     };
-    let read_scale = smallest_read(robot, &kinematics, scene);
+    let read_scale = smallest_read(&kinematics, scene, index_of);
     // The tags of every link the photos show: a photo that shows none of them shares nothing
     // with the others and cannot be placed among them. One is taken as shown from a view that
     // no body hides, within ANCHOR_DEG of its normal, and at least as large in view (at the
@@ -548,14 +548,14 @@ const DEFAULT_ELEVATION: f64 = 20.0 * std::f64::consts::PI / 180.0;
 /// How small in view a tag the detector has read in these photos: the least of its edge × the
 /// cosine of its angle to the camera ÷ its distance, over every tag read (placed by the refined
 /// chain at `kinematics`). Pixels per cell are this × the focal length ÷ the cells across.
-fn smallest_read(robot: &Robot, kinematics: &Kinematics, scene: &Scene) -> f64 {
+fn smallest_read(
+    kinematics: &Kinematics,
+    scene: &Scene,
+    index_of: impl Fn(&str) -> Option<usize>,
+) -> f64 {
     let mut smallest = f64::INFINITY;
     for m in scene.observed {
-        let Some(i) = robot
-            .modules
-            .iter()
-            .position(|r| r.serial.as_deref() == Some(m.serial.as_str()))
-        else {
+        let Some(i) = index_of(&m.serial) else {
             continue;
         };
         for (link, observed) in &m.links {
