@@ -20,6 +20,7 @@
 use nalgebra::{Isometry3, Point3, Vector3};
 use serde::Serialize;
 
+use super::chain::refine::Refined;
 use super::chain::{ChainResult, ChainStatus, ObservedModule, OpenEnd};
 use crate::catalog::TagSlot;
 use crate::model::{Kinematics, Robot};
@@ -190,101 +191,228 @@ pub fn suggest(scene: &Scene) -> Vec<Suggestion> {
     if result.status == ChainStatus::Complete {
         return Vec::new();
     }
-    let robot = &tree.robot;
-    let angles_now: Vec<f64> = refined
-        .joints
+    let views = Views::new(scene, &tree.robot, refined);
+    let mut asked = Asked {
+        out: Vec::new(),
+        views: &views,
+    };
+    // Where `expect` is met the robot is known to end at its free ports: nothing to look for
+    // there.
+    if !result.expectation.as_ref().is_some_and(|check| check.met) {
+        ask_open_ends(result, &mut asked);
+    }
+    ask_undetermined_joints(refined, &mut asked);
+    for alternative in &result.alternatives {
+        for i in super::chain::differing_modules(tree, alternative) {
+            asked.ask(
+                "ambiguous",
+                views.serial_of(i),
+                "its connection to its parent".into(),
+                views.least_seen(views.slot_normals(i, None)),
+            );
+        }
+    }
+    ask_unplaced(result, refined, &mut asked);
+    // A fit too poor to be complete, or a tag far off: some tag or pose is misread, and the
+    // module whose tags fit worst, seen from a side the photos have not, tells which.
+    if let Some(worst) = refined
+        .tag_rms
         .iter()
-        .map(|j| j.as_ref().map_or(0.0, |j| j.angle))
-        .collect();
-    let kinematics = robot.forward(&angles_now);
-    let origins: Vec<Vector3<f64>> = (0..robot.modules.len())
-        .filter_map(|i| robot.attach_pose(&kinematics, i))
-        .map(|p| p.translation.vector)
-        .collect();
-    let centre = origins.iter().sum::<Vector3<f64>>() / origins.len().max(1) as f64;
-    let cameras: Vec<Isometry3<f64>> = scene.cameras.iter().map(|c| c.pose).collect();
-    let seen_from: Vec<Vector3<f64>> = cameras
-        .iter()
-        .map(|c| (c.translation.vector - centre).normalize())
-        .collect();
-    let last = seen_from
-        .last()
-        .zip(scene.cameras.last())
-        .map(|(&seen_from, camera)| Last {
+        .max_by(|a, b| a.rms.total_cmp(&b.rms))
+        .filter(|w| refined.rms > scene.max_fit_rms || w.rms > scene.tag_warning_rms)
+    {
+        let i = worst.module;
+        asked.ask(
+            "poor_fit",
+            views.serial_of(i),
+            "its tags, from a side the photos have not shown".into(),
+            views.least_seen(views.slot_normals(i, None)),
+        );
+    }
+    ask_missing(result, &mut asked);
+    let mut out = asked.out;
+    in_order(&mut out, &views.seen_from);
+    // Each photo after the last one placed was, most likely, taken where the first suggestion
+    // then said, and it could not be placed: the same view again would fail the same way, so
+    // the next suggestion goes first.
+    if let Some(l) = views.last
+        && !out.is_empty()
+    {
+        let failed = scene.photos.saturating_sub(l.photo + 1);
+        let turn = failed % out.len();
+        out.rotate_left(turn);
+    }
+    out
+}
+
+/// The robot at its refined joint angles as the photos placed so far saw it: what a view is
+/// weighed by (how near a photo came to it, whether a body hides it, whether it shows a tag
+/// that lets the new photo be placed among the others).
+struct Views<'a> {
+    scene: &'a Scene<'a>,
+    robot: &'a Robot,
+    kinematics: Kinematics,
+    /// Per module of the tree: what the photos observed of it.
+    observed: Vec<Option<&'a ObservedModule>>,
+    /// The mean of the modules' origins, base frame: directions are from here.
+    centre: Vector3<f64>,
+    /// Unit vectors from the centre to each placed photo's camera.
+    seen_from: Vec<Vector3<f64>>,
+    last: Option<Last>,
+    vertical: Vertical,
+    bodies: Bodies,
+    /// The last photo's distance from the centre: where the next one is taken from.
+    distance: f64,
+    /// The tags of every link the photos show (centre and normal, edge in metres): a photo that
+    /// shows none of them shares nothing with the others and cannot be placed among them.
+    anchors: Vec<(View, f64)>,
+    /// [`smallest_read`] of the photos.
+    read_scale: f64,
+}
+
+impl<'a> Views<'a> {
+    fn new(scene: &'a Scene<'a>, robot: &'a Robot, refined: &Refined) -> Self {
+        let angles: Vec<f64> = refined
+            .joints
+            .iter()
+            .map(|j| j.as_ref().map_or(0.0, |j| j.angle))
+            .collect();
+        let kinematics = robot.forward(&angles);
+        let observed: Vec<Option<&ObservedModule>> = robot
+            .modules
+            .iter()
+            .map(|m| {
+                let serial = m.serial.as_deref()?;
+                scene.observed.iter().find(|o| o.serial == serial)
+            })
+            .collect();
+        let origins: Vec<Vector3<f64>> = (0..robot.modules.len())
+            .filter_map(|i| robot.attach_pose(&kinematics, i))
+            .map(|p| p.translation.vector)
+            .collect();
+        let centre = origins.iter().sum::<Vector3<f64>>() / origins.len().max(1) as f64;
+        let cameras: Vec<Isometry3<f64>> = scene.cameras.iter().map(|c| c.pose).collect();
+        let seen_from: Vec<Vector3<f64>> = cameras
+            .iter()
+            .map(|c| (c.translation.vector - centre).normalize())
+            .collect();
+        let last = seen_from
+            .last()
+            .zip(scene.cameras.last())
+            .map(|(&seen_from, camera)| Last {
+                seen_from,
+                photo: camera.photo,
+                latest: camera.photo + 1 == scene.photos,
+            });
+        let distance = cameras
+            .last()
+            .map_or(1.0, |c| (c.translation.vector - centre).norm().max(0.2));
+        let anchors = (0..robot.modules.len())
+            .flat_map(|i| {
+                let seen = observed[i];
+                slot_poses(robot, &kinematics, i)
+                    .filter(move |(slot, _)| seen.is_some_and(|m| m.links.contains_key(&slot.link)))
+                    .map(|(slot, view)| (view, slot.size))
+                    .collect::<Vec<_>>()
+            })
+            .collect();
+        let read_scale = smallest_read(&kinematics, scene, &observed);
+        Views {
+            scene,
+            robot,
+            bodies: Bodies::new(&crate::render::body_triangles(robot, &kinematics)),
+            kinematics,
+            observed,
+            centre,
             seen_from,
-            photo: camera.photo,
-            latest: camera.photo + 1 == scene.photos,
-        });
-    let vertical = Vertical::of(&cameras);
-    let serial_of = |i: usize| robot.modules[i].serial.clone().unwrap_or_default();
-    let index_of = |serial: &str| {
-        robot
+            last,
+            vertical: Vertical::of(&cameras),
+            distance,
+            anchors,
+            read_scale,
+        }
+    }
+
+    fn serial_of(&self, i: usize) -> String {
+        self.robot.modules[i].serial.clone().unwrap_or_default()
+    }
+
+    fn index_of(&self, serial: &str) -> Option<usize> {
+        self.robot
             .modules
             .iter()
             .position(|m| m.serial.as_deref() == Some(serial))
-    };
-    // A point seen from `direction` at the last photo's distance: no body of the robot (at
-    // its refined angles) in between.
-    let bodies = Bodies::new(&crate::render::body_triangles(robot, &kinematics));
-    let distance = cameras
-        .last()
-        .map_or(1.0, |c| (c.translation.vector - centre).norm().max(0.2));
-    let unhidden = |point: &Vector3<f64>, direction: &Vector3<f64>| {
-        let eye = point + direction.normalize() * distance;
-        !bodies.hide(&Point3::from(eye), &Point3::from(*point))
-    };
-    let read_scale = smallest_read(&kinematics, scene, index_of);
-    // The tags of every link the photos show: a photo that shows none of them shares nothing
-    // with the others and cannot be placed among them. One is taken as shown from a view that
-    // no body hides, within ANCHOR_DEG of its normal, and at least as large in view (at the
-    // last photo's distance) as the smallest the photos have read.
-    let anchors: Vec<(View, f64)> = (0..robot.modules.len())
-        .flat_map(|i| {
-            let serial = serial_of(i);
-            let seen = scene.observed.iter().find(|m| m.serial == serial);
-            slot_poses(robot, &kinematics, i)
-                .filter(move |(slot, _)| seen.is_some_and(|m| m.links.contains_key(&slot.link)))
-                .map(|(slot, view)| (view, slot.size))
-        })
-        .collect();
-    let anchored = |direction: &Vector3<f64>| {
+    }
+
+    /// Whether the photos showed module `i`, or its `link` when given.
+    fn seen(&self, i: usize, link: Option<&str>) -> bool {
+        self.observed[i].is_some_and(|m| link.is_none_or(|l| m.links.contains_key(l)))
+    }
+
+    /// Centres and normals of module `i`'s tag slots, those on `link` only when given.
+    fn slot_normals(&self, i: usize, link: Option<&str>) -> Vec<View> {
+        slot_normals(self.robot, &self.kinematics, i, link)
+    }
+
+    /// Whether `point` is seen from `direction` at the last photo's distance: no body of the
+    /// robot in between.
+    fn unhidden(&self, point: &Vector3<f64>, direction: &Vector3<f64>) -> bool {
+        let eye = point + direction.normalize() * self.distance;
+        !self.bodies.hide(&Point3::from(eye), &Point3::from(*point))
+    }
+
+    /// Whether a photo from `direction` shows an anchor: a tag the photos have read, unhidden,
+    /// within ANCHOR_DEG of its normal, and at least as large in view (at the last photo's
+    /// distance) as the smallest the photos have read.
+    fn anchored(&self, direction: &Vector3<f64>) -> bool {
         let d = direction.normalize();
-        anchors.iter().any(|((at, n), size)| {
+        self.anchors.iter().any(|((at, n), size)| {
             let facing = n.dot(&d);
             facing >= ANCHOR_DEG.to_radians().cos()
-                && size * facing / distance >= read_scale
-                && unhidden(at, &d)
+                && size * facing / self.distance >= self.read_scale
+                && self.unhidden(at, &d)
         })
-    };
-    // Of several views (a point and the direction to see it from), the one the photos so far
-    // have seen least, among the first of these kinds that has any: views a person can take
-    // (not from under the floor) that no body hides and that also show a tag the photos have
-    // read; the same without that tag; those a person can take; any.
-    // How near a photo so far came to looking from `direction` (the largest cosine).
-    let cover = |direction: &Vector3<f64>| cover(&seen_from, direction);
-    let least_seen_of = |views: &[View]| -> Option<usize> {
-        let takeable = |(_, n): &View| (LOWEST..=HIGHEST).contains(&vertical.angles(n).1);
-        let clear = |v: &View| takeable(v) && unhidden(&v.0, &v.1);
-        let tiers: [&dyn Fn(&View) -> bool; 4] =
-            [&|v| clear(v) && anchored(&v.1), &clear, &takeable, &|_| {
-                true
-            }];
+    }
+
+    /// How near a photo so far came to looking from `direction` (the largest cosine).
+    fn cover(&self, direction: &Vector3<f64>) -> f64 {
+        cover(&self.seen_from, direction)
+    }
+
+    /// Of several views (a point and the direction to see it from), the one the photos so far
+    /// have seen least, among the first of these kinds that has any: views a person can take
+    /// (not from under the floor) that no body hides and that also show an anchor; the same
+    /// without the anchor; those a person can take; any.
+    fn least_seen_of(&self, views: &[View]) -> Option<usize> {
+        let takeable = |(_, n): &View| (LOWEST..=HIGHEST).contains(&self.vertical.angles(n).1);
+        let clear = |v: &View| takeable(v) && self.unhidden(&v.0, &v.1);
+        let tiers: [&dyn Fn(&View) -> bool; 4] = [
+            &|v| clear(v) && self.anchored(&v.1),
+            &clear,
+            &takeable,
+            &|_| true,
+        ];
         tiers.iter().find_map(|keep| {
             (0..views.len())
                 .filter(|&k| keep(&views[k]))
-                .max_by(|&a, &b| cover(&views[b].1).total_cmp(&cover(&views[a].1)))
+                .max_by(|&a, &b| self.cover(&views[b].1).total_cmp(&self.cover(&views[a].1)))
         })
-    };
-    let least_seen = |views: Vec<View>| least_seen_of(&views).map(|k| views[k].1);
-    // A module bolted to a free port would show its tags on its sides: the port is seen at
-    // 45° to its axis, or square on to those sides, from each side round it.
-    // A free port is an output, whose z points out, or the first module's own flange (where a
-    // parent would meet it), whose attach frame's z points into the module.
-    let port_views = |i: usize, port: &str| {
-        let (p, axis) = match robot.port_pose(&kinematics, i, port) {
+    }
+
+    /// The direction of [`Views::least_seen_of`] `views`.
+    fn least_seen(&self, views: Vec<View>) -> Option<Vector3<f64>> {
+        self.least_seen_of(&views).map(|k| views[k].1)
+    }
+
+    /// The views of module `i`'s free `port`: a module bolted there would show its tags on its
+    /// sides, so the port is seen at 45° to its axis, or square on to those sides, from each
+    /// side round it. A free port is an output, whose z points out, or the first module's own
+    /// flange (where a parent would meet it), whose attach frame's z points into the module.
+    fn port_views(&self, i: usize, port: &str) -> Option<Vec<View>> {
+        let (p, axis) = match self.robot.port_pose(&self.kinematics, i, port) {
             Some(p) => (p, p.rotation * Vector3::z()),
             None => {
-                let p = robot.attach_pose(&kinematics, i)?;
+                let p = self.robot.attach_pose(&self.kinematics, i)?;
                 (p, -(p.rotation * Vector3::z()))
             }
         };
@@ -295,98 +423,114 @@ pub fn suggest(scene: &Scene) -> Vec<Suggestion> {
             sides
                 .iter()
                 .flat_map(|side| [(at, axis + side), (at, *side)])
-                .collect::<Vec<_>>(),
+                .collect(),
         )
-    };
-    let mut out = Vec::new();
-    let mut push = |item: &'static str, serial: String, side: String, d: Option<Vector3<f64>>| {
-        let repeated = out
+    }
+}
+
+/// The suggestions made so far, each item asked for once per module.
+struct Asked<'a> {
+    out: Vec<Suggestion>,
+    views: &'a Views<'a>,
+}
+
+impl Asked<'_> {
+    /// A photo from `direction` (none where no view was found) so that `side` of `serial` faces
+    /// the camera, unless `item` was asked of it already.
+    fn ask(&mut self, item: &'static str, serial: String, side: String, d: Option<Vector3<f64>>) {
+        let repeated = self
+            .out
             .iter()
-            .any(|s: &Suggestion| s.item == item && s.serial == serial);
+            .any(|s| s.item == item && s.serial == serial);
         if let Some(d) = d.filter(|d| d.norm() > 1e-9 && !repeated) {
             let goal = format!("so that {side} of {serial} faces the camera");
-            out.push(suggestion(
-                item,
-                serial,
-                side,
-                d.normalize(),
-                last,
-                &vertical,
-                &goal,
-            ));
+            self.push(item, serial, side, d.normalize(), &goal);
         }
-    };
+    }
 
-    // Where `expect` is met the robot is known to end at its free ports: nothing to look for
-    // there.
-    let ends_known = result.expectation.as_ref().is_some_and(|check| check.met);
-    for end in result.open_ends.iter().filter(|_| !ends_known) {
-        let Some(i) = index_of(&end.serial) else {
+    fn push(
+        &mut self,
+        item: &'static str,
+        serial: String,
+        side: String,
+        d: Vector3<f64>,
+        goal: &str,
+    ) {
+        let (last, vertical) = (self.views.last, &self.views.vertical);
+        self.out
+            .push(suggestion(item, serial, side, d, last, vertical, goal));
+    }
+}
+
+/// A free port at an end: the least seen of its views.
+fn ask_open_ends(result: &ChainResult, asked: &mut Asked) {
+    let views = asked.views;
+    for end in &result.open_ends {
+        let Some(i) = views.index_of(&end.serial) else {
             continue;
         };
-        push(
+        asked.ask(
             "open_end",
             end.serial.clone(),
             format!("port `{}`", end.port),
-            port_views(i, &end.port).and_then(least_seen),
+            views
+                .port_views(i, &end.port)
+                .and_then(|v| views.least_seen(v)),
         );
     }
+}
+
+/// A joint nothing seen depends on. A joint is read from the turn between its links. Mostly
+/// the far side (its far link and what is bolted beyond it) is what no photo showed; but where
+/// that was seen and the near link was not, the near link's pose comes only through the
+/// connection to the parent, which on a module whose joint turns about the flange's axis (an
+/// `I`) turns the same way: the near link is what is needed.
+fn ask_undetermined_joints(refined: &Refined, asked: &mut Asked) {
+    let views = asked.views;
+    let robot = views.robot;
     for (i, joint) in refined.joints.iter().enumerate() {
-        let Some(joint) = joint else { continue };
-        if joint.determined {
+        if joint.as_ref().is_none_or(|j| j.determined) {
             continue;
         }
         let Some((near, far, _)) = robot.modules[i].joint_motion(0.0) else {
             continue;
         };
-        // A joint is read from the turn between its links. Mostly the far side (its far link
-        // and what is bolted beyond it) is what no photo showed; but where that was seen and
-        // the near link was not, the near link's pose comes only through the connection to
-        // the parent, which on a module whose joint turns about the flange's axis (an `I`)
-        // turns the same way: the near link is what is needed.
-        let serial = serial_of(i);
-        let seen = |module: usize, link: Option<&str>| {
-            let serial = serial_of(module);
-            scene
-                .observed
-                .iter()
-                .any(|m| m.serial == serial && link.is_none_or(|l| m.links.contains_key(l)))
-        };
         let mut beyond = robot.modules[i].children.clone();
-        let mut far_side_seen = seen(i, Some(&far));
+        let mut far_side_seen = views.seen(i, Some(&far));
         while let Some(next) = beyond.pop() {
-            far_side_seen |= seen(next, None);
+            far_side_seen |= views.seen(next, None);
             beyond.extend(&robot.modules[next].children);
         }
-        let near_slots = slot_normals(robot, &kinematics, i, Some(&near));
-        let (side, normals) = if far_side_seen && !seen(i, Some(&near)) && !near_slots.is_empty() {
-            (
-                format!("link `{near}`, where it meets its parent"),
-                near_slots,
-            )
-        } else {
-            (
-                format!("link `{far}` and what is bolted beyond it"),
-                slots_beyond(robot, &kinematics, i, &far),
-            )
-        };
-        push("undetermined_joint", serial, side, least_seen(normals));
+        let near_slots = views.slot_normals(i, Some(&near));
+        let (side, normals) =
+            if far_side_seen && !views.seen(i, Some(&near)) && !near_slots.is_empty() {
+                (
+                    format!("link `{near}`, where it meets its parent"),
+                    near_slots,
+                )
+            } else {
+                (
+                    format!("link `{far}` and what is bolted beyond it"),
+                    slots_beyond(robot, &views.kinematics, i, &far),
+                )
+            };
+        asked.ask(
+            "undetermined_joint",
+            views.serial_of(i),
+            side,
+            views.least_seen(normals),
+        );
     }
-    for alternative in &result.alternatives {
-        for i in super::chain::differing_modules(tree, alternative) {
-            let normals = slot_normals(robot, &kinematics, i, None);
-            push(
-                "ambiguous",
-                serial_of(i),
-                "its connection to its parent".into(),
-                least_seen(normals),
-            );
-        }
-    }
-    // Modules outside the tree: seen from across the line between them and the robot.
+}
+
+/// Modules outside the tree, and gaps between modules: seen from across the line between them
+/// and the robot, or between the two modules.
+fn ask_unplaced(result: &ChainResult, refined: &Refined, asked: &mut Asked) {
+    let views = asked.views;
     let base_from_reference = refined.base_pose.inverse();
     let in_base = |serial: &str| {
-        scene
+        views
+            .scene
             .observed
             .iter()
             .find(|m| m.serial == serial)
@@ -394,16 +538,15 @@ pub fn suggest(scene: &Scene) -> Vec<Suggestion> {
             .map(|p| p.coords)
     };
     let across = |from: Vector3<f64>, to: Vector3<f64>| {
-        let line = to - from;
-        let side = vertical.up.cross(&line);
-        match last {
+        let side = views.vertical.up.cross(&(to - from));
+        match views.last {
             Some(l) if side.dot(&l.seen_from) < 0.0 => -side,
             _ => side,
         }
     };
     for u in &result.unattached {
-        let d = in_base(&u.serial).map(|p| across(centre, p));
-        push(
+        let d = in_base(&u.serial).map(|p| across(views.centre, p));
+        asked.ask(
             "unattached",
             u.serial.clone(),
             "where it meets the robot".into(),
@@ -414,101 +557,79 @@ pub fn suggest(scene: &Scene) -> Vec<Suggestion> {
         let (Some(a), Some(b)) = (in_base(&gap.between[0]), in_base(&gap.between[1])) else {
             continue;
         };
-        push(
+        asked.ask(
             "gap",
             gap.between[1].clone(),
             format!("the space between it and {}", gap.between[0]),
             Some(across(a, b)),
         );
     }
-    // A fit too poor to be complete, or a tag far off: some tag or pose is misread, and the
-    // module whose tags fit worst, seen from a side the photos have not, tells which.
-    if let Some(worst) = refined
-        .tag_rms
+}
+
+/// Modules `expect` names that no photo has shown. The robot is one piece, so each stands on a
+/// port the photos show free (an open end) or beyond one: the view asked for is the one of
+/// those ports the photos have seen least. With no free port (only a gap or another module's
+/// side could hold it) it is the way round the robot the photos have covered least, at the
+/// last photo's height (a module hidden behind the robot shows from the far side).
+fn ask_missing(result: &ChainResult, asked: &mut Asked) {
+    let Some(check) = &result.expectation else {
+        return;
+    };
+    let views = asked.views;
+    let free_ports: Vec<(&OpenEnd, View)> = result
+        .open_ends
         .iter()
-        .max_by(|a, b| a.rms.total_cmp(&b.rms))
-        .filter(|w| refined.rms > scene.max_fit_rms || w.rms > scene.tag_warning_rms)
-    {
-        let i = worst.module;
-        push(
-            "poor_fit",
-            serial_of(i),
-            "its tags, from a side the photos have not shown".into(),
-            least_seen(slot_normals(robot, &kinematics, i, None)),
+        .filter_map(|end| {
+            let at_port = views.port_views(views.index_of(&end.serial)?, &end.port)?;
+            Some(at_port.into_iter().map(move |v| (end, v)))
+        })
+        .flatten()
+        .collect();
+    let at_ports: Vec<View> = free_ports.iter().map(|(_, v)| *v).collect();
+    let (direction, place) = match views.least_seen_of(&at_ports) {
+        Some(k) => {
+            let (end, (_, d)) = free_ports[k];
+            (
+                Some(d),
+                format!(
+                    ", and it can only be on a port the photos show free, such as port `{}` of {}",
+                    end.port, end.serial
+                ),
+            )
+        }
+        None => {
+            let height = views.last.map_or(DEFAULT_ELEVATION, |l| {
+                views.vertical.angles(&l.seen_from).1.clamp(LOWEST, HIGHEST)
+            });
+            let around = (0..36).map(|k| {
+                views
+                    .vertical
+                    .direction(f64::from(k) * 10f64.to_radians(), height)
+            });
+            (
+                around.min_by(|a, b| views.cover(a).total_cmp(&views.cover(b))),
+                String::new(),
+            )
+        }
+    };
+    let Some(direction) = direction else {
+        return;
+    };
+    // Expected serials that were seen but not placed are `unattached`.
+    let unseen = check
+        .missing
+        .iter()
+        .filter(|serial| !views.scene.observed.iter().any(|m| &m.serial == *serial));
+    for serial in unseen {
+        let goal = format!("to look for {serial}: no photo has shown it{place}");
+        asked.push(
+            "missing",
+            serial.clone(),
+            "any side".into(),
+            direction,
+            &goal,
         );
     }
-    // Modules `expect` names that no photo has shown. The robot is one piece, so each stands on
-    // a port the photos show free (an open end) or beyond one: the view asked for is the one
-    // of those ports the photos have seen least. With no free port (only a gap or another
-    // module's side could hold it) it is the way round the robot the photos have covered
-    // least, at the last photo's height (a module hidden behind the robot shows from the far
-    // side).
-    if let Some(check) = &result.expectation {
-        let free_ports: Vec<(&OpenEnd, View)> = result
-            .open_ends
-            .iter()
-            .filter_map(|end| {
-                let views = port_views(index_of(&end.serial)?, &end.port)?;
-                Some(views.into_iter().map(move |v| (end, v)))
-            })
-            .flatten()
-            .collect();
-        let views: Vec<_> = free_ports.iter().map(|(_, v)| *v).collect();
-        let (direction, place) = match least_seen_of(&views) {
-            Some(k) => {
-                let (end, (_, d)) = free_ports[k];
-                (
-                    Some(d),
-                    format!(
-                        ", and it can only be on a port the photos show free, such as port `{}` of {}",
-                        end.port, end.serial
-                    ),
-                )
-            }
-            None => {
-                let height = last.map_or(DEFAULT_ELEVATION, |l| {
-                    vertical.angles(&l.seen_from).1.clamp(LOWEST, HIGHEST)
-                });
-                let around =
-                    (0..36).map(|k| vertical.direction(f64::from(k) * 10f64.to_radians(), height));
-                (
-                    around.min_by(|a, b| cover(a).total_cmp(&cover(b))),
-                    String::new(),
-                )
-            }
-        };
-        // Expected serials that were seen but not placed are `unattached` above.
-        let unseen = check
-            .missing
-            .iter()
-            .filter(|serial| !scene.observed.iter().any(|m| &m.serial == *serial));
-        for serial in unseen {
-            if let Some(d) = direction {
-                let goal = format!("to look for {serial}: no photo has shown it{place}");
-                out.push(suggestion(
-                    "missing",
-                    serial.clone(),
-                    "any side".into(),
-                    d,
-                    last,
-                    &vertical,
-                    &goal,
-                ));
-            }
-        }
-    }
-    in_order(&mut out, &seen_from);
-    // Each photo after the last one placed was, most likely, taken where the first suggestion
-    // then said, and it could not be placed: the same view again would fail the same way, so
-    // the next suggestion goes first.
-    if let Some(l) = last
-        && !out.is_empty()
-    {
-        let failed = scene.photos.saturating_sub(l.photo + 1);
-        let turn = failed % out.len();
-        out.rotate_left(turn);
-    }
-    out
 }
 
 /// Orders the suggestions (stable otherwise): first those whose view serves the most items
@@ -551,11 +672,11 @@ const DEFAULT_ELEVATION: f64 = 20.0 * std::f64::consts::PI / 180.0;
 fn smallest_read(
     kinematics: &Kinematics,
     scene: &Scene,
-    index_of: impl Fn(&str) -> Option<usize>,
+    observed: &[Option<&ObservedModule>],
 ) -> f64 {
     let mut smallest = f64::INFINITY;
-    for m in scene.observed {
-        let Some(i) = index_of(&m.serial) else {
+    for (i, m) in observed.iter().enumerate() {
+        let Some(m) = m else {
             continue;
         };
         for (link, observed) in &m.links {
