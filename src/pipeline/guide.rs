@@ -444,10 +444,12 @@ impl Asked<'_> {
             .any(|s| s.item == item && s.serial == serial);
         if let Some(d) = d.filter(|d| d.norm() > 1e-9 && !repeated) {
             let goal = format!("so that {side} of {serial} faces the camera");
-            self.push(item, serial, side, d.normalize(), &goal);
+            self.push(item, serial, side, d, &goal);
         }
     }
 
+    /// A photo from `d` (of any length: a port seen at 45° is the sum of two unit vectors), for
+    /// `goal`.
     fn push(
         &mut self,
         item: &'static str,
@@ -457,6 +459,7 @@ impl Asked<'_> {
         goal: &str,
     ) {
         let (last, vertical) = (self.views.last, &self.views.vertical);
+        let d = d.normalize();
         self.out
             .push(suggestion(item, serial, side, d, last, vertical, goal));
     }

@@ -490,6 +490,15 @@ async fn a_module_expected_but_never_seen_is_looked_for_at_the_free_port_it_must
         missing["say"].as_str().unwrap().contains(serials[gripper]),
         "{missing}"
     );
+    // A unit vector, as every suggestion's direction (a port seen at 45° is the sum of two).
+    for s in suggestions {
+        let length = s["direction"].as_array().unwrap().iter();
+        let length = length
+            .map(|v| v.as_f64().unwrap().powi(2))
+            .sum::<f64>()
+            .sqrt();
+        assert!((length - 1.0).abs() < 1e-9, "{s}");
+    }
     let open_end = &alone["open_ends"][0];
     assert_eq!(
         open_end["serial"],
