@@ -154,9 +154,11 @@ fn occlude(
 pub struct Shot {
     pub jpeg: Vec<u8>,
     pub truth: render::GroundTruth,
-    /// Where the camera stood: azimuth and elevation about the robot's base, radians.
+    /// Where the camera stood: azimuth and elevation about the robot's base, radians, and its
+    /// distance from the robot's centre, metres.
     pub azimuth: f64,
     pub elevation: f64,
+    pub distance: f64,
 }
 
 /// A scene's photos (one per `--views`, the robot standing still) with what they show.
@@ -190,7 +192,7 @@ pub fn photograph(
             first_azimuth + spread * k as f64 + rng.random_range(-0.2..0.2) * spread
         };
         shots.push(shoot(
-            spec, args, &built, camera, azimuth, None, k, &mut rng,
+            spec, args, &built, camera, azimuth, None, None, k, &mut rng,
         )?);
     }
     let render_ms = start.elapsed().as_secs_f64() * 1000.0;
@@ -203,31 +205,31 @@ pub fn photograph(
 }
 
 /// Photo `k` of the scene from where the guidance says (azimuth and elevation in the base
-/// frame, radians), with noise of its own drawn from the scene's seed.
+/// frame, radians, and distance from the robot's centre, metres), with noise of its own drawn
+/// from the scene's seed.
 pub fn shoot_at(
     spec: SceneSpec,
     args: &Args,
     scene: &Photographed,
-    azimuth: f64,
-    elevation: f64,
+    (azimuth, elevation, distance): (f64, f64, f64),
     k: usize,
 ) -> Result<Shot, String> {
     let mut rng = ChaCha8Rng::seed_from_u64(spec.seed.wrapping_add(1_000 + k as u64));
-    let elevation = Some(elevation);
     shoot(
         spec,
         args,
         &scene.built,
         scene.camera,
         azimuth,
-        elevation,
+        Some(elevation),
+        Some(distance),
         k,
         &mut rng,
     )
 }
 
-/// One photo of the scene from `azimuth` (and `elevation`, else one drawn), at the scene's
-/// level of its nuisance.
+/// One photo of the scene from `azimuth` (and `elevation`, else one drawn; `distance`, else
+/// the scene's), at the scene's level of its nuisance.
 #[allow(clippy::too_many_arguments)]
 fn shoot(
     spec: SceneSpec,
@@ -236,6 +238,7 @@ fn shoot(
     camera: Camera,
     azimuth: f64,
     elevation: Option<f64>,
+    distance: Option<f64>,
     k: usize,
     rng: &mut ChaCha8Rng,
 ) -> Result<Shot, String> {
@@ -244,16 +247,17 @@ fn shoot(
     let fov = 2.0 * (f64::from(args.height) / 2.0 / camera.fy).atan();
     let fill = radius / (fov / 2.0).sin() * 1.1;
     let elevation = elevation.unwrap_or_else(|| rng.random_range(0.25..0.8));
+    let distance = distance.unwrap_or_else(|| {
+        fill * if spec.axis == Axis::Distance {
+            value
+        } else {
+            1.0
+        }
+    });
     let view = View {
         azimuth,
         elevation,
-        distance: Some(
-            fill * if spec.axis == Axis::Distance {
-                value
-            } else {
-                1.0
-            },
-        ),
+        distance: Some(distance),
     };
     let camera_pose = render::place_camera(&built.robot, &built.angles, &camera, view);
     let level = |axis: Axis| {
@@ -309,5 +313,6 @@ fn shoot(
         truth: rendered.truth,
         azimuth,
         elevation,
+        distance,
     })
 }

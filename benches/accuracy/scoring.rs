@@ -149,8 +149,9 @@ pub fn run_scene(
             break identification;
         }
         if args.capture == Capture::Guided {
-            // The person follows the words: walk round the robot and raise the camera by what
-            // the suggestion says, from where the photo it names was taken (the last one placed) (its base frame is the
+            // The person follows the words: walk round the robot, raise the camera and come
+            // nearer by what the suggestion says, from where the photo it names was taken (the
+            // last one placed) (its base frame is the
             // answer's, which need not be the truth's: another base module, or one read upside
             // down). An answer with nothing to suggest (mostly no module found, so no frame to
             // give a direction in) leaves the person to walk on round the robot, as the
@@ -167,19 +168,22 @@ pub fn run_scene(
                     next.map_or("nothing suggested", |n| n.say.as_str())
                 );
             }
-            let (azimuth, elevation) = match next.and_then(|n| n.walk_deg.zip(n.raise_deg)) {
-                Some((walk, raise)) => (
-                    last.azimuth + walk.to_radians(),
-                    last.elevation + raise.to_radians(),
-                ),
-                None => (
-                    first.azimuth + std::f64::consts::TAU * used as f64 / args.views as f64,
-                    first.elevation,
-                ),
-            };
+            let (azimuth, elevation, distance) =
+                match next.and_then(|n| n.walk_deg.zip(n.raise_deg)) {
+                    Some((walk, raise)) => (
+                        last.azimuth + walk.to_radians(),
+                        last.elevation + raise.to_radians(),
+                        last.distance * next.and_then(|n| n.distance_ratio).unwrap_or(1.0),
+                    ),
+                    None => (
+                        first.azimuth + std::f64::consts::TAU * used as f64 / args.views as f64,
+                        first.elevation,
+                        first.distance,
+                    ),
+                };
             let rendering = Instant::now();
-            let shot =
-                crate::scenes::shoot_at(spec, args, &photographed, azimuth, elevation, used)?;
+            let at = (azimuth, elevation, distance);
+            let shot = crate::scenes::shoot_at(spec, args, &photographed, at, used)?;
             render_ms += rendering.elapsed().as_secs_f64() * 1000.0;
             photographed.shots.push(shot);
         }

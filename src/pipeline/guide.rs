@@ -16,12 +16,15 @@
 //! large in view as the smallest they read (so that the new photo can be placed among the
 //! others), first. A view that serves several items (within
 //! 30° of theirs) comes first, and one a photo was already taken from after those none was.
+//! Where the answer holds the whole robot and the last photo shows it small, the next is asked
+//! for nearer, as near as the robot still fits the frame (see [`nearer`]).
 
 use nalgebra::{Isometry3, Point3, Vector3};
 use serde::Serialize;
 
 use super::chain::refine::Refined;
 use super::chain::{ChainResult, ChainStatus, ObservedModule, OpenEnd};
+use crate::camera::Camera;
 use crate::catalog::TagSlot;
 use crate::model::{Kinematics, Robot};
 use crate::render::raster::Bodies;
@@ -60,6 +63,10 @@ pub struct Suggestion {
     /// The photo (its index as given) whose camera the walk is from: the last one placed among
     /// the others (later ones that show too little of the robot to place are passed over).
     pub from_photo: Option<usize>,
+    /// Where the photo `from_photo` names shows the robot small in its frame: the distance from
+    /// the robot to take this one from, as a share of that photo's (as near as the robot read
+    /// so far still fills at most 80 % of the frame's narrower side). None: the same distance.
+    pub distance_ratio: Option<f64>,
     pub say: String,
 }
 
@@ -164,6 +171,8 @@ pub struct PlacedCamera {
     pub view: usize,
     /// T_base_view.
     pub pose: Isometry3<f64>,
+    /// Its intrinsics and size.
+    pub camera: Camera,
 }
 
 /// What the guide needs of the answer: the tree, its refined state and the cameras.
@@ -296,17 +305,32 @@ impl<'a> Views<'a> {
             .iter()
             .map(|c| (c.translation.vector - centre).normalize())
             .collect();
-        let last = seen_from
-            .last()
-            .zip(scene.cameras.last())
-            .map(|(&seen_from, camera)| Last {
-                seen_from,
-                photo: camera.photo,
-                latest: camera.photo + 1 == scene.photos,
-            });
-        let distance = cameras
-            .last()
-            .map_or(1.0, |c| (c.translation.vector - centre).norm().max(0.2));
+        let triangles = crate::render::body_triangles(robot, &kinematics);
+        // What a photo must frame: the bodies' bounding sphere.
+        let (sphere, radius) = crate::render::bounding_sphere(robot, &angles);
+        // The next photo from where the last one placed was taken, or nearer where the robot
+        // read so far would still fit its frame from there (see `nearer`): only where that is
+        // the whole robot, every module `expect` names in the tree (else a part not yet read
+        // could be left out of the frame).
+        let whole = (scene.result.expectation.as_ref())
+            .is_some_and(|check| check.placed >= check.modules && check.missing.is_empty());
+        let (last, distance) = match (seen_from.last(), scene.cameras.last()) {
+            (Some(&seen_from), Some(camera)) => {
+                let distance = (camera.pose.translation.vector - centre).norm().max(0.2);
+                let framed_from = (camera.pose.translation.vector - sphere.coords).norm();
+                let closer = whole
+                    .then(|| nearer(radius, framed_from, &camera.camera))
+                    .flatten();
+                let last = Last {
+                    seen_from,
+                    photo: camera.photo,
+                    latest: camera.photo + 1 == scene.photos,
+                    closer,
+                };
+                (Some(last), distance * closer.unwrap_or(1.0))
+            }
+            _ => (None, 1.0),
+        };
         let anchors = (0..robot.modules.len())
             .flat_map(|i| {
                 let seen = observed[i];
@@ -320,7 +344,7 @@ impl<'a> Views<'a> {
         Views {
             scene,
             robot,
-            bodies: Bodies::new(&crate::render::body_triangles(robot, &kinematics)),
+            bodies: Bodies::new(&triangles),
             kinematics,
             observed,
             centre,
@@ -751,6 +775,31 @@ struct Last {
     photo: usize,
     /// Whether it is the last photo given (else the later ones could not be placed).
     latest: bool,
+    /// The next photo's distance from the robot as a share of this one's, where it should be
+    /// taken nearer (see [`nearer`]).
+    closer: Option<f64>,
+}
+
+/// The share of its frame's narrower field of view that the robot read so far is asked to
+/// fill at most: room for a module not yet seen beyond it, and for a hand's aim.
+const FRAME_FILL: f64 = 0.8;
+
+/// A photo is asked to come nearer only by more than this share of its distance (less is not
+/// worth the steps).
+const NEARER_BY: f64 = 0.2;
+
+/// How much nearer than a photo taken `distance` from the centre of the robot's bounding
+/// sphere the next should be, as a share of that distance: as near as the sphere (`radius`)
+/// still fills at most [`FRAME_FILL`] of `camera`'s narrower field of view, where that is more
+/// than [`NEARER_BY`] nearer. Tags read larger decode where they did not, and their corners
+/// place the photo more firmly.
+fn nearer(radius: f64, distance: f64, camera: &Camera) -> Option<f64> {
+    let half_fov = (f64::from(camera.width) / 2.0 / camera.fx)
+        .atan()
+        .min((f64::from(camera.height) / 2.0 / camera.fy).atan());
+    let fits_at = radius / (FRAME_FILL * half_fov).sin();
+    let share = fits_at / distance;
+    (share.is_finite() && share > 0.0 && share < 1.0 - NEARER_BY).then_some(share)
 }
 
 /// The suggestion for looking from `direction`, in words relative to the last photo placed
@@ -810,8 +859,15 @@ fn suggestion(
         Some(r) if r > 0.0 => format!("hold the camera higher, about {el_words:.0}° above level"),
         _ => format!("hold the camera lower, about {el_words:.0}° above level"),
     };
+    let closer = last.and_then(|l| l.closer);
+    let nearer = closer.map_or(String::new(), |c| {
+        format!(
+            ", coming nearer, to about {:.0} % of that photo's distance from the robot",
+            100.0 * c
+        )
+    });
     Suggestion {
-        say: format!("{walking} and {height}, {goal}"),
+        say: format!("{walking} and {height}{nearer}, {goal}"),
         item,
         serial,
         side,
@@ -821,12 +877,27 @@ fn suggestion(
         walk_deg: walk,
         raise_deg: raise,
         from_photo: last.map(|l| l.photo),
+        distance_ratio: closer.map(|c| (c * 100.0).round() / 100.0),
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_photo_is_asked_nearer_only_as_far_as_the_robot_still_fits_its_frame() {
+        // A 1600 × 1200 photo, fx 1656: its narrower half field of view is atan(600 / 1656);
+        // a sphere of 0.1 m fills 80 % of that from 0.1 / sin(0.8 · it) ≈ 0.365 m.
+        let camera = Camera::with_fov(1600, 1200, 2.0 * (800.0f64 / 1656.0).atan());
+        let fits_at = 0.1 / (0.8 * (600.0f64 / 1656.0).atan()).sin();
+        let from_a_metre = nearer(0.1, 1.0, &camera).unwrap();
+        assert!((from_a_metre - fits_at).abs() < 1e-9, "{from_a_metre}");
+        // Less than a fifth nearer is not asked, nor is stepping back.
+        assert_eq!(nearer(0.1, fits_at / 0.85, &camera), None);
+        assert!(nearer(0.1, fits_at / 0.75, &camera).is_some());
+        assert_eq!(nearer(0.1, 0.3, &camera), None);
+    }
 
     #[test]
     fn views_that_serve_more_items_come_first_and_those_a_photo_was_taken_from_last() {
@@ -904,6 +975,7 @@ mod tests {
                     seen_from: last,
                     photo: 1,
                     latest: true,
+                    closer: None,
                 }),
                 vertical,
                 "",
@@ -958,6 +1030,7 @@ mod tests {
                     seen_from: at(0.0),
                     photo,
                     latest,
+                    closer: None,
                 }),
                 &Vertical::base(),
                 "",

@@ -404,6 +404,7 @@ pub fn identify(
                     photo: fused.photo_of_view[v],
                     view: v,
                     pose: (view * r.base_pose).inverse(),
+                    camera: fused.views[v].camera,
                 })
                 .collect();
             by_photo.sort_by_key(|c| c.photo);

@@ -864,6 +864,57 @@ async fn with_the_expectation_met_no_photo_is_asked_of_the_free_ports() {
     );
 }
 
+/// One module alone, with `expect` naming it, so the answer knows the whole robot: seen from
+/// three times as far as it takes to fill the photo, every suggestion asks for the next photo
+/// nearer (`distance_ratio`, and in words), near enough to fill about the frame again; seen
+/// from where it fills the frame, none does.
+#[tokio::test]
+async fn a_whole_robot_small_in_the_frame_is_asked_for_nearer() {
+    let app = spawn_app().await;
+    let dir = tempfile::tempdir().unwrap();
+    let (photos, truths) = views(&app, dir.path(), "I", 3, &[camera(0.4, 0.5)], None).await;
+    let truth = &truths[0];
+    let base = truth["camera"]["base_pose"]["xyz"].as_array().unwrap();
+    let framed = base
+        .iter()
+        .map(|v| v.as_f64().unwrap().powi(2))
+        .sum::<f64>()
+        .sqrt();
+    let far = json!({
+        "width": 1600, "height": 1200, "hfov": 0.9,
+        "azimuth": 0.4, "elevation": 0.5, "distance": 3.0 * framed,
+    })
+    .to_string();
+    let (far_photos, _) = views(&app, dir.path(), "I", 3, &[far], Some(&truth["joints"])).await;
+    let mut options = options(truth);
+    options["expect"] = json!(serials_of(truth).join(","));
+    let ask = |photo: Vec<u8>| {
+        let (app, options) = (&app, options.clone());
+        async move {
+            let reply = app
+                .send_photos("/v1/identify", &[photo], Some(options))
+                .await;
+            assert_eq!(reply.status, 200, "{}", reply.body);
+            assert_eq!(reply.body["expectation"]["met"], true, "{}", reply.body);
+            let next = reply.body["next_photo"].as_array().unwrap().clone();
+            assert!(!next.is_empty(), "{}", summary(&reply.body));
+            next
+        }
+    };
+    for s in ask(far_photos[0].clone()).await {
+        let ratio = s["distance_ratio"]
+            .as_f64()
+            .unwrap_or_else(|| panic!("{s}"));
+        // A third of the way, give or take the frame's spare room (80 % of it filled).
+        assert!((0.25..0.5).contains(&ratio), "{s}");
+        assert!(s["say"].as_str().unwrap().contains("nearer"), "{s}");
+    }
+    for s in ask(photos[0].clone()).await {
+        assert!(s["distance_ratio"].is_null(), "{s}");
+        assert!(!s["say"].as_str().unwrap().contains("nearer"), "{s}");
+    }
+}
+
 /// Two photos of the arm defocused alike (3 px), from 1.6 m and from 2.8 m: on the farther no
 /// tag decodes. Sent with the nearer, whose tags measure the blur, it is read again
 /// deconvolved by that blur; sent alone, with no photo to measure a blur on, its blur is

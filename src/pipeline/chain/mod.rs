@@ -1762,6 +1762,7 @@ mod tests {
                 photo: 0,
                 view: 0,
                 pose: camera_in_base,
+                camera,
             }],
             photos: 1,
             max_fit_rms: params.max_fit_rms,
