@@ -16,14 +16,15 @@
 //! large in view as the smallest they read (so that the new photo can be placed among the
 //! others), first. A view that serves several items (within
 //! 30° of theirs) comes first, and one a photo was already taken from after those none was.
-//! Where the answer holds the whole robot and the last photo shows it small, the next is asked
-//! for nearer, as near as the robot still fits the frame (see [`nearer`]).
+//! With `expect`, where the last photo shows the robot small, the next is asked for nearer, as
+//! near as the whole robot (what was read, and room for each expected module not yet read)
+//! still fits the frame (see [`nearer`] and [`whole_radius`]).
 
 use nalgebra::{Isometry3, Point3, Vector3};
 use serde::Serialize;
 
 use super::chain::refine::Refined;
-use super::chain::{ChainResult, ChainStatus, ObservedModule, OpenEnd};
+use super::chain::{ChainResult, ChainStatus, ExpectationCheck, ObservedModule, OpenEnd};
 use crate::camera::Camera;
 use crate::catalog::TagSlot;
 use crate::model::{Kinematics, Robot};
@@ -63,9 +64,10 @@ pub struct Suggestion {
     /// The photo (its index as given) whose camera the walk is from: the last one placed among
     /// the others (later ones that show too little of the robot to place are passed over).
     pub from_photo: Option<usize>,
-    /// Where the photo `from_photo` names shows the robot small in its frame: the distance from
-    /// the robot to take this one from, as a share of that photo's (as near as the robot read
-    /// so far still fills at most 80 % of the frame's narrower side). None: the same distance.
+    /// With `expect`, where the photo `from_photo` names shows the robot small in its frame:
+    /// the distance from the robot to take this one from, as a share of that photo's (as near
+    /// as the whole robot still fills at most 80 % of the frame's narrower field of view; see
+    /// `whole_radius`). None: the same distance.
     pub distance_ratio: Option<f64>,
     pub say: String,
 }
@@ -189,6 +191,9 @@ pub struct Scene<'a> {
     /// A tag this far (RMS, pixels) from where the chain puts it is named (`tag_warning_rms`);
     /// in two photos, the answer is not complete.
     pub tag_warning_rms: f64,
+    /// A bound on any module's size, metres (`TagScale::module_extent`), if the catalog gives
+    /// one: how far beyond what the photos read a module not yet read can reach.
+    pub module_extent: Option<f64>,
 }
 
 /// The suggestions for everything `scene` leaves open; none when the answer is complete.
@@ -308,19 +313,18 @@ impl<'a> Views<'a> {
         let triangles = crate::render::body_triangles(robot, &kinematics);
         // What a photo must frame: the bodies' bounding sphere.
         let (sphere, radius) = crate::render::bounding_sphere(robot, &angles);
-        // The next photo from where the last one placed was taken, or nearer where the robot
-        // read so far would still fit its frame from there (see `nearer`): only where that is
-        // the whole robot, every module `expect` names in the tree (else a part not yet read
-        // could be left out of the frame).
-        let whole = (scene.result.expectation.as_ref())
-            .is_some_and(|check| check.placed >= check.modules && check.missing.is_empty());
+        // The next photo from where the last one placed was taken, or nearer where the whole
+        // robot would still fit its frame from there (see `nearer`).
+        let whole = whole_radius(
+            radius,
+            scene.result.expectation.as_ref(),
+            scene.module_extent,
+        );
         let (last, distance) = match (seen_from.last(), scene.cameras.last()) {
             (Some(&seen_from), Some(camera)) => {
                 let distance = (camera.pose.translation.vector - centre).norm().max(0.2);
                 let framed_from = (camera.pose.translation.vector - sphere.coords).norm();
-                let closer = whole
-                    .then(|| nearer(radius, framed_from, &camera.camera))
-                    .flatten();
+                let closer = whole.and_then(|r| nearer(r, framed_from, &camera.camera));
                 let last = Last {
                     seen_from,
                     photo: camera.photo,
@@ -788,6 +792,27 @@ const FRAME_FILL: f64 = 0.8;
 /// worth the steps).
 const NEARER_BY: f64 = 0.2;
 
+/// The radius about the read robot's bounding-sphere centre that holds the whole robot, the
+/// read part's being `read`: one module's extent (`module_extent`) more for each module
+/// `expect` names that is not in the tree (each stands on a free port of the read part, or
+/// beyond another such). None without `expect`: the photos cannot tell what is left to read.
+fn whole_radius(
+    read: f64,
+    expectation: Option<&ExpectationCheck>,
+    module_extent: Option<f64>,
+) -> Option<f64> {
+    let check = expectation?;
+    let unread = check
+        .modules
+        .saturating_sub(check.placed)
+        .max(check.missing.len());
+    match (unread, module_extent) {
+        (0, _) => Some(read),
+        (n, Some(extent)) => Some(read + n as f64 * extent),
+        _ => None,
+    }
+}
+
 /// How much nearer than a photo taken `distance` from the centre of the robot's bounding
 /// sphere the next should be, as a share of that distance: as near as the sphere (`radius`)
 /// still fills at most [`FRAME_FILL`] of `camera`'s narrower field of view, where that is more
@@ -884,6 +909,27 @@ fn suggestion(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_whole_robot_is_the_part_read_and_a_modules_extent_for_each_expected_one_not_read() {
+        let check = |modules: usize, placed: usize, missing: &[&str]| ExpectationCheck {
+            modules,
+            placed,
+            missing: missing.iter().map(|s| s.to_string()).collect(),
+            extra: Vec::new(),
+            met: modules == placed && missing.is_empty(),
+        };
+        assert_eq!(whole_radius(0.3, Some(&check(4, 4, &[])), None), Some(0.3));
+        let two_unread = Some(&check(4, 2, &["G-001", "T-002"]));
+        let whole = whole_radius(0.3, two_unread, Some(0.15)).unwrap();
+        assert!((whole - 0.6).abs() < 1e-12, "{whole}");
+        // Expected by count only: the count tells how many are left.
+        let by_count = whole_radius(0.3, Some(&check(5, 4, &[])), Some(0.15)).unwrap();
+        assert!((by_count - 0.45).abs() < 1e-12, "{by_count}");
+        // Something unread and no bound on a module's size, or nothing expected: unknown.
+        assert_eq!(whole_radius(0.3, two_unread, None), None);
+        assert_eq!(whole_radius(0.3, None, Some(0.15)), None);
+    }
 
     #[test]
     fn a_photo_is_asked_nearer_only_as_far_as_the_robot_still_fits_its_frame() {

@@ -417,6 +417,7 @@ pub fn identify(
             photos: photos.len(),
             max_fit_rms: params.max_fit_rms,
             tag_warning_rms: params.tag_warning_rms,
+            module_extent: TagScale::of(context.catalog).map(|s| s.module_extent),
         })
     });
     timings.insert("guide", ms(start));

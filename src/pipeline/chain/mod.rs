@@ -1767,6 +1767,7 @@ mod tests {
             photos: 1,
             max_fit_rms: params.max_fit_rms,
             tag_warning_rms: params.tag_warning_rms,
+            module_extent: None,
         });
         let poor = suggestions.iter().find(|s| s.item == "poor_fit");
         assert_eq!(
