@@ -37,6 +37,14 @@ impl Camera {
         }
     }
 
+    /// Half the narrower of its two fields of view (across and up the image), radians: what a
+    /// sphere seen whole must fit in.
+    pub fn narrower_half_fov(&self) -> f64 {
+        (f64::from(self.width) / 2.0 / self.fx)
+            .atan()
+            .min((f64::from(self.height) / 2.0 / self.fy).atan())
+    }
+
     /// What is implausible about these intrinsics, field by field (empty when they are usable).
     /// Focal lengths between 0.05 and 100 image widths cover fields of view from about 0.6°
     /// to 170°; the principal point lies on the image; distortion coefficients are at most

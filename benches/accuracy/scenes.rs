@@ -244,8 +244,7 @@ fn shoot(
 ) -> Result<Shot, String> {
     let value = spec.axis.values()[spec.level];
     let (_, radius) = render::bounding_sphere(&built.robot, &built.angles);
-    let fov = 2.0 * (f64::from(args.height) / 2.0 / camera.fy).atan();
-    let fill = radius / (fov / 2.0).sin() * 1.1;
+    let fill = radius / camera.narrower_half_fov().sin() * 1.1;
     let elevation = elevation.unwrap_or_else(|| rng.random_range(0.25..0.8));
     let distance = distance.unwrap_or_else(|| {
         fill * if spec.axis == Axis::Distance {

@@ -312,7 +312,7 @@ impl<'a> Views<'a> {
             .collect();
         let triangles = crate::render::body_triangles(robot, &kinematics);
         // What a photo must frame: the bodies' bounding sphere.
-        let (sphere, radius) = crate::render::bounding_sphere(robot, &angles);
+        let (sphere, radius) = crate::render::sphere_around(&triangles);
         // The next photo from where the last one placed was taken, or nearer where the whole
         // robot would still fit its frame from there (see `nearer`).
         let whole = whole_radius(
@@ -819,10 +819,7 @@ fn whole_radius(
 /// than [`NEARER_BY`] nearer. Tags read larger decode where they did not, and their corners
 /// place the photo more firmly.
 fn nearer(radius: f64, distance: f64, camera: &Camera) -> Option<f64> {
-    let half_fov = (f64::from(camera.width) / 2.0 / camera.fx)
-        .atan()
-        .min((f64::from(camera.height) / 2.0 / camera.fy).atan());
-    let fits_at = radius / (FRAME_FILL * half_fov).sin();
+    let fits_at = radius / (FRAME_FILL * camera.narrower_half_fov()).sin();
     let share = fits_at / distance;
     (share.is_finite() && share > 0.0 && share < 1.0 - NEARER_BY).then_some(share)
 }

@@ -279,11 +279,9 @@ struct PlacedTag {
 /// A plausible camera pose (T_base_camera) that shows the whole robot.
 pub fn place_camera(robot: &Robot, angles: &[f64], camera: &Camera, view: View) -> Isometry3<f64> {
     let (center, radius) = bounding_sphere(robot, angles);
-    let hfov = 2.0 * (f64::from(camera.width) / 2.0 / camera.fx).atan();
-    let vfov = 2.0 * (f64::from(camera.height) / 2.0 / camera.fy).atan();
     let distance = view
         .distance
-        .unwrap_or(radius / (hfov.min(vfov) / 2.0).sin() * 1.1);
+        .unwrap_or(radius / camera.narrower_half_fov().sin() * 1.1);
     let dir = Vector3::new(
         view.elevation.cos() * view.azimuth.cos(),
         view.elevation.cos() * view.azimuth.sin(),
@@ -309,32 +307,25 @@ pub fn look_at(eye: Point3<f64>, target: Point3<f64>) -> Isometry3<f64> {
 
 /// Centre and radius of a sphere around every visual of the robot.
 pub fn bounding_sphere(robot: &Robot, angles: &[f64]) -> (Point3<f64>, f64) {
-    let k = robot.forward(angles);
-    let mut points = Vec::new();
-    for (index, m) in robot.modules.iter().enumerate() {
-        for link in &m.spec.links {
-            let Some(link_pose) = k.link(index, &link.name) else {
-                continue;
-            };
-            for visual in &link.visuals {
-                let pose = link_pose * visual.origin.isometry();
-                for tri in primitive(&visual.shape) {
-                    points.extend(tri.iter().map(|p| pose * p));
-                }
-            }
-        }
-    }
-    if points.is_empty() {
+    sphere_around(&body_triangles(robot, &robot.forward(angles)))
+}
+
+/// Centre (of their bounding box) and radius of a sphere around `triangles`; a small one at the
+/// origin for none.
+pub fn sphere_around(triangles: &[[Point3<f64>; 3]]) -> (Point3<f64>, f64) {
+    let mut points = triangles.iter().flatten();
+    let Some(first) = points.next() else {
         return (Point3::origin(), 0.1);
-    }
-    let (mut lo, mut hi) = (points[0].coords, points[0].coords);
-    for p in &points {
+    };
+    let (mut lo, mut hi) = (first.coords, first.coords);
+    for p in points.clone() {
         lo = lo.inf(&p.coords);
         hi = hi.sup(&p.coords);
     }
     let center = Point3::from((lo + hi) / 2.0);
-    let radius = points
+    let radius = triangles
         .iter()
+        .flatten()
         .map(|p| (p - center).norm())
         .fold(0.0, f64::max);
     (center, radius.max(0.05))
