@@ -268,7 +268,9 @@ struct Views<'a> {
     kinematics: Kinematics,
     /// Per module of the tree: what the photos observed of it.
     observed: Vec<Option<&'a ObservedModule>>,
-    /// The mean of the modules' origins, base frame: directions are from here.
+    /// The mean of the modules' origins, base frame: directions are from here. (Framing is
+    /// judged from the bodies' bounding sphere; directions from the sphere's centre too were
+    /// tried on 2026-12-22: 590 exact guided scenes in 1.453 photos against 593 in 1.430.)
     centre: Vector3<f64>,
     /// Unit vectors from the centre to each placed photo's camera.
     seen_from: Vec<Vector3<f64>>,
