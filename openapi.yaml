@@ -2984,9 +2984,10 @@ components:
             Where to take the next photo from: one suggestion per item the photos leave open
             (an open end, unless `expect` is met, an undetermined joint, a module of an ambiguous reading, an
             unattached module, a gap, a fit too poor to be complete: `poor_fit`, the module whose
-            tags fit worst; a module `expect` names that no photo shows: `missing`, looked for
-            from the way round the robot the photos have covered least, at the last photo's
-            height), with the module and side it needs, a direction computed
+            tags fit worst; a module `expect` names that no placed photo shows: `missing`, whose
+            `say` names the photo left out that showed it, if one did; looked for at the free
+            ports it must stand on, or, with none, from the way round the robot the photos have
+            covered least, at the last photo's height), with the module and side it needs, a direction computed
             from the model (the port's outward axis, or the least-seen tag slot's normal on
             the needed side), and that direction as a walk from the last photo. Empty when
             the answer is `complete`. Views the robot's own bodies hide are chosen only when no other is left;

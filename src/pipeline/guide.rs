@@ -20,6 +20,8 @@
 //! near as the whole robot (what was read, and room for each expected module not yet read)
 //! still fits the frame (see [`nearer`] and [`whole_radius`]).
 
+use std::collections::BTreeMap;
+
 use nalgebra::{Isometry3, Point3, Vector3};
 use serde::Serialize;
 
@@ -194,6 +196,9 @@ pub struct Scene<'a> {
     /// A bound on any module's size, metres (`TagScale::module_extent`), if the catalog gives
     /// one: how far beyond what the photos read a module not yet read can reach.
     pub module_extent: Option<f64>,
+    /// Modules no placed photo shows that a photo left out did (one that shares no link with
+    /// the others, say): serial → that photo (the first such).
+    pub shown_left_out: BTreeMap<String, usize>,
 }
 
 /// The suggestions for everything `scene` leaves open; none when the answer is complete.
@@ -599,7 +604,8 @@ fn ask_unplaced(result: &ChainResult, refined: &Refined, asked: &mut Asked) {
     }
 }
 
-/// Modules `expect` names that no photo has shown. The robot is one piece, so each stands on a
+/// Modules `expect` names that no placed photo has shown (a photo left out may have: then the
+/// goal names it, since that module is to be shown again with the rest). The robot is one piece, so each stands on a
 /// port the photos show free (an open end) or beyond one: the view asked for is the one of
 /// those ports the photos have seen least. With no free port (only a gap or another module's
 /// side could hold it) it is the way round the robot the photos have covered least, at the
@@ -654,7 +660,14 @@ fn ask_missing(result: &ChainResult, asked: &mut Asked) {
         .iter()
         .filter(|serial| !views.scene.observed.iter().any(|m| &m.serial == *serial));
     for serial in unseen {
-        let goal = format!("to look for {serial}: no photo has shown it{place}");
+        let goal = match views.scene.shown_left_out.get(serial) {
+            Some(photo) => format!(
+                "to show {serial} with the rest of the robot: photo {} showed it but could not \
+                 be placed among the others (its `reason` says why){place}",
+                photo + 1
+            ),
+            None => format!("to look for {serial}: no photo has shown it{place}"),
+        };
         asked.push(
             "missing",
             serial.clone(),

@@ -525,6 +525,49 @@ async fn a_module_expected_but_never_seen_is_looked_for_at_the_free_port_it_must
     assert_eq!(both["expectation"]["met"], true);
 }
 
+/// The arm with its gripper hidden, and a photo from the same place that shows the gripper
+/// alone (every other module painted over): that photo shares no link with the first and is
+/// left out, so the gripper is still `missing`; the suggestion says which photo showed it,
+/// not that none has.
+#[tokio::test]
+async fn a_module_only_a_photo_left_out_shows_is_asked_for_with_the_rest_of_the_robot() {
+    let app = spawn_app().await;
+    let dir = tempfile::tempdir().unwrap();
+    let mut gripper_alone = None;
+    let (truth, first, options, _) = arm_sent_alone(&app, dir.path(), |png, truth| {
+        let gripper = serials_of(truth).len() - 1;
+        let others: Vec<usize> = (0..gripper).collect();
+        gripper_alone = Some(hide_modules(png, truth, &others));
+        hide_modules(png, truth, &[gripper])
+    })
+    .await;
+    let serials = serials_of(&truth);
+    let gripper = &serials[serials.len() - 1];
+    let both = app
+        .send_photos(
+            "/v1/identify",
+            &[first, gripper_alone.unwrap()],
+            Some(options),
+        )
+        .await;
+    assert_eq!(both.status, 200, "{}", both.body);
+    assert_eq!(
+        both.body["photos"][1]["registration"],
+        "unconnected",
+        "{}",
+        summary(&both.body)
+    );
+    assert_eq!(both.body["expectation"]["missing"], json!([gripper]));
+    let suggestions = both.body["next_photo"].as_array().unwrap();
+    let missing = suggestions
+        .iter()
+        .find(|s| s["item"] == "missing" && s["serial"] == *gripper)
+        .unwrap_or_else(|| panic!("nothing asks for {gripper}: {suggestions:?}"));
+    let say = missing["say"].as_str().unwrap();
+    assert!(say.contains("photo 2 showed it"), "{say}");
+    assert!(!say.contains("no photo has shown it"), "{say}");
+}
+
 /// The arm with its gripper hidden, then a photo that shows none of it (every module painted
 /// over): that photo cannot be placed, so the walk is from the first photo (`from_photo` 0),
 /// the person is told to go back there, and the suggestion that went first before (whose view

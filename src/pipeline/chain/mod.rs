@@ -1768,6 +1768,7 @@ mod tests {
             max_fit_rms: params.max_fit_rms,
             tag_warning_rms: params.tag_warning_rms,
             module_extent: None,
+            shown_left_out: Default::default(),
         });
         let poor = suggestions.iter().find(|s| s.item == "poor_fit");
         assert_eq!(
