@@ -25,8 +25,8 @@ use nalgebra::Isometry3;
 use serde::Serialize;
 
 use super::chain::{
-    self, ChainParams, ChainResult, Expectation, LinkTag, ObservedLink, ObservedModule, SeenIn,
-    ViewCamera, refine,
+    self, ChainParams, ChainResult, ChainStatus, Expectation, LinkTag, ObservedLink,
+    ObservedModule, SeenIn, Unattached, ViewCamera, refine,
 };
 use super::discern::Evidence;
 use super::pose::{self, TagObservation, perturb, pose_difference_step, weighted_residuals};
@@ -508,7 +508,42 @@ pub fn identify_discerning(
             (fused, chain) = (on_trial, reading);
         }
     }
+    // Modules only photos left out show are detections the tree cannot place.
+    for (serial, (photo, module)) in shown_only_left_out(photos, &fused) {
+        chain.unattached.push(Unattached {
+            serial,
+            type_code: module.spec.code.clone(),
+            reason: format!(
+                "seen only in photo {photo}, which could not be placed among the others"
+            ),
+        });
+        if chain.status == ChainStatus::Complete {
+            chain.status = ChainStatus::Partial;
+        }
+    }
     (fused, chain)
+}
+
+/// The modules that only photos left out show (no placed photo does: one that shares no link
+/// with the others, one taken after the robot moved), each with the first such photo.
+pub fn shown_only_left_out<'a>(
+    photos: &'a [Option<(Camera, Vec<ObservedModule>)>],
+    fused: &Fused,
+) -> BTreeMap<String, (usize, &'a ObservedModule)> {
+    let mut shown = BTreeMap::new();
+    for left_out in fused.photos.iter().filter(|p| p.view.is_none()) {
+        let Some((_, modules)) = &photos[left_out.photo] else {
+            continue;
+        };
+        for module in modules {
+            if !fused.modules.iter().any(|m| m.serial == module.serial) {
+                shown
+                    .entry(module.serial.clone())
+                    .or_insert((left_out.photo, module));
+            }
+        }
+    }
+    shown
 }
 
 /// Whether `photo`, placed only by the chain's say-so, fits the chain `after` in itself, not

@@ -605,9 +605,9 @@ fn ask_unplaced(result: &ChainResult, refined: &Refined, asked: &mut Asked) {
 }
 
 /// Modules `expect` names that no placed photo has shown (a photo left out may have: then the
-/// goal names it, since that module is to be shown again with the rest). The robot is one piece, so each stands on a
-/// port the photos show free (an open end) or beyond one: the view asked for is the one of
-/// those ports the photos have seen least. With no free port (only a gap or another module's
+/// goal names it, since that module is to be shown again with the rest). The robot is one
+/// piece, so each stands on a port the photos show free (an open end) or beyond one: the view
+/// asked for is the one of those ports the photos have seen least. With no free port (only a gap or another module's
 /// side could hold it) it is the way round the robot the photos have covered least, at the
 /// last photo's height (a module hidden behind the robot shows from the far side).
 fn ask_missing(result: &ChainResult, asked: &mut Asked) {

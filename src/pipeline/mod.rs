@@ -418,7 +418,10 @@ pub fn identify(
             max_fit_rms: params.max_fit_rms,
             tag_warning_rms: params.tag_warning_rms,
             module_extent: TagScale::of(context.catalog).map(|s| s.module_extent),
-            shown_left_out: shown_left_out(&seen, &fused),
+            shown_left_out: fuse::shown_only_left_out(&seen, &fused)
+                .into_iter()
+                .map(|(serial, (photo, _))| (serial, photo))
+                .collect(),
         })
     });
     timings.insert("guide", ms(start));
@@ -447,26 +450,6 @@ pub fn identify(
         photos,
         chain,
     })
-}
-
-/// The modules only photos left out show (none of the placed photos does), each with the first
-/// such photo: the guide asks for them to be shown again with the rest of the robot.
-fn shown_left_out(
-    seen: &[Option<(crate::camera::Camera, Vec<ObservedModule>)>],
-    fused: &fuse::Fused,
-) -> BTreeMap<String, usize> {
-    let mut shown = BTreeMap::new();
-    for left_out in fused.photos.iter().filter(|p| p.view.is_none()) {
-        let Some((_, modules)) = &seen[left_out.photo] else {
-            continue;
-        };
-        for module in modules {
-            if !fused.modules.iter().any(|m| m.serial == module.serial) {
-                shown.entry(module.serial.clone()).or_insert(left_out.photo);
-            }
-        }
-    }
-    shown
 }
 
 /// The photos, each on which no tag decoded read again deconvolved by a blur: the blur the

@@ -566,6 +566,53 @@ async fn a_module_only_a_photo_left_out_shows_is_asked_for_with_the_rest_of_the_
     let say = missing["say"].as_str().unwrap();
     assert!(say.contains("photo 2 showed it"), "{say}");
     assert!(!say.contains("no photo has shown it"), "{say}");
+    // A detection the tree cannot place: `unattached`, with the photo that showed it.
+    assert_eq!(
+        both.body["unattached"],
+        json!([{
+            "serial": gripper, "type": "g",
+            "reason": "seen only in photo 1, which could not be placed among the others",
+        }]),
+        "{}",
+        summary(&both.body)
+    );
+}
+
+/// The whole arm, `complete` from one photo, and a second photo of a spare module standing
+/// alone (a big gripper no photo shows on the arm): it shares no link with the arm, so it
+/// cannot be placed, and the answer is no longer `complete`: that module is `unattached`.
+#[tokio::test]
+async fn a_module_only_a_photo_left_out_shows_keeps_the_answer_from_complete() {
+    let app = spawn_app().await;
+    let dir = tempfile::tempdir().unwrap();
+    let (arm, truths) = views(&app, dir.path(), ARM, 2, &[camera(0.4, 0.5)], None).await;
+    let (spare, spare_truth) = views(&app, dir.path(), "G", 5, &[camera(0.4, 0.5)], None).await;
+    let options = options(&truths[0]);
+    let alone = app
+        .send_photos("/v1/identify", &arm, Some(options.clone()))
+        .await;
+    assert_eq!(alone.status, 200, "{}", alone.body);
+    assert_eq!(alone.body["status"], "complete", "{}", summary(&alone.body));
+    let both = app
+        .send_photos(
+            "/v1/identify",
+            &[arm[0].clone(), spare[0].clone()],
+            Some(options),
+        )
+        .await;
+    assert_eq!(both.status, 200, "{}", both.body);
+    assert_eq!(both.body["chain"], ARM, "{}", summary(&both.body));
+    assert_eq!(both.body["photos"][1]["registration"], "unconnected");
+    assert_eq!(both.body["status"], "partial", "{}", summary(&both.body));
+    assert_eq!(
+        both.body["unattached"],
+        json!([{
+            "serial": spare_truth[0]["serials"][0], "type": "G",
+            "reason": "seen only in photo 1, which could not be placed among the others",
+        }]),
+        "{}",
+        summary(&both.body)
+    );
 }
 
 /// The arm with its gripper hidden, then a photo that shows none of it (every module painted
