@@ -3030,7 +3030,7 @@ components:
                 description: The photo (index as given, from 0) the walk is measured from, the last one placed among the others. When a later photo shows too little of the robot to place, the person is sent back to this one (`say` says so), and the next suggestion goes first (the first one's view, where that photo was likely taken, failed).
                 type: [integer, "null"]
               distance_ratio:
-                description: With `expect`, where the photo `from_photo` names shows the robot small in its frame, the distance from the robot to take this one from, as a share of that photo's (as near as the whole robot still fills at most 80 % of the frame's narrower field of view, and only when that is more than a fifth nearer; the whole robot is what the photos read, grown by the catalog's largest module extent for each expected module not yet in the tree); null to keep the distance.
+                description: With `expect`, where the photo `from_photo` names shows the robot small in its frame, the distance from the robot to take this one from, as a share of that photo's (as near as the whole robot still fills at most 80 % of the frame's narrower field of view, and only when that is more than a fifth nearer; the whole robot is what the photos read, grown by the extent of each expected module not yet in the tree, its type's or, where the inventory cannot tell its type, the catalog's largest module's); null to keep the distance.
                 type: [number, "null"]
               say:
                 description: The same in words, for a person with a phone.

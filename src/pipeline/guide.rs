@@ -193,12 +193,22 @@ pub struct Scene<'a> {
     /// A tag this far (RMS, pixels) from where the chain puts it is named (`tag_warning_rms`);
     /// in two photos, the answer is not complete.
     pub tag_warning_rms: f64,
-    /// A bound on any module's size, metres (`TagScale::module_extent`), if the catalog gives
-    /// one: how far beyond what the photos read a module not yet read can reach.
-    pub module_extent: Option<f64>,
+    /// How far beyond what the photos read the modules not yet read can reach.
+    pub extents: Extents,
     /// Modules no placed photo shows that a photo left out did (one that shares no link with
     /// the others, say): serial → that photo (the first such).
     pub shown_left_out: BTreeMap<String, usize>,
+}
+
+/// Bounds on the size of modules not yet read, metres (see `detect::auto::module_type_extent`).
+#[derive(Debug, Clone, Default)]
+pub struct Extents {
+    /// Of each serial `expect` names that is not in the tree, where the inventory tells its
+    /// type.
+    pub of_missing: BTreeMap<String, f64>,
+    /// Of any module of the catalog (`TagScale::module_extent`), if it gives one: for modules
+    /// expected whose type is not known (by count, or a serial the inventory cannot place).
+    pub largest: Option<f64>,
 }
 
 /// The suggestions for everything `scene` leaves open; none when the answer is complete.
@@ -322,11 +332,7 @@ impl<'a> Views<'a> {
         let (sphere, radius) = crate::render::sphere_around(&triangles);
         // The next photo from where the last one placed was taken, or nearer where the whole
         // robot would still fit its frame from there (see `nearer`).
-        let whole = whole_radius(
-            radius,
-            scene.result.expectation.as_ref(),
-            scene.module_extent,
-        );
+        let whole = whole_radius(radius, scene.result.expectation.as_ref(), &scene.extents);
         let (last, distance) = match (seen_from.last(), scene.cameras.last()) {
             (Some(&seen_from), Some(camera)) => {
                 let distance = (camera.pose.translation.vector - centre).norm().max(0.2);
@@ -808,24 +814,32 @@ const FRAME_FILL: f64 = 0.8;
 const NEARER_BY: f64 = 0.2;
 
 /// The radius about the read robot's bounding-sphere centre that holds the whole robot, the
-/// read part's being `read`: one module's extent (`module_extent`) more for each module
-/// `expect` names that is not in the tree (each stands on a free port of the read part, or
-/// beyond another such). None without `expect`: the photos cannot tell what is left to read.
+/// read part's being `read`: each module `expect` names that is not in the tree adds its
+/// extent (each stands on a free port of the read part, or beyond another such): its type's
+/// where the inventory tells it, the catalog's largest otherwise. None without `expect` (the
+/// photos cannot tell what is left to read) or without an extent for a module left.
 fn whole_radius(
     read: f64,
     expectation: Option<&ExpectationCheck>,
-    module_extent: Option<f64>,
+    extents: &Extents,
 ) -> Option<f64> {
     let check = expectation?;
     let unread = check
         .modules
         .saturating_sub(check.placed)
         .max(check.missing.len());
-    match (unread, module_extent) {
-        (0, _) => Some(read),
-        (n, Some(extent)) => Some(read + n as f64 * extent),
-        _ => None,
-    }
+    let named: Vec<f64> = check
+        .missing
+        .iter()
+        .filter_map(|serial| extents.of_missing.get(serial).copied())
+        .collect();
+    let unnamed = unread - named.len();
+    let rest = match (unnamed, extents.largest) {
+        (0, _) => 0.0,
+        (n, Some(largest)) => n as f64 * largest,
+        (_, None) => return None,
+    };
+    Some(read + named.iter().sum::<f64>() + rest)
 }
 
 /// How much nearer than a photo taken `distance` from the centre of the robot's bounding
@@ -923,7 +937,7 @@ mod tests {
     use super::*;
 
     #[test]
-    fn the_whole_robot_is_the_part_read_and_a_modules_extent_for_each_expected_one_not_read() {
+    fn the_whole_robot_is_the_part_read_and_each_expected_module_not_read_its_extent() {
         let check = |modules: usize, placed: usize, missing: &[&str]| ExpectationCheck {
             modules,
             placed,
@@ -931,16 +945,28 @@ mod tests {
             extra: Vec::new(),
             met: modules == placed && missing.is_empty(),
         };
-        assert_eq!(whole_radius(0.3, Some(&check(4, 4, &[])), None), Some(0.3));
+        let none = Extents::default();
+        let largest = Extents {
+            largest: Some(0.15),
+            ..Extents::default()
+        };
+        assert_eq!(whole_radius(0.3, Some(&check(4, 4, &[])), &none), Some(0.3));
         let two_unread = Some(&check(4, 2, &["G-001", "T-002"]));
-        let whole = whole_radius(0.3, two_unread, Some(0.15)).unwrap();
+        let whole = whole_radius(0.3, two_unread, &largest).unwrap();
         assert!((whole - 0.6).abs() < 1e-12, "{whole}");
+        // A type the inventory tells counts its own extent; the other the catalog's largest.
+        let one_known = Extents {
+            of_missing: [("T-002".to_string(), 0.05)].into(),
+            largest: Some(0.15),
+        };
+        let whole = whole_radius(0.3, two_unread, &one_known).unwrap();
+        assert!((whole - 0.5).abs() < 1e-12, "{whole}");
         // Expected by count only: the count tells how many are left.
-        let by_count = whole_radius(0.3, Some(&check(5, 4, &[])), Some(0.15)).unwrap();
+        let by_count = whole_radius(0.3, Some(&check(5, 4, &[])), &largest).unwrap();
         assert!((by_count - 0.45).abs() < 1e-12, "{by_count}");
-        // Something unread and no bound on a module's size, or nothing expected: unknown.
-        assert_eq!(whole_radius(0.3, two_unread, None), None);
-        assert_eq!(whole_radius(0.3, None, Some(0.15)), None);
+        // Something unread of no known extent, or nothing expected: unknown.
+        assert_eq!(whole_radius(0.3, two_unread, &none), None);
+        assert_eq!(whole_radius(0.3, None, &largest), None);
     }
 
     #[test]

@@ -417,7 +417,7 @@ pub fn identify(
             photos: photos.len(),
             max_fit_rms: params.max_fit_rms,
             tag_warning_rms: params.tag_warning_rms,
-            module_extent: TagScale::of(context.catalog).map(|s| s.module_extent),
+            extents: unread_extents(result, options, context),
             shown_left_out: fuse::shown_only_left_out(&seen, &fused)
                 .into_iter()
                 .map(|(serial, (photo, _))| (serial, photo))
@@ -450,6 +450,42 @@ pub fn identify(
         photos,
         chain,
     })
+}
+
+/// Bounds on the size of the modules `expect` names that the tree lacks, for the guide: each
+/// serial's type is the inventory's (from its tags), the catalog's largest module the bound
+/// for any other (and for all of them where the inventory cannot list their tags).
+fn unread_extents(
+    result: &ChainResult,
+    options: &PhotoOptions,
+    context: &Context,
+) -> guide::Extents {
+    let largest = TagScale::of(context.catalog).map(|s| s.module_extent);
+    let missing: Vec<&str> = result
+        .expectation
+        .iter()
+        .flat_map(|check| check.missing.iter().map(String::as_str))
+        .collect();
+    let tags = if missing.is_empty() {
+        HashMap::new()
+    } else {
+        let family = options.detector().family;
+        context
+            .inventory
+            .tags_of(&family, &missing)
+            .unwrap_or_default()
+    };
+    let of_missing = tags
+        .into_values()
+        .filter_map(|tag| {
+            let spec = context.catalog.types.get(&tag.type_code)?;
+            Some((tag.serial, detect::auto::module_type_extent(spec)))
+        })
+        .collect();
+    guide::Extents {
+        of_missing,
+        largest,
+    }
 }
 
 /// The photos, each on which no tag decoded read again deconvolved by a blur: the blur the

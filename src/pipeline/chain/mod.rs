@@ -1767,7 +1767,7 @@ mod tests {
             photos: 1,
             max_fit_rms: params.max_fit_rms,
             tag_warning_rms: params.tag_warning_rms,
-            module_extent: None,
+            extents: Default::default(),
             shown_left_out: Default::default(),
         });
         let poor = suggestions.iter().find(|s| s.item == "poor_fit");

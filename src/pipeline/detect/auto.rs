@@ -84,6 +84,7 @@ use super::{
     AprilTagDetector, Detection, LIBRARY_CONTRAST, deblur, reduce, sharpen, sort_detections,
     upscale,
 };
+use crate::catalog::ModuleTypeSpec;
 use crate::model::Catalog;
 
 /// The coarse pass's decimation (the C library decimates by whole factors or by 1.5).
@@ -201,21 +202,10 @@ impl TagScale {
             .flat_map(|t| t.tag_slots.iter().map(|s| s.size));
         let (smallest_tag, largest_tag) =
             sizes.fold((f64::MAX, 0.0f64), |(lo, hi), s| (lo.min(s), hi.max(s)));
-        let distance = |xyz: [f64; 3]| xyz.iter().map(|v| v * v).sum::<f64>().sqrt();
-        // Two frames of a module are at most the sum of their distances from its origin apart,
-        // whatever its joint angle: the sum of its two farthest frames bounds its size.
         let module_extent = catalog
             .types
             .values()
-            .map(|t| {
-                let mut reach: Vec<f64> = std::iter::once(distance(t.input.origin.xyz))
-                    .chain(t.outputs.iter().map(|o| distance(o.origin.xyz)))
-                    .chain(t.tool_frame.iter().map(|f| distance(f.origin.xyz)))
-                    .chain(t.tag_slots.iter().map(|s| distance(s.origin.xyz)))
-                    .collect();
-                reach.sort_by(|a, b| b.total_cmp(a));
-                reach.iter().take(2).sum::<f64>()
-            })
+            .map(module_type_extent)
             .fold(0.0f64, f64::max);
         (largest_tag > 0.0 && smallest_tag <= largest_tag).then_some(TagScale {
             smallest_tag,
@@ -223,6 +213,20 @@ impl TagScale {
             module_extent,
         })
     }
+}
+
+/// A bound on the size of a module of type `t`, metres: the largest distance two of its frames
+/// (input, outputs, tool, tags) can be apart. Two frames are at most the sum of their distances
+/// from its origin apart, whatever its joint angle: the sum of its two farthest frames.
+pub fn module_type_extent(t: &ModuleTypeSpec) -> f64 {
+    let distance = |xyz: [f64; 3]| xyz.iter().map(|v| v * v).sum::<f64>().sqrt();
+    let mut reach: Vec<f64> = std::iter::once(distance(t.input.origin.xyz))
+        .chain(t.outputs.iter().map(|o| distance(o.origin.xyz)))
+        .chain(t.tool_frame.iter().map(|f| distance(f.origin.xyz)))
+        .chain(t.tag_slots.iter().map(|s| distance(s.origin.xyz)))
+        .collect();
+    reach.sort_by(|a, b| b.total_cmp(a));
+    reach.iter().take(2).sum()
 }
 
 fn side(a: [f64; 2], b: [f64; 2]) -> f64 {
