@@ -569,13 +569,18 @@ async fn a_module_only_a_photo_left_out_shows_is_asked_for_with_the_rest_of_the_
     // A detection the tree cannot place: `unattached`, with the photo that showed it.
     assert_eq!(
         both.body["unattached"],
-        json!([{
-            "serial": gripper, "type": "g",
-            "reason": "seen only in photo 1, which could not be placed among the others",
-        }]),
+        json!([seen_only_in_photo_1(gripper, "g")]),
         "{}",
         summary(&both.body)
     );
+}
+
+/// What `unattached` says of a module only photo 1 showed, when that photo was left out.
+fn seen_only_in_photo_1(serial: impl serde::Serialize, code: &str) -> Value {
+    json!({
+        "serial": serial, "type": code,
+        "reason": "seen only in photo 1, which could not be placed among the others",
+    })
 }
 
 /// The whole arm, `complete` from one photo, and a second photo of a spare module standing
@@ -606,10 +611,7 @@ async fn a_module_only_a_photo_left_out_shows_keeps_the_answer_from_complete() {
     assert_eq!(both.body["status"], "partial", "{}", summary(&both.body));
     assert_eq!(
         both.body["unattached"],
-        json!([{
-            "serial": spare_truth[0]["serials"][0], "type": "G",
-            "reason": "seen only in photo 1, which could not be placed among the others",
-        }]),
+        json!([seen_only_in_photo_1(&spare_truth[0]["serials"][0], "G")]),
         "{}",
         summary(&both.body)
     );
