@@ -2983,7 +2983,8 @@ components:
           description: |
             Where to take the next photo from: one suggestion per item the photos leave open
             (an open end, unless `expect` is met, an undetermined joint, a module of an ambiguous reading, an
-            unattached module, a gap, a fit too poor to be complete: `poor_fit`, the module whose
+            unattached module (one only a photo left out showed from the way round the photos
+            have covered least), a gap, a fit too poor to be complete: `poor_fit`, the module whose
             tags fit worst; a module `expect` names that no placed photo shows: `missing`, whose
             `say` names the photo left out that showed it, if one did; looked for at the free
             ports it must stand on, or, with none, from the way round the robot the photos have

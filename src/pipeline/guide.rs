@@ -568,7 +568,8 @@ fn ask_undetermined_joints(refined: &Refined, asked: &mut Asked) {
 }
 
 /// Modules outside the tree, and gaps between modules: seen from across the line between them
-/// and the robot, or between the two modules.
+/// and the robot, or between the two modules; a module only a photo left out showed (no
+/// placed photo tells where it is) from the way round the photos have covered least.
 fn ask_unplaced(result: &ChainResult, refined: &Refined, asked: &mut Asked) {
     let views = asked.views;
     let base_from_reference = refined.base_pose.inverse();
@@ -588,14 +589,35 @@ fn ask_unplaced(result: &ChainResult, refined: &Refined, asked: &mut Asked) {
             _ => side,
         }
     };
+    let expected = |serial: &str| {
+        result
+            .expectation
+            .as_ref()
+            .is_some_and(|check| check.missing.iter().any(|m| m == serial))
+    };
     for u in &result.unattached {
-        let d = in_base(&u.serial).map(|p| across(views.centre, p));
-        asked.ask(
-            "unattached",
-            u.serial.clone(),
-            "where it meets the robot".into(),
-            d,
-        );
+        match (
+            in_base(&u.serial),
+            views.scene.shown_left_out.get(&u.serial),
+        ) {
+            (Some(p), _) => asked.ask(
+                "unattached",
+                u.serial.clone(),
+                "where it meets the robot".into(),
+                Some(across(views.centre, p)),
+            ),
+            // Only a photo left out showed it, so where it is cannot be told: from the way
+            // round the photos have covered least, where a module hidden behind the robot
+            // would show. (One `expect` names is looked for at the free ports: `missing`.)
+            (None, Some(photo)) if !expected(&u.serial) => {
+                if let Some(d) = least_covered_around(views) {
+                    let goal = shown_again(&u.serial, *photo, "");
+                    let side = "where it meets the robot".into();
+                    asked.push("unattached", u.serial.clone(), side, d, &goal);
+                }
+            }
+            _ => {}
+        }
     }
     for gap in &result.gaps {
         let (Some(a), Some(b)) = (in_base(&gap.between[0]), in_base(&gap.between[1])) else {
@@ -642,20 +664,7 @@ fn ask_missing(result: &ChainResult, asked: &mut Asked) {
                 ),
             )
         }
-        None => {
-            let height = views.last.map_or(DEFAULT_ELEVATION, |l| {
-                views.vertical.angles(&l.seen_from).1.clamp(LOWEST, HIGHEST)
-            });
-            let around = (0..36).map(|k| {
-                views
-                    .vertical
-                    .direction(f64::from(k) * 10f64.to_radians(), height)
-            });
-            (
-                around.min_by(|a, b| views.cover(a).total_cmp(&views.cover(b))),
-                String::new(),
-            )
-        }
+        None => (least_covered_around(views), String::new()),
     };
     let Some(direction) = direction else {
         return;
@@ -667,11 +676,7 @@ fn ask_missing(result: &ChainResult, asked: &mut Asked) {
         .filter(|serial| !views.scene.observed.iter().any(|m| &m.serial == *serial));
     for serial in unseen {
         let goal = match views.scene.shown_left_out.get(serial) {
-            Some(photo) => format!(
-                "to show {serial} with the rest of the robot: photo {} showed it but could not \
-                 be placed among the others (its `reason` says why){place}",
-                photo + 1
-            ),
+            Some(&photo) => shown_again(serial, photo, &place),
             None => format!("to look for {serial}: no photo has shown it{place}"),
         };
         asked.push(
@@ -682,6 +687,30 @@ fn ask_missing(result: &ChainResult, asked: &mut Asked) {
             &goal,
         );
     }
+}
+
+/// The way round the robot the photos have covered least, at the last photo's height (a
+/// person's default where the model cannot say where to look).
+fn least_covered_around(views: &Views) -> Option<Vector3<f64>> {
+    let height = views.last.map_or(DEFAULT_ELEVATION, |l| {
+        views.vertical.angles(&l.seen_from).1.clamp(LOWEST, HIGHEST)
+    });
+    (0..36)
+        .map(|k| {
+            views
+                .vertical
+                .direction(f64::from(k) * 10f64.to_radians(), height)
+        })
+        .min_by(|a, b| views.cover(a).total_cmp(&views.cover(b)))
+}
+
+/// The goal for module `serial`, which only photo `photo` (left out) showed.
+fn shown_again(serial: &str, photo: usize, place: &str) -> String {
+    format!(
+        "to show {serial} with the rest of the robot: photo {} showed it but could not be placed \
+         among the others (its `reason` says why){place}",
+        photo + 1
+    )
 }
 
 /// Orders the suggestions (stable otherwise): first those whose view serves the most items

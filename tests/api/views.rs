@@ -585,7 +585,8 @@ fn seen_only_in_photo_1(serial: impl serde::Serialize, code: &str) -> Value {
 
 /// The whole arm, `complete` from one photo, and a second photo of a spare module standing
 /// alone (a big gripper no photo shows on the arm): it shares no link with the arm, so it
-/// cannot be placed, and the answer is no longer `complete`: that module is `unattached`.
+/// cannot be placed, and the answer is no longer `complete`: that module is `unattached`, and
+/// the next photo is asked to show it with the robot.
 #[tokio::test]
 async fn a_module_only_a_photo_left_out_shows_keeps_the_answer_from_complete() {
     let app = spawn_app().await;
@@ -609,12 +610,23 @@ async fn a_module_only_a_photo_left_out_shows_keeps_the_answer_from_complete() {
     assert_eq!(both.body["chain"], ARM, "{}", summary(&both.body));
     assert_eq!(both.body["photos"][1]["registration"], "unconnected");
     assert_eq!(both.body["status"], "partial", "{}", summary(&both.body));
+    let spare = &spare_truth[0]["serials"][0];
     assert_eq!(
         both.body["unattached"],
-        json!([seen_only_in_photo_1(&spare_truth[0]["serials"][0], "G")]),
+        json!([seen_only_in_photo_1(spare, "G")]),
         "{}",
         summary(&both.body)
     );
+    // No placed photo shows where it is: it is asked for with the rest of the robot, from the
+    // way round the photos have not covered.
+    let suggestions = both.body["next_photo"].as_array().unwrap();
+    let asked = suggestions
+        .iter()
+        .find(|s| s["item"] == "unattached" && s["serial"] == *spare)
+        .unwrap_or_else(|| panic!("nothing asks for {spare}: {suggestions:?}"));
+    let say = asked["say"].as_str().unwrap();
+    assert!(say.contains("photo 2 showed it"), "{say}");
+    assert!(asked["walk_deg"].as_f64().unwrap().abs() >= 90.0, "{asked}");
 }
 
 /// The arm with its gripper hidden, then a photo that shows none of it (every module painted
