@@ -516,6 +516,7 @@ pub fn identify_discerning(
             reason: format!(
                 "seen only in photo {photo}, which could not be placed among the others"
             ),
+            left_out_photo: Some(photo),
         });
         if chain.status == ChainStatus::Complete {
             chain.status = ChainStatus::Partial;
@@ -526,7 +527,7 @@ pub fn identify_discerning(
 
 /// The modules that only photos left out show (no placed photo does: one that shares no link
 /// with the others, one taken after the robot moved), each with the first such photo.
-pub fn shown_only_left_out<'a>(
+fn shown_only_left_out<'a>(
     photos: &'a [Option<(Camera, Vec<ObservedModule>)>],
     fused: &Fused,
 ) -> BTreeMap<String, (usize, &'a ObservedModule)> {

@@ -195,9 +195,6 @@ pub struct Scene<'a> {
     pub tag_warning_rms: f64,
     /// How far beyond what the photos read the modules not yet read can reach.
     pub extents: Extents,
-    /// Modules no placed photo shows that a photo left out did (one that shares no link with
-    /// the others, say): serial → that photo (the first such).
-    pub shown_left_out: BTreeMap<String, usize>,
 }
 
 /// Bounds on the size of modules not yet read, metres (see `detect::auto::module_type_extent`).
@@ -596,10 +593,7 @@ fn ask_unplaced(result: &ChainResult, refined: &Refined, asked: &mut Asked) {
             .is_some_and(|check| check.missing.iter().any(|m| m == serial))
     };
     for u in &result.unattached {
-        match (
-            in_base(&u.serial),
-            views.scene.shown_left_out.get(&u.serial),
-        ) {
+        match (in_base(&u.serial), u.left_out_photo) {
             (Some(p), _) => asked.ask(
                 "unattached",
                 u.serial.clone(),
@@ -611,7 +605,7 @@ fn ask_unplaced(result: &ChainResult, refined: &Refined, asked: &mut Asked) {
             // would show. (One `expect` names is looked for at the free ports: `missing`.)
             (None, Some(photo)) if !expected(&u.serial) => {
                 if let Some(d) = least_covered_around(views) {
-                    let goal = shown_again(&u.serial, *photo, "");
+                    let goal = shown_again(&u.serial, photo, "");
                     let side = "where it meets the robot".into();
                     asked.push("unattached", u.serial.clone(), side, d, &goal);
                 }
@@ -635,9 +629,10 @@ fn ask_unplaced(result: &ChainResult, refined: &Refined, asked: &mut Asked) {
 /// Modules `expect` names that no placed photo has shown (a photo left out may have: then the
 /// goal names it, since that module is to be shown again with the rest). The robot is one
 /// piece, so each stands on a port the photos show free (an open end) or beyond one: the view
-/// asked for is the one of those ports the photos have seen least. With no free port (only a gap or another module's
-/// side could hold it) it is the way round the robot the photos have covered least, at the
-/// last photo's height (a module hidden behind the robot shows from the far side).
+/// asked for is the one of those ports the photos have seen least. With no free port (only a
+/// gap or another module's side could hold it) it is the way round the robot the photos have
+/// covered least, at the last photo's height (a module hidden behind the robot shows from the
+/// far side).
 fn ask_missing(result: &ChainResult, asked: &mut Asked) {
     let Some(check) = &result.expectation else {
         return;
@@ -675,8 +670,9 @@ fn ask_missing(result: &ChainResult, asked: &mut Asked) {
         .iter()
         .filter(|serial| !views.scene.observed.iter().any(|m| &m.serial == *serial));
     for serial in unseen {
-        let goal = match views.scene.shown_left_out.get(serial) {
-            Some(&photo) => shown_again(serial, photo, &place),
+        let left_out = result.unattached.iter().find(|u| &u.serial == serial);
+        let goal = match left_out.and_then(|u| u.left_out_photo) {
+            Some(photo) => shown_again(serial, photo, &place),
             None => format!("to look for {serial}: no photo has shown it{place}"),
         };
         asked.push(

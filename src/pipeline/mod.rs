@@ -418,10 +418,6 @@ pub fn identify(
             max_fit_rms: params.max_fit_rms,
             tag_warning_rms: params.tag_warning_rms,
             extents: unread_extents(result, options, context),
-            shown_left_out: fuse::shown_only_left_out(&seen, &fused)
-                .into_iter()
-                .map(|(serial, (photo, _))| (serial, photo))
-                .collect(),
         })
     });
     timings.insert("guide", ms(start));

@@ -305,6 +305,9 @@ pub struct Unattached {
     #[serde(rename = "type")]
     pub type_code: String,
     pub reason: String,
+    /// The photo (its index as given) that alone showed it, where only photos left out did.
+    #[serde(skip)]
+    pub left_out_photo: Option<usize>,
 }
 
 /// Two pieces whose nearest ends are far enough apart for a module to fit between.
@@ -891,6 +894,7 @@ fn unattached(
                 serial: module.serial.clone(),
                 type_code: module.spec.code.clone(),
                 reason,
+                left_out_photo: None,
             });
         }
     }
@@ -1768,7 +1772,6 @@ mod tests {
             max_fit_rms: params.max_fit_rms,
             tag_warning_rms: params.tag_warning_rms,
             extents: Default::default(),
-            shown_left_out: Default::default(),
         });
         let poor = suggestions.iter().find(|s| s.item == "poor_fit");
         assert_eq!(
