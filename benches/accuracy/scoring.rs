@@ -152,9 +152,10 @@ pub fn run_scene(
             // The person follows the words: walk round the robot, raise the camera and come
             // nearer by what the suggestion says, from where the photo it names was taken (the
             // last one placed; its base frame is the answer's, which need not be the truth's:
-            // another base module, or one read upside down). An answer with nothing to suggest (mostly no module found, so no frame to
-            // give a direction in) leaves the person to walk on round the robot, as the
-            // seeded photos are spread: the next of `--views` even steps from the first photo.
+            // another base module, or one read upside down). An answer with nothing to suggest
+            // (mostly no module found, so no frame to give a direction in) leaves the person to
+            // walk on round the robot, as the seeded photos are spread: the next of `--views`
+            // even steps from the first photo.
             let next = identification.answer.next_photo.first();
             // From where the photo the walk is measured from was taken: the last one placed.
             let from = next.and_then(|n| n.from_photo).unwrap_or(used - 1);
