@@ -18,7 +18,7 @@ use std::time::Instant;
 use chainsight::catalog::{DefaultCatalog, ModuleTypeSpec};
 use chainsight::model::Catalog;
 use chainsight::pipeline::detect::{
-    AprilTagDetector, DetectorConfig, Detectors, FamilyLimits, TagDetector,
+    AprilTagDetector, DetectionPass, DetectorConfig, Detectors, FamilyLimits, TagDetector,
 };
 use chainsight::pipeline::intake::{Limits, intake};
 use chainsight::pipeline::lookup::{Resolved, TagInventory};
@@ -239,7 +239,45 @@ fn identify_once(
     pipeline::identify(&[view], &case.options, &mut context).expect("identify")
 }
 
-fn run_case(case: &Case, catalog: &Catalog, runs: usize) {
+/// One pass of the detection stage as the passes table prints it: how it read and what it
+/// found (`auto::DetectionPass` without its time).
+fn pass_label(pass: &DetectionPass) -> String {
+    let mut label = format!("{} @ {}", pass.decimate, pass.contrast);
+    if pass.regions.len() > 1 {
+        label += &format!(", {} windows", pass.regions.len());
+    }
+    if let Some(f) = pass.reduced {
+        label += &format!(", reduced {f}");
+    }
+    if let Some(w) = pass.sharpened {
+        label += &format!(", sharpened {w:.1} px");
+    }
+    if let Some(s) = pass.deblurred {
+        label += &format!(", deblurred {s:.1} px");
+    }
+    format!("{label}: {} tags", pass.tags)
+}
+
+/// The row of the passes table: each pass of the detection stage with its median time.
+fn passes_row(label: &str, passes: &[Vec<DetectionPass>]) -> String {
+    let Some(first) = passes.first() else {
+        return format!("| {label} | |");
+    };
+    let cells: Vec<String> = (0..first.len())
+        .map(|k| {
+            let times: Vec<f64> = passes
+                .iter()
+                .filter_map(|p| p.get(k))
+                .map(|p| p.ms)
+                .collect();
+            format!("{} — {:.1}", pass_label(&first[k]), median(times))
+        })
+        .collect();
+    format!("| {label} | {} |", cells.join("; "))
+}
+
+/// Runs the case and prints its row of the main table; returns its row of the passes table.
+fn run_case(case: &Case, catalog: &Catalog, runs: usize) -> String {
     let gray = intake(&case.jpeg, LIMITS).unwrap().gray;
     let baseline = |decimate: f32| {
         let mut detector = AprilTagDetector::new(DetectorConfig {
@@ -260,6 +298,7 @@ fn run_case(case: &Case, catalog: &Catalog, runs: usize) {
     let mut totals = Vec::new();
     let mut found = Vec::new();
     let mut status = String::new();
+    let mut passes = Vec::new();
     for _ in 0..runs {
         let start = Instant::now();
         let done = identify_once(case, catalog, &mut detectors);
@@ -271,6 +310,7 @@ fn run_case(case: &Case, catalog: &Catalog, runs: usize) {
                 .or_default()
                 .push(t.as_f64().unwrap());
         }
+        passes.push(done.photos[0].detection_passes.clone());
         found = done.photos[0]
             .located
             .iter()
@@ -310,6 +350,7 @@ fn run_case(case: &Case, catalog: &Catalog, runs: usize) {
         from_full,
         status.trim()
     );
+    passes_row(&case.label, &passes)
 }
 
 /// The default catalog with a two-way hub (an L link with a second output on its side), for
@@ -416,8 +457,19 @@ fn main() {
                 }
             }
         }
-        for case in &cases {
-            run_case(case, &catalog, runs);
+        let passes: Vec<String> = cases
+            .iter()
+            .map(|case| run_case(case, &catalog, runs))
+            .collect();
+        println!();
+        println!(
+            "where detection's time goes: each pass (decimate @ contrast floor, what it read) and its median ms, the copy it reads made included (the first, the measure of the photo's sharpness)"
+        );
+        println!();
+        println!("| scene | passes |");
+        println!("| --- | --- |");
+        for row in passes {
+            println!("{row}");
         }
     }
 

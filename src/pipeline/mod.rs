@@ -207,6 +207,7 @@ fn examine_decoded(
     let mut resolved: HashMap<u32, Resolved> = HashMap::new();
     let (detections, detection_passes) = match options.decimate {
         Some(decimate) => {
+            let read = Instant::now();
             let found = detector.detect(&intake.gray);
             let pass = DetectionPass {
                 decimate,
@@ -216,6 +217,7 @@ fn examine_decoded(
                 sharpened: None,
                 deblurred: None,
                 reduced: None,
+                ms: ms(read),
             };
             (found, vec![pass])
         }

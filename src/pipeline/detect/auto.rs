@@ -76,6 +76,7 @@
 //! decimation.
 
 use std::collections::HashMap;
+use std::time::Instant;
 
 use image::GrayImage;
 use serde::Serialize;
@@ -86,6 +87,7 @@ use super::{
 };
 use crate::catalog::ModuleTypeSpec;
 use crate::model::Catalog;
+use crate::pipeline::ms;
 
 /// The coarse pass's decimation (the C library decimates by whole factors or by 1.5).
 pub const COARSE_DECIMATE: f32 = 2.0;
@@ -161,6 +163,13 @@ pub struct DetectionPass {
     /// pixels, the decimation times this).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub reduced: Option<u32>,
+    /// Milliseconds the pass took, the copy it reads made included (reduced, sharpened,
+    /// deconvolved, enlarged; for the first pass, the measure of the photo's sharpness that
+    /// chose whether to reduce it): where the detection stage's time went, for the end-to-end
+    /// bench. Not in answers, which stay the same for the same photo (their times are all in
+    /// `timings_ms`, per stage).
+    #[serde(skip)]
+    pub ms: f64,
 }
 
 impl DetectionPass {
@@ -343,6 +352,7 @@ fn pass(
     regions: Vec<Region>,
     passes: &mut Vec<DetectionPass>,
 ) -> Vec<(Detection, f32)> {
+    let start = Instant::now();
     detector.detector.set_decimation(decimate);
     detector.set_min_contrast(contrast);
     let mut found = Vec::new();
@@ -362,6 +372,7 @@ fn pass(
         sharpened: None,
         deblurred: None,
         reduced: None,
+        ms: ms(start),
     });
     found
 }
@@ -379,6 +390,7 @@ pub fn detect(
     scale: Option<TagScale>,
     sizes: &mut dyn FnMut(&[u32]) -> HashMap<u32, f64>,
 ) -> (Vec<Detection>, Vec<DetectionPass>) {
+    let start = Instant::now();
     // A photo small enough to deconvolve is read at its own resolution, its blur undone there.
     let f = if deblurrable(gray) {
         1
@@ -386,7 +398,9 @@ pub fn detect(
         reduce::factor(gray)
     };
     if f == 1 {
-        let (found, passes) = read(detector, gray, scale, sizes, COARSE_DECIMATE, Blur::Undo);
+        let measured = ms(start);
+        let (found, mut passes) = read(detector, gray, scale, sizes, COARSE_DECIMATE, Blur::Undo);
+        with_copy_time(&mut passes, measured);
         return (sorted(found), passes);
     }
     // The first pass at the photo's coarse decimation still (the copy holds what that reading
@@ -395,9 +409,11 @@ pub fn detect(
     // cells however many pixels they span (and on the real photos scaled up five times a
     // Wiener pass over the copy took 100–200 ms for one tag more).
     let copy = reduce::reduced(gray, f);
+    let measured = ms(start);
     let first = (COARSE_DECIMATE / f as f32).max(1.0);
     let (found, passes) = read(detector, &copy, scale, sizes, first, Blur::Sharpen);
     let mut passes: Vec<DetectionPass> = passes.into_iter().map(|p| p.enlarged(f)).collect();
+    with_copy_time(&mut passes, measured);
     // Coarse to fine again: each tag read once more at the photo's full resolution in a window
     // around it, at the lowest floor the copy was read at, so that its corners are those of a
     // full-resolution reading wherever one decodes it (the copy's elsewhere); but not those
@@ -420,6 +436,13 @@ pub fn detect(
     );
     detector.restore_configured();
     (sorted(found), passes)
+}
+
+/// `ms` of making the copy the passes read added to the first of them.
+fn with_copy_time(passes: &mut [DetectionPass], ms: f64) {
+    if let Some(first) = passes.first_mut() {
+        first.ms += ms;
+    }
 }
 
 /// The mark [`read`] gives a tag found on a sharpened or deconvolved copy (its corners are the
@@ -495,6 +518,7 @@ fn read(
         // Tags too small for a full-resolution reading: the robot's part of the image read
         // again on an upscaled copy, where that is no larger than the image (see `upscale`).
         if needed < 1.0 && upscale::affordable(region, gray) {
+            let start = Instant::now();
             detector.detector.set_decimation(1.0);
             detector.set_min_contrast(contrast);
             let new: Vec<Detection> = upscale::read(detector, gray, region)
@@ -509,6 +533,7 @@ fn read(
                 sharpened: None,
                 deblurred: None,
                 reduced: None,
+                ms: ms(start),
             });
             // Their corners are the copy's: finer than a full-resolution reading of the image.
             found.extend(new.into_iter().map(|d| (d, 1.0)));
@@ -523,6 +548,7 @@ fn read(
     // least clear one found (read at full resolution) would not decode, so the robot's part of
     // the image is read again with the blur undone (see the module's text).
     if let Some((region, region_read_at, needed)) = blur_check {
+        let start = Instant::now();
         let tags: Vec<&Detection> = found.iter().map(|(d, _)| d).collect();
         if let Some((width, least_clear)) = sharpen::unsharp_width(&tags, gray) {
             // An image blurred over `width` pixels has no detail finer than that: quads are
@@ -569,6 +595,7 @@ fn read(
                 sharpened: sigma.is_none().then_some(width),
                 deblurred: sigma,
                 reduced: None,
+                ms: ms(start),
             });
             // With the copy's corners: on a blurred image they are nearer the truth than a
             // reading of the unaltered image's (see `sharpen` and `deblur`), so they are not
@@ -606,16 +633,19 @@ pub fn detect_deblurred(
     scale: Option<TagScale>,
     sizes: &mut dyn FnMut(&[u32]) -> HashMap<u32, f64>,
 ) -> (Vec<Detection>, Vec<DetectionPass>) {
+    let start = Instant::now();
     let copy = deblurrable(gray)
         .then(|| deblur::deconvolved(gray, Region::whole(gray).0, sigma))
         .flatten();
     let Some(copy) = copy else {
         return (Vec::new(), Vec::new());
     };
+    let deconvolved = ms(start);
     let (found, mut passes) = read(detector, &copy, scale, sizes, COARSE_DECIMATE, Blur::Leave);
     for pass in &mut passes {
         pass.deblurred = Some(sigma);
     }
+    with_copy_time(&mut passes, deconvolved);
     (sorted(found), passes)
 }
 
@@ -641,9 +671,11 @@ pub fn search_blur(
     let whole = Region::whole(gray);
     let mut measured = None;
     for sigma in SEARCHED_SIGMAS {
+        let start = Instant::now();
         let Some(copy) = deblur::deconvolved(gray, whole.0, sigma) else {
             break;
         };
+        let deconvolved = ms(start);
         let mut found = pass(
             detector,
             &copy,
@@ -653,6 +685,7 @@ pub fn search_blur(
         );
         if let Some(last) = passes.last_mut() {
             last.deblurred = Some(sigma);
+            last.ms += deconvolved;
         }
         if found.is_empty() {
             continue;
@@ -684,6 +717,7 @@ fn read_again(
     if which.is_empty() {
         return;
     }
+    let start = Instant::now();
     detector.detector.set_decimation(1.0);
     let windows: Vec<Region> = which.iter().map(|&k| window(&found[k].0, gray)).collect();
     let mut floors: Vec<u8> = which
@@ -714,6 +748,7 @@ fn read_again(
         sharpened: None,
         deblurred: None,
         reduced: None,
+        ms: ms(start),
     });
 }
 
@@ -1125,6 +1160,8 @@ pub(super) mod tests {
         // keeps its corners from there).
         assert_eq!((windows.decimate, windows.reduced), (1.0, None));
         assert_eq!((windows.regions.len(), windows.tags), (1, 1), "{passes:?}");
+        // Each pass timed, for the end-to-end bench's table of where the time goes.
+        assert!(passes.iter().all(|p| p.ms > 0.0), "{passes:?}");
         detector.detector.set_decimation(1.0);
         let full = detector.detect(&image);
         assert_eq!(full.len(), 1);
