@@ -96,22 +96,23 @@ pub fn factor(gray: &GrayImage) -> u32 {
 /// The 10–90 % widths of the edges along `line` that rise (or fall) by at least [`MIN_RISE`],
 /// each a run of steps of one sign.
 fn edge_widths(line: &[u8], widths: &mut Vec<f64>) {
-    let mut start = 0;
-    while start + 1 < line.len() {
-        let sign = (i32::from(line[start + 1]) - i32::from(line[start])).signum();
-        let mut end = start + 1;
-        if sign != 0 {
-            while end + 1 < line.len()
-                && (i32::from(line[end + 1]) - i32::from(line[end])).signum() == sign
-            {
-                end += 1;
-            }
-            let rise = (i32::from(line[end]) - i32::from(line[start])).abs();
-            if rise >= MIN_RISE {
-                widths.push(ten_to_ninety(&line[start..=end]));
-            }
+    // One pass, the run's start and rise carried along without a branch on where runs end:
+    // on texture they end every few pixels, unpredictably (a rise of at least `MIN_RISE`, the
+    // one branch left, is rare). The measure of a blurred 12 MP photo, which reads every
+    // sampled line: 9.4 ms walking run by run, 7.2 like this.
+    let (mut start, mut sign, mut rise) = (0, 0, 0);
+    for (k, step) in line.windows(2).enumerate() {
+        let d = i32::from(step[1]) - i32::from(step[0]);
+        let ends = d.signum() != sign;
+        if ends & (sign != 0) & (rise >= MIN_RISE) {
+            widths.push(ten_to_ninety(&line[start..=k]));
         }
-        start = end;
+        start = if ends { k } else { start };
+        rise = if ends { 0 } else { rise } + d.abs();
+        sign = d.signum();
+    }
+    if sign != 0 && rise >= MIN_RISE {
+        widths.push(ten_to_ninety(&line[start..]));
     }
 }
 
@@ -205,6 +206,58 @@ mod tests {
         assert_eq!(widths.len(), 2, "{widths:?}");
         assert!((widths[0] - 0.8).abs() < 1e-9, "{widths:?}");
         assert!((widths[1] - 0.8).abs() < 1e-9, "{widths:?}");
+    }
+
+    /// The runs walked one at a time, as `edge_widths` read them before its one-pass scan.
+    fn edge_widths_run_by_run(line: &[u8]) -> Vec<f64> {
+        let mut widths = Vec::new();
+        let mut start = 0;
+        while start + 1 < line.len() {
+            let sign = (i32::from(line[start + 1]) - i32::from(line[start])).signum();
+            let mut end = start + 1;
+            if sign != 0 {
+                while end + 1 < line.len()
+                    && (i32::from(line[end + 1]) - i32::from(line[end])).signum() == sign
+                {
+                    end += 1;
+                }
+                if (i32::from(line[end]) - i32::from(line[start])).abs() >= MIN_RISE {
+                    widths.push(ten_to_ninety(&line[start..=end]));
+                }
+            }
+            start = end;
+        }
+        widths
+    }
+
+    #[test]
+    fn the_one_pass_scan_finds_the_edges_run_by_run_finds() {
+        // Lines of texture, steps and ramps, flat stretches between, and runs at the ends.
+        let mut state = 12_345u32;
+        let mut next = || {
+            state = state.wrapping_mul(1_103_515_245).wrapping_add(12_345);
+            state >> 16
+        };
+        for n in [0, 1, 2, 3, 50, 400] {
+            for _ in 0..200 {
+                let mut level = (next() % 256) as i32;
+                let line: Vec<u8> = (0..n)
+                    .map(|_| {
+                        level = match next() % 4 {
+                            0 => level,
+                            1 => level + (next() % 9) as i32 - 4,
+                            2 => level + (next() % 121) as i32 - 60,
+                            _ => (next() % 256) as i32,
+                        }
+                        .clamp(0, 255);
+                        level as u8
+                    })
+                    .collect();
+                let mut widths = Vec::new();
+                edge_widths(&line, &mut widths);
+                assert_eq!(widths, edge_widths_run_by_run(&line), "{line:?}");
+            }
+        }
     }
 
     fn tags() -> GrayImage {
