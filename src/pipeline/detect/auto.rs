@@ -438,7 +438,8 @@ pub fn detect(
     (sorted(found), passes)
 }
 
-/// `ms` of making the copy the passes read added to the first of them.
+/// `ms` spent before the passes (the sharpness measure, and the copy they read where there is
+/// one) added to the first of them.
 fn with_copy_time(passes: &mut [DetectionPass], ms: f64) {
     if let Some(first) = passes.first_mut() {
         first.ms += ms;
