@@ -400,7 +400,7 @@ pub fn detect(
     if f == 1 {
         let measured = ms(start);
         let (found, mut passes) = read(detector, gray, scale, sizes, COARSE_DECIMATE, Blur::Undo);
-        with_copy_time(&mut passes, measured);
+        with_time_before(&mut passes, measured);
         return (sorted(found), passes);
     }
     // The first pass at the photo's coarse decimation still (the copy holds what that reading
@@ -413,7 +413,7 @@ pub fn detect(
     let first = (COARSE_DECIMATE / f as f32).max(1.0);
     let (found, passes) = read(detector, &copy, scale, sizes, first, Blur::Sharpen);
     let mut passes: Vec<DetectionPass> = passes.into_iter().map(|p| p.enlarged(f)).collect();
-    with_copy_time(&mut passes, measured);
+    with_time_before(&mut passes, measured);
     // Coarse to fine again: each tag read once more at the photo's full resolution in a window
     // around it, at the lowest floor the copy was read at, so that its corners are those of a
     // full-resolution reading wherever one decodes it (the copy's elsewhere); but not those
@@ -440,7 +440,7 @@ pub fn detect(
 
 /// `ms` spent before the passes (the sharpness measure, and the copy they read where there is
 /// one) added to the first of them.
-fn with_copy_time(passes: &mut [DetectionPass], ms: f64) {
+fn with_time_before(passes: &mut [DetectionPass], ms: f64) {
     if let Some(first) = passes.first_mut() {
         first.ms += ms;
     }
@@ -646,7 +646,7 @@ pub fn detect_deblurred(
     for pass in &mut passes {
         pass.deblurred = Some(sigma);
     }
-    with_copy_time(&mut passes, deconvolved);
+    with_time_before(&mut passes, deconvolved);
     (sorted(found), passes)
 }
 
