@@ -673,6 +673,74 @@ fn all_tags(body: &Value) -> Vec<(u64, Vec<[f64; 2]>)> {
     tags
 }
 
+/// The real photos (tags 10–44 px across on textured ground; none of their tags is the
+/// inventory's): the automatic decimation's tags are those of a full-resolution pass at the
+/// same corners, and a tag it misses is smaller than every tag it found (the rule looks for
+/// tags as small as the smallest found when none is the inventory's) or seen more steeply than
+/// it provides for (60° from facing the camera: shorter side under half the longer).
+#[tokio::test]
+async fn automatic_decimation_reads_the_real_photos_tags_at_full_resolution_corners() {
+    let app = spawn_app().await;
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/apriltag-photos");
+    let sides = |c: &[[f64; 2]]| -> Vec<f64> {
+        (0..4)
+            .map(|k| (c[k][0] - c[(k + 1) % 4][0]).hypot(c[k][1] - c[(k + 1) % 4][1]))
+            .collect()
+    };
+    let longer = |c: &[[f64; 2]]| sides(c).into_iter().fold(0.0, f64::max);
+    let shorter = |c: &[[f64; 2]]| sides(c).into_iter().fold(f64::MAX, f64::min);
+    let mut photos = 0;
+    for name in [
+        "33369213973_9d9bb4cc96_c.jpg",
+        "34085369442_304b6bafd9_c.jpg",
+        "34139872896_defdb2f8d9_c.jpg",
+    ] {
+        let jpeg = std::fs::read(dir.join(name)).unwrap();
+        let auto = detect(&app, "", "image/jpeg", jpeg.clone()).await;
+        let full = detect(&app, "decimate=1", "image/jpeg", jpeg).await;
+        assert_eq!(auto.status, 200, "{}", auto.body);
+        assert_eq!(full.status, 200, "{}", full.body);
+        let passes = auto.body["detection_passes"].as_array().unwrap();
+        assert!(passes.len() >= 2, "{name}: {passes:?}");
+        let (a, f) = (all_tags(&auto.body), all_tags(&full.body));
+        // The photos show 10 to 24 tags at full resolution.
+        assert!(f.len() >= 10, "{name}: {} tags at full resolution", f.len());
+        let near = |x: &(u64, Vec<[f64; 2]>), y: &(u64, Vec<[f64; 2]>)| {
+            x.0 == y.0 && (x.1[0][0] - y.1[0][0]).hypot(x.1[0][1] - y.1[0][1]) < 5.0
+        };
+        for x in &a {
+            let y = f
+                .iter()
+                .find(|y| near(x, y))
+                .unwrap_or_else(|| panic!("{name}: a tag the full pass did not find: {x:?}"));
+            for k in 0..4 {
+                let d = (x.1[k][0] - y.1[k][0]).hypot(x.1[k][1] - y.1[k][1]);
+                assert!(
+                    d < 0.1,
+                    "{name}: corner {k} is {d:.3} px from full resolution's"
+                );
+            }
+        }
+        let smallest_found = a.iter().map(|x| longer(&x.1)).fold(f64::MAX, f64::min);
+        for y in f.iter().filter(|y| !a.iter().any(|x| near(x, y))) {
+            let (long, short) = (longer(&y.1), shorter(&y.1));
+            assert!(
+                long < smallest_found || short < 0.5 * long,
+                "{name}: a tag of {short:.1} × {long:.1} px was missed, the smallest found is \
+                 {smallest_found:.1} px"
+            );
+        }
+        assert!(
+            a.len() * 5 >= f.len() * 4,
+            "{name}: {} of {}",
+            a.len(),
+            f.len()
+        );
+        photos += 1;
+    }
+    assert_eq!(photos, 3);
+}
+
 #[tokio::test]
 async fn automatic_decimation_reads_the_tags_of_a_full_resolution_pass() {
     let app = spawn_app().await;
