@@ -96,23 +96,66 @@ pub fn factor(gray: &GrayImage) -> u32 {
 /// The 10–90 % widths of the edges along `line` that rise (or fall) by at least [`MIN_RISE`],
 /// each a run of steps of one sign.
 fn edge_widths(line: &[u8], widths: &mut Vec<f64>) {
-    // One pass, the run's start and rise carried along without a branch on where runs end:
-    // on texture they end every few pixels, unpredictably (a rise of at least `MIN_RISE`, the
-    // one branch left, is rare). The measure of a blurred 12 MP photo, which reads every
-    // sampled line: 9.4 ms walking run by run, 7.2 like this.
-    let (mut start, mut sign, mut rise) = (0, 0, 0);
-    for (k, step) in line.windows(2).enumerate() {
-        let d = i32::from(step[1]) - i32::from(step[0]);
-        let ends = d.signum() != sign;
-        if ends & (sign != 0) & (rise >= MIN_RISE) {
-            widths.push(ten_to_ninety(&line[start..=k]));
-        }
-        start = if ends { k } else { start };
-        rise = if ends { 0 } else { rise } + d.abs();
-        sign = d.signum();
+    // A run is strictly monotonic (a flat step ends it), so its rise is the difference of its
+    // ends and only where runs end matters: where a step's direction differs from the one
+    // before, on texture every few pixels. Those places are found 16 steps at a time (the
+    // `wide` crate's lanes) and visited as the set bits of a mask. The measure of a blurred
+    // 12 MP photo, which reads every sampled line: 9.4 ms walking run by run, 7.2 carrying
+    // each run along pixel by pixel, 5.3 like this.
+    if line.len() < 2 {
+        return;
     }
-    if sign != 0 && rise >= MIN_RISE {
-        widths.push(ten_to_ninety(&line[start..]));
+    let direction = |k: usize| (i32::from(line[k + 1]) - i32::from(line[k])).signum();
+    let mut run = Run {
+        start: 0,
+        direction: direction(0),
+    };
+    let load = |k: usize| wide::u8x16::new(line[k..k + 16].try_into().expect("16 pixels"));
+    // Steps k0 to k0 + 15 (step k from pixel k to k + 1), each against the step before.
+    let mut k0 = 1;
+    while k0 + 16 < line.len() {
+        let (before, here, after) = (load(k0 - 1), load(k0), load(k0 + 1));
+        let rises = !after.max(here).simd_eq(here);
+        let falls = !after.min(here).simd_eq(here);
+        let rose = !here.max(before).simd_eq(before);
+        let fell = !here.min(before).simd_eq(before);
+        let (up, down) = (rises.to_bitmask() as i32, falls.to_bitmask() as i32);
+        let mut turns = ((rises ^ rose) | (falls ^ fell)).to_bitmask();
+        while turns != 0 {
+            let bit = turns.trailing_zeros();
+            turns &= turns - 1;
+            let to = ((up >> bit) & 1) - ((down >> bit) & 1);
+            run.turn(line, k0 + bit as usize, to, widths);
+        }
+        k0 += 16;
+    }
+    for k in k0..line.len() - 1 {
+        let to = direction(k);
+        if to != run.direction {
+            run.turn(line, k, to, widths);
+        }
+    }
+    run.turn(line, line.len() - 1, 0, widths);
+}
+
+/// The run of steps of one direction (-1, 0 for flat, 1) that [`edge_widths`] is in.
+struct Run {
+    start: usize,
+    direction: i32,
+}
+
+impl Run {
+    /// The run ends at pixel `k` and one going `direction` starts there: its width noted if it
+    /// rose or fell by at least [`MIN_RISE`].
+    fn turn(&mut self, line: &[u8], k: usize, direction: i32, widths: &mut Vec<f64>) {
+        let rise = (i32::from(line[k]) - i32::from(line[self.start])).abs();
+        if self.direction != 0 && rise >= MIN_RISE {
+            widths.push(ten_to_ninety(&line[self.start..=k]));
+        }
+        *self = Run {
+            start: k,
+            direction,
+        };
     }
 }
 
@@ -208,7 +251,7 @@ mod tests {
         assert!((widths[1] - 0.8).abs() < 1e-9, "{widths:?}");
     }
 
-    /// The runs walked one at a time, as `edge_widths` read them before its one-pass scan.
+    /// The runs walked one at a time, as `edge_widths` read them before it scanned for turns.
     fn edge_widths_run_by_run(line: &[u8]) -> Vec<f64> {
         let mut widths = Vec::new();
         let mut start = 0;
@@ -231,14 +274,15 @@ mod tests {
     }
 
     #[test]
-    fn the_one_pass_scan_finds_the_edges_run_by_run_finds() {
+    fn the_scan_for_turns_finds_the_edges_run_by_run_finds() {
         // Lines of texture, steps and ramps, flat stretches between, and runs at the ends.
         let mut state = 12_345u32;
         let mut next = || {
             state = state.wrapping_mul(1_103_515_245).wrapping_add(12_345);
             state >> 16
         };
-        for n in [0, 1, 2, 3, 50, 400] {
+        // Lengths about the 16-step blocks too.
+        for n in [0, 1, 2, 3, 16, 17, 18, 19, 33, 34, 50, 400] {
             for _ in 0..200 {
                 let mut level = (next() % 256) as i32;
                 let line: Vec<u8> = (0..n)
