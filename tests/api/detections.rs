@@ -673,7 +673,7 @@ fn all_tags(body: &Value) -> Vec<(u64, Vec<[f64; 2]>)> {
     tags
 }
 
-/// The real photos (tags 10–44 px across on textured ground; none of their tags is the
+/// The real photos (tags of 10–44 px a side on textured ground; none of their tags is the
 /// inventory's): the automatic decimation's tags are those of a full-resolution pass at the
 /// same corners, and a tag it misses is smaller than every tag it found (the rule looks for
 /// tags as small as the smallest found when none is the inventory's) or seen more steeply than
@@ -730,6 +730,8 @@ async fn automatic_decimation_reads_the_real_photos_tags_at_full_resolution_corn
                  {smallest_found:.1} px"
             );
         }
+        // And no fewer than today: all of them on two photos, 8 of 10 on 34139872 (its two
+        // smallest).
         assert!(
             a.len() * 5 >= f.len() * 4,
             "{name}: {} of {}",
