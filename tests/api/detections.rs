@@ -659,8 +659,8 @@ async fn without_intrinsics_the_exif_focal_length_gives_an_estimated_camera() {
 }
 
 /// Every tag of an answer, found or rejected: (ID, corners), in one order.
-fn all_tags(body: &Value) -> Vec<(u64, Vec<[f64; 2]>)> {
-    let mut tags: Vec<(u64, Vec<[f64; 2]>)> = ["tags", "rejected"]
+fn all_tags(body: &Value) -> Vec<Tag> {
+    let mut tags: Vec<Tag> = ["tags", "rejected"]
         .iter()
         .flat_map(|k| body[*k].as_array().unwrap().iter())
         .map(|t| (t["id"].as_u64().unwrap(), crate::helpers::corners(t)))
@@ -673,6 +673,29 @@ fn all_tags(body: &Value) -> Vec<(u64, Vec<[f64; 2]>)> {
     tags
 }
 
+/// A tag of [`all_tags`]: its ID and corners.
+type Tag = (u64, Vec<[f64; 2]>);
+
+/// The same tag in two answers: one ID, first corners within 5 px.
+fn same_tag(x: &Tag, y: &Tag) -> bool {
+    x.0 == y.0 && (x.1[0][0] - y.1[0][0]).hypot(x.1[0][1] - y.1[0][1]) < 5.0
+}
+
+/// A tag's shorter and longer sides, pixels.
+fn shorter_and_longer(tag: &Tag) -> (f64, f64) {
+    let c = &tag.1;
+    (0..4)
+        .map(|k| (c[k][0] - c[(k + 1) % 4][0]).hypot(c[k][1] - c[(k + 1) % 4][1]))
+        .fold((f64::MAX, 0.0f64), |(lo, hi), s| (lo.min(s), hi.max(s)))
+}
+
+/// The largest distance between two readings' corners of one tag, pixels.
+fn corner_distance(x: &Tag, y: &Tag) -> f64 {
+    (0..4)
+        .map(|k| (x.1[k][0] - y.1[k][0]).hypot(x.1[k][1] - y.1[k][1]))
+        .fold(0.0, f64::max)
+}
+
 /// The real photos (tags of 10–44 px a side on textured ground; none of their tags is the
 /// inventory's): the automatic decimation's tags are those of a full-resolution pass at the
 /// same corners, and a tag it misses is smaller than every tag it found (the rule looks for
@@ -682,13 +705,6 @@ fn all_tags(body: &Value) -> Vec<(u64, Vec<[f64; 2]>)> {
 async fn automatic_decimation_reads_the_real_photos_tags_at_full_resolution_corners() {
     let app = spawn_app().await;
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/apriltag-photos");
-    let sides = |c: &[[f64; 2]]| -> Vec<f64> {
-        (0..4)
-            .map(|k| (c[k][0] - c[(k + 1) % 4][0]).hypot(c[k][1] - c[(k + 1) % 4][1]))
-            .collect()
-    };
-    let longer = |c: &[[f64; 2]]| sides(c).into_iter().fold(0.0, f64::max);
-    let shorter = |c: &[[f64; 2]]| sides(c).into_iter().fold(f64::MAX, f64::min);
     let mut photos = 0;
     for name in [
         "33369213973_9d9bb4cc96_c.jpg",
@@ -705,25 +721,23 @@ async fn automatic_decimation_reads_the_real_photos_tags_at_full_resolution_corn
         let (a, f) = (all_tags(&auto.body), all_tags(&full.body));
         // The photos show 10 to 24 tags at full resolution.
         assert!(f.len() >= 10, "{name}: {} tags at full resolution", f.len());
-        let near = |x: &(u64, Vec<[f64; 2]>), y: &(u64, Vec<[f64; 2]>)| {
-            x.0 == y.0 && (x.1[0][0] - y.1[0][0]).hypot(x.1[0][1] - y.1[0][1]) < 5.0
-        };
         for x in &a {
             let y = f
                 .iter()
-                .find(|y| near(x, y))
+                .find(|y| same_tag(x, y))
                 .unwrap_or_else(|| panic!("{name}: a tag the full pass did not find: {x:?}"));
-            for k in 0..4 {
-                let d = (x.1[k][0] - y.1[k][0]).hypot(x.1[k][1] - y.1[k][1]);
-                assert!(
-                    d < 0.1,
-                    "{name}: corner {k} is {d:.3} px from full resolution's"
-                );
-            }
+            let d = corner_distance(x, y);
+            assert!(
+                d < 0.1,
+                "{name}: a corner is {d:.3} px from full resolution's"
+            );
         }
-        let smallest_found = a.iter().map(|x| longer(&x.1)).fold(f64::MAX, f64::min);
-        for y in f.iter().filter(|y| !a.iter().any(|x| near(x, y))) {
-            let (long, short) = (longer(&y.1), shorter(&y.1));
+        let smallest_found = a
+            .iter()
+            .map(|x| shorter_and_longer(x).1)
+            .fold(f64::MAX, f64::min);
+        for y in f.iter().filter(|y| !a.iter().any(|x| same_tag(x, y))) {
+            let (short, long) = shorter_and_longer(y);
             assert!(
                 long < smallest_found || short < 0.5 * long,
                 "{name}: a tag of {short:.1} × {long:.1} px was missed, the smallest found is \
@@ -804,22 +818,10 @@ async fn automatic_decimation_reads_the_tags_of_a_full_resolution_pass() {
         // The rule provides for tags up to 60° from facing the camera: a tag the full pass
         // found and this one did not must be seen more steeply (shorter side under half the
         // longer).
-        let sides = |c: &[[f64; 2]]| -> Vec<f64> {
-            (0..4)
-                .map(|k| (c[k][0] - c[(k + 1) % 4][0]).hypot(c[k][1] - c[(k + 1) % 4][1]))
-                .collect()
-        };
-        let same = |x: &(u64, Vec<[f64; 2]>), y: &(u64, Vec<[f64; 2]>)| {
-            x.0 == y.0 && (x.1[0][0] - y.1[0][0]).hypot(x.1[0][1] - y.1[0][1]) < 5.0
-        };
         let mut compared = 0;
         for y in &f {
-            let Some(x) = a.iter().find(|x| same(x, y)) else {
-                let s = sides(&y.1);
-                let (short, long) = (
-                    s.iter().copied().fold(f64::MAX, f64::min),
-                    s.iter().copied().fold(0.0, f64::max),
-                );
+            let Some(x) = a.iter().find(|x| same_tag(x, y)) else {
+                let (short, long) = shorter_and_longer(y);
                 assert!(
                     short < 0.5 * long,
                     "seed {seed}: tag {} ({short:.0} × {long:.0} px) was missed",
@@ -828,14 +830,12 @@ async fn automatic_decimation_reads_the_tags_of_a_full_resolution_pass() {
                 continue;
             };
             compared += 1;
-            for k in 0..4 {
-                let d = (x.1[k][0] - y.1[k][0]).hypot(x.1[k][1] - y.1[k][1]);
-                assert!(
-                    d < 0.1,
-                    "seed {seed}: tag {} corner {k} is {d:.3} px from full resolution's",
-                    x.0
-                );
-            }
+            let d = corner_distance(x, y);
+            assert!(
+                d < 0.1,
+                "seed {seed}: tag {} has a corner {d:.3} px from full resolution's",
+                x.0
+            );
         }
         assert!(
             compared + 1 >= f.len(),
@@ -843,7 +843,7 @@ async fn automatic_decimation_reads_the_tags_of_a_full_resolution_pass() {
             f.len()
         );
         assert!(
-            a.iter().all(|x| f.iter().any(|y| same(x, y))),
+            a.iter().all(|x| f.iter().any(|y| same_tag(x, y))),
             "seed {seed}: a tag the full pass did not find"
         );
     }
