@@ -209,16 +209,12 @@ fn examine_decoded(
         Some(decimate) => {
             let read = Instant::now();
             let found = detector.detect(&intake.gray);
-            let pass = DetectionPass {
-                decimate,
-                contrast: detect::LIBRARY_CONTRAST,
-                regions: vec![Region::whole(&intake.gray)],
-                tags: found.len(),
-                sharpened: None,
-                deblurred: None,
-                reduced: None,
-                ms: ms(read),
-            };
+            let pass = DetectionPass::timed(
+                (decimate, detect::LIBRARY_CONTRAST),
+                vec![Region::whole(&intake.gray)],
+                found.len(),
+                read,
+            );
             (found, vec![pass])
         }
         // The inventory's tag sizes scale the choice; an ID it cannot resolve here is left

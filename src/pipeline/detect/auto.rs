@@ -173,6 +173,26 @@ pub struct DetectionPass {
 }
 
 impl DetectionPass {
+    /// A pass begun at `start`, timed to now, with no reduced, sharpened or deconvolved copy
+    /// (the callers that read one set those fields).
+    pub fn timed(
+        (decimate, contrast): (f32, u8),
+        regions: Vec<Region>,
+        tags: usize,
+        start: Instant,
+    ) -> Self {
+        DetectionPass {
+            decimate,
+            contrast,
+            regions,
+            tags,
+            sharpened: None,
+            deblurred: None,
+            reduced: None,
+            ms: ms(start),
+        }
+    }
+
     /// The same pass over a copy reduced by `f`, in the photo's terms.
     fn enlarged(self, f: u32) -> Self {
         let scale = f64::from(f);
@@ -364,16 +384,12 @@ fn pass(
                 .map(|d| (d, decimate)),
         );
     }
-    passes.push(DetectionPass {
-        decimate,
-        contrast,
+    passes.push(DetectionPass::timed(
+        (decimate, contrast),
         regions,
-        tags: found.len(),
-        sharpened: None,
-        deblurred: None,
-        reduced: None,
-        ms: ms(start),
-    });
+        found.len(),
+        start,
+    ));
     found
 }
 
@@ -526,16 +542,12 @@ fn read(
                 .into_iter()
                 .filter(|u| !found.iter().any(|(f, _)| same_tag(f, u)))
                 .collect();
-            passes.push(DetectionPass {
-                decimate: 1.0 / upscale::FACTOR as f32,
-                contrast,
-                regions: vec![region],
-                tags: new.len(),
-                sharpened: None,
-                deblurred: None,
-                reduced: None,
-                ms: ms(start),
-            });
+            passes.push(DetectionPass::timed(
+                (1.0 / upscale::FACTOR as f32, contrast),
+                vec![region],
+                new.len(),
+                start,
+            ));
             // Their corners are the copy's: finer than a full-resolution reading of the image.
             found.extend(new.into_iter().map(|d| (d, 1.0)));
         }
@@ -589,14 +601,9 @@ fn read(
                 .filter(|s| !tags.iter().any(|f| same_tag(f, s)))
                 .collect();
             passes.push(DetectionPass {
-                decimate,
-                contrast,
-                regions: vec![region],
-                tags: new.len(),
                 sharpened: sigma.is_none().then_some(width),
                 deblurred: sigma,
-                reduced: None,
-                ms: ms(start),
+                ..DetectionPass::timed((decimate, contrast), vec![region], new.len(), start)
             });
             // With the copy's corners: on a blurred image they are nearer the truth than a
             // reading of the unaltered image's (see `sharpen` and `deblur`), so they are not
@@ -741,16 +748,13 @@ fn read_again(
             read_again += 1;
         }
     }
-    passes.push(DetectionPass {
-        decimate: 1.0,
-        contrast: floors.iter().copied().min().unwrap_or(contrast),
-        regions: windows,
-        tags: read_again,
-        sharpened: None,
-        deblurred: None,
-        reduced: None,
-        ms: ms(start),
-    });
+    let floor = floors.iter().copied().min().unwrap_or(contrast);
+    passes.push(DetectionPass::timed(
+        (1.0, floor),
+        windows,
+        read_again,
+        start,
+    ));
 }
 
 /// The share of a tag's own contrast (border against quiet zone) that its window is read at:
