@@ -735,6 +735,7 @@ fn read_again(
     let mut read_again = 0;
     for ((&k, &region), floor) in which.iter().zip(&windows).zip(&mut floors) {
         detector.set_min_contrast(*floor);
+        detector.set_min_outline_points(window_outline_points(&found[k].0));
         let mut again = detector.detect_region(gray, region);
         // A tag its own floor loses (lit unevenly, part of its edge fainter than that) is read
         // at the pass's.
@@ -772,6 +773,22 @@ fn window_floor(tag: &Detection, gray: &GrayImage, floor: u8) -> u8 {
     })
 }
 
+/// The share of its tag's perimeter, pixels, that an outline in a window must have in edge
+/// points to be fitted with a quad. The C library adds about three points per pixel of an
+/// outline (a test checks at least two on tags turned and foreshortened); the window is there
+/// for one tag, of known size, and outlines with fewer points than this are those of groups of
+/// its cells, which cannot be its quad. (Fitting them was 6 % of the windows' instructions on
+/// the real photos scaled up five times.)
+const WINDOW_OUTLINE_SHARE: f64 = 0.5;
+
+/// The edge points an outline needs in the window around `tag` (see [`WINDOW_OUTLINE_SHARE`]).
+fn window_outline_points(tag: &Detection) -> u32 {
+    let perimeter: f64 = (0..4)
+        .map(|k| side(tag.corners[k], tag.corners[(k + 1) % 4]))
+        .sum();
+    (WINDOW_OUTLINE_SHARE * perimeter) as u32
+}
+
 /// Pixels a region's corner is moved up and left to, so that the detector's tiles (4 pixels
 /// of the decimated image, at decimate 1 or 1.5) fall where they do on the whole image and a
 /// tag inside reads as it does there.
@@ -797,7 +814,7 @@ fn window(tag: &Detection, gray: &GrayImage) -> Region {
 #[cfg(test)]
 pub(super) mod tests {
     use super::*;
-    use crate::pipeline::detect::{DetectorConfig, TagDetector};
+    use crate::pipeline::detect::{DetectorConfig, LIBRARY_OUTLINE_POINTS, TagDetector};
     use crate::tagfamily::TagFamilyCodes;
 
     /// A detector at decimate 1, the library's settings otherwise.
@@ -1223,6 +1240,32 @@ pub(super) mod tests {
         );
         assert_eq!((windows.decimate, windows.tags), (1.0, 2));
         assert!((95..=105).contains(&windows.contrast), "{windows:?}");
+    }
+
+    #[test]
+    fn a_windows_outline_floor_keeps_its_tags_quad() {
+        let mut full = full_resolution();
+        for (side, angle, squash) in [
+            (24.0, 0.0, 1.0),
+            (40.0, 0.4, 0.5),
+            (80.0, 0.7, 0.6),
+            (120.0, 0.2, 1.0),
+        ] {
+            let image = drawn_tag(5, side, angle, squash);
+            full.set_min_outline_points(LIBRARY_OUTLINE_POINTS);
+            let plain = full.detect(&image);
+            assert_eq!(plain.len(), 1, "{side} px");
+            let floor = window_outline_points(&plain[0]);
+            full.set_min_outline_points(floor);
+            let floored: Vec<_> = full.detect(&image).iter().map(|d| d.corners).collect();
+            assert_eq!(floored, vec![plain[0].corners], "{side} px");
+            // The margin: the tag's outline has at least two points per pixel of its perimeter
+            // (four times the floor), and fewer than four.
+            full.set_min_outline_points(4 * floor);
+            assert_eq!(full.detect(&image).len(), 1, "{side} px at 4 × {floor}");
+            full.set_min_outline_points(8 * floor);
+            assert!(full.detect(&image).is_empty(), "{side} px at 8 × {floor}");
+        }
     }
 
     #[test]

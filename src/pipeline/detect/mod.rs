@@ -261,6 +261,9 @@ impl std::str::FromStr for FamilyLimits {
 /// unless the automatic decimation chooses a higher one (see `auto`).
 pub const LIBRARY_CONTRAST: u8 = 5;
 
+/// The C library's own `min_cluster_pixels`, which `restore_configured` puts back.
+pub const LIBRARY_OUTLINE_POINTS: u32 = 5;
+
 /// Images narrower or lower than this have no room for a tag.
 pub const MIN_SIDE: usize = 16;
 
@@ -308,6 +311,7 @@ impl AprilTagDetector {
         self.detector.set_refine_edges(config.refine_edges);
         self.detector.set_shapening(config.sharpening);
         self.set_min_contrast(LIBRARY_CONTRAST);
+        self.set_min_outline_points(LIBRARY_OUTLINE_POINTS);
         self.config = config.clone();
     }
 
@@ -316,6 +320,7 @@ impl AprilTagDetector {
     pub(super) fn restore_configured(&mut self) {
         self.detector.set_decimation(self.config.decimate);
         self.set_min_contrast(LIBRARY_CONTRAST);
+        self.set_min_outline_points(LIBRARY_OUTLINE_POINTS);
     }
 
     /// Grey levels by which the pixels around a point must differ for the quad search to read
@@ -323,14 +328,25 @@ impl AprilTagDetector {
     /// levels within three of its 4-pixel tiles (of the decimated image) differ by less, so it
     /// finds only tags whose border and quiet zone differ by at least about this much.
     pub fn set_min_contrast(&mut self, levels: u8) {
-        // apriltag 0.4 sets this field only through `set_thresholds`, which writes its
-        // opposite-angle setting in radians where the C field holds a cosine (so it would
-        // change the corner check): the one field is written through the raw pointer.
+        self.quad_thresholds().min_white_black_diff = std::os::raw::c_int::from(levels);
+    }
+
+    /// Edge points an outline must have for the quad search to fit a quad to it (the C
+    /// library's `min_cluster_pixels`; it adds about three points per pixel of an outline, and
+    /// fits none of fewer than 24 whatever this says).
+    pub fn set_min_outline_points(&mut self, points: u32) {
+        self.quad_thresholds().min_cluster_pixels = points.try_into().unwrap_or(i32::MAX);
+    }
+
+    /// The quad search's thresholds, each field written on its own: apriltag 0.4 sets them
+    /// only all at once through `set_thresholds`, which writes its opposite-angle setting in
+    /// radians where the C field holds a cosine (so it would change the corner check).
+    fn quad_thresholds(&mut self) -> &mut apriltag_sys::apriltag_quad_thresh_params {
         // SAFETY: `ptr::read` copies the detector's handle and `into_raw` keeps that copy from
         // being dropped, so the C detector stays owned by `self.detector` alone, which `&mut
-        // self` borrows exclusively while the field is written.
+        // self` borrows exclusively for as long as the fields are borrowed.
         let raw = unsafe { std::ptr::read(&self.detector) }.into_raw();
-        unsafe { (*raw.as_ptr()).qtp.min_white_black_diff = std::os::raw::c_int::from(levels) };
+        unsafe { &mut (*raw.as_ptr()).qtp }
     }
 
     pub fn config(&self) -> &DetectorConfig {
