@@ -161,6 +161,77 @@ fn mean(sum: u32, scale: u32) -> u8 {
     ((u64::from(sum) * u64::from(scale) + HALF) >> SHIFT) as u8
 }
 
+/// The widest window whose sums and means are taken in 16-bit lanes ([`Narrow`]): the masks of
+/// cells up to about 100 px. Twice as many pixels at once as in 32 bits, and the division one
+/// multiplication that keeps a product's high half, which 32-bit lanes lack.
+const NARROW_WINDOW: u32 = 127;
+
+/// Dividing a window's sum of `n` pixels (odd, at most [`NARROW_WINDOW`]) by `n`, rounded, in
+/// 16 bits: `(sum + n / 2) · factor`, its high 16 bits shifted right by `shift`, is the
+/// quotient exactly for every sum of `n` bytes (the factor rounded up from `2^(16 + shift) /
+/// n` errs by under `n / 2^(16 + shift)` per unit, too little to reach the next integer over
+/// sums under `256 n` while `256 n² ≤ 2^(16 + shift)`, which holds for `n` up to 128 with the
+/// largest `shift` keeping the factor in 16 bits; a test checks every sum).
+#[derive(Debug, Clone, Copy)]
+struct Narrow {
+    half: u16,
+    factor: u16,
+    shift: u32,
+}
+
+impl Narrow {
+    fn for_window(n: u32) -> Option<Narrow> {
+        if n > NARROW_WINDOW || n.is_multiple_of(2) {
+            return None;
+        }
+        let shift = n.ilog2();
+        let factor = (1u32 << (16 + shift)).div_ceil(n);
+        Some(Narrow {
+            half: (n / 2) as u16,
+            factor: factor as u16,
+            shift,
+        })
+    }
+
+    #[inline(always)]
+    fn mean(self, sum: u16) -> u8 {
+        let high = (u32::from(sum + self.half) * u32::from(self.factor)) >> 16;
+        (high >> self.shift) as u8
+    }
+}
+
+/// The sum of a window's pixels, in 16 or 32 bits (see [`Narrow`]). Sums of a row's prefix wrap
+/// around; their differences, the windows' sums, fit.
+trait WindowSum: Copy + Default {
+    fn of(v: u8) -> Self;
+    fn plus(self, other: Self) -> Self;
+    fn minus(self, other: Self) -> Self;
+}
+
+impl WindowSum for u16 {
+    fn of(v: u8) -> Self {
+        u16::from(v)
+    }
+    fn plus(self, other: Self) -> Self {
+        self.wrapping_add(other)
+    }
+    fn minus(self, other: Self) -> Self {
+        self.wrapping_sub(other)
+    }
+}
+
+impl WindowSum for u32 {
+    fn of(v: u8) -> Self {
+        u32::from(v)
+    }
+    fn plus(self, other: Self) -> Self {
+        self.wrapping_add(other)
+    }
+    fn minus(self, other: Self) -> Self {
+        self.wrapping_sub(other)
+    }
+}
+
 // The box blurs by hand, as sums of bytes: imageproc's `box_filter` and image's `fast_blur`
 // took 140 and 200 ms for one blur of a 10 MP photo here, where the whole unsharp mask (two
 // blurs and the difference) took 115 ms with running sums, and less since the rows are summed
@@ -169,53 +240,87 @@ fn mean(sum: u32, scale: u32) -> u8 {
 
 /// Each row of `src` (`w` wide) averaged over a window of `2 radius + 1` pixels into `dst`.
 fn box_rows(src: &[u8], dst: &mut [u8], w: usize, radius: usize) {
-    let n = 2 * radius + 1;
-    let scale = per_pixel(n as u32);
-    // The row with its end pixels repeated `radius` times each way, and its prefix sums: the
-    // window of pixel x is `sums[x + n] - sums[x]`, a difference the compiler takes for several
-    // pixels at once (a running sum carries each pixel's sum into the next, a chain it cannot).
-    let mut padded = vec![0u8; w + 2 * radius];
-    let mut sums = vec![0u32; w + n];
-    for (row, out) in src.chunks_exact(w).zip(dst.chunks_exact_mut(w)) {
-        padded[..radius].fill(row[0]);
-        padded[radius..radius + w].copy_from_slice(row);
-        padded[radius + w..].fill(row[w - 1]);
-        let mut total = 0u32;
-        for (s, &v) in sums[1..].iter_mut().zip(&padded) {
-            total += u32::from(v);
-            *s = total;
-        }
-        for ((o, &hi), &lo) in out.iter_mut().zip(&sums[n..]).zip(&sums[..w]) {
-            *o = mean(hi - lo, scale);
+    let n = (2 * radius + 1) as u32;
+    match Narrow::for_window(n) {
+        Some(narrow) => rows_summed::<u16>(src, dst, w, radius, |s| narrow.mean(s)),
+        None => {
+            let scale = per_pixel(n);
+            rows_summed::<u32>(src, dst, w, radius, |s| mean(s, scale))
         }
     }
 }
 
-/// Each of `sums` divided by a window's pixel count, into `out` (a function of its own: inside
-/// `box_columns`' loop the compiler left it one pixel at a time).
+/// [`box_rows`] with sums in `S`, divided by `mean`.
+fn rows_summed<S: WindowSum>(
+    src: &[u8],
+    dst: &mut [u8],
+    w: usize,
+    radius: usize,
+    mean: impl Fn(S) -> u8,
+) {
+    let n = 2 * radius + 1;
+    // The row with its end pixels repeated `radius` times each way, and its prefix sums: the
+    // window of pixel x is `sums[x + n] - sums[x]`, a difference the compiler takes for several
+    // pixels at once (a running sum carries each pixel's sum into the next, a chain it cannot).
+    let mut padded = vec![0u8; w + 2 * radius];
+    let mut sums = vec![S::default(); w + n];
+    for (row, out) in src.chunks_exact(w).zip(dst.chunks_exact_mut(w)) {
+        padded[..radius].fill(row[0]);
+        padded[radius..radius + w].copy_from_slice(row);
+        padded[radius + w..].fill(row[w - 1]);
+        let mut total = S::default();
+        for (s, &v) in sums[1..].iter_mut().zip(&padded) {
+            total = total.plus(S::of(v));
+            *s = total;
+        }
+        for ((o, &hi), &lo) in out.iter_mut().zip(&sums[n..]).zip(&sums[..w]) {
+            *o = mean(hi.minus(lo));
+        }
+    }
+}
+
+/// Each of `sums` divided by a window's pixel count by `mean`, into `out` (a function of its
+/// own: inside `columns_summed`' loop the compiler left it one pixel at a time).
 #[inline(never)]
-fn means(sums: &[u32], out: &mut [u8], scale: u32) {
+fn means<S: WindowSum>(sums: &[S], out: &mut [u8], mean: &impl Fn(S) -> u8) {
     for (o, &s) in out.iter_mut().zip(sums) {
-        *o = mean(s, scale);
+        *o = mean(s);
     }
 }
 
 /// Each column of `src` (`w` × `h`) averaged over a window of `2 radius + 1` pixels into `dst`,
 /// a row at a time (the sums of all columns kept side by side).
 fn box_columns(src: &[u8], dst: &mut [u8], w: usize, h: usize, radius: usize) {
-    let scale = per_pixel((2 * radius + 1) as u32);
+    let n = (2 * radius + 1) as u32;
+    match Narrow::for_window(n) {
+        Some(narrow) => columns_summed::<u16>(src, dst, (w, h), radius, |s| narrow.mean(s)),
+        None => {
+            let scale = per_pixel(n);
+            columns_summed::<u32>(src, dst, (w, h), radius, |s| mean(s, scale))
+        }
+    }
+}
+
+/// [`box_columns`] with sums in `S`, divided by `mean`.
+fn columns_summed<S: WindowSum>(
+    src: &[u8],
+    dst: &mut [u8],
+    (w, h): (usize, usize),
+    radius: usize,
+    mean: impl Fn(S) -> u8,
+) {
     let row = |y: isize| &src[y.clamp(0, h as isize - 1) as usize * w..][..w];
     let r = radius as isize;
-    let mut sums = vec![0u32; w];
+    let mut sums = vec![S::default(); w];
     for y in -r..=r {
         for (s, &v) in sums.iter_mut().zip(row(y)) {
-            *s += u32::from(v);
+            *s = s.plus(S::of(v));
         }
     }
     for y in 0..h as isize {
-        means(&sums, &mut dst[y as usize * w..][..w], scale);
+        means(&sums, &mut dst[y as usize * w..][..w], &mean);
         for ((s, &add), &sub) in sums.iter_mut().zip(row(y + r + 1)).zip(row(y - r)) {
-            *s = *s + u32::from(add) - u32::from(sub);
+            *s = s.plus(S::of(add)).minus(S::of(sub));
         }
     }
 }
@@ -304,6 +409,21 @@ mod tests {
     }
 
     #[test]
+    fn a_windows_mean_in_16_bits_is_the_rounded_quotient() {
+        for n in (3..=NARROW_WINDOW).step_by(2) {
+            let narrow = Narrow::for_window(n).unwrap();
+            for sum in 0..=255 * n {
+                assert_eq!(
+                    u32::from(narrow.mean(sum as u16)),
+                    (sum + n / 2) / n,
+                    "{sum} / {n}"
+                );
+            }
+        }
+        assert!(Narrow::for_window(NARROW_WINDOW + 2).is_none());
+    }
+
+    #[test]
     fn the_box_blurs_are_each_windows_rounded_mean_with_the_edges_repeated() {
         // Pixels from a small linear congruential sequence: every level, no pattern.
         let (w, h) = (37usize, 23usize);
@@ -320,7 +440,8 @@ mod tests {
                     [y.clamp(0, h as isize - 1) as usize * w + x.clamp(0, w as isize - 1) as usize],
             )
         };
-        for radius in [1usize, 2, 5, 20] {
+        // 16-bit sums up to a radius of 63, 32-bit ones beyond.
+        for radius in [1usize, 2, 5, 20, 63, 64, 70] {
             let (n, r) = (2 * radius as u32 + 1, radius as isize);
             let (mut rows, mut columns) = (vec![0u8; w * h], vec![0u8; w * h]);
             box_rows(&image, &mut rows, w, radius);
