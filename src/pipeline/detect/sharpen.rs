@@ -167,11 +167,12 @@ fn mean(sum: u32, scale: u32) -> u8 {
 const NARROW_WINDOW: u32 = 127;
 
 /// Dividing a window's sum of `n` pixels (odd, at most [`NARROW_WINDOW`]) by `n`, rounded, in
-/// 16 bits: `(sum + n / 2) · factor`, its high 16 bits shifted right by `shift`, is the
-/// quotient exactly for every sum of `n` bytes (the factor rounded up from `2^(16 + shift) /
-/// n` errs by under `n / 2^(16 + shift)` per unit, too little to reach the next integer over
-/// sums under `256 n` while `256 n² ≤ 2^(16 + shift)`, which holds for `n` up to 128 with the
-/// largest `shift` keeping the factor in 16 bits; a test checks every sum).
+/// 16 bits: `x = sum + n / 2` times `factor`, its high 16 bits shifted right by `shift`. The
+/// factor is `2^(16 + shift) / n` rounded up, so the product over `2^(16 + shift)` exceeds
+/// `x / n` by less than `x / 2^(16 + shift)`: for the sums of `n` bytes (`x` under `256 n`)
+/// less than `1 / n`, too little to reach the next integer, while `256 n² ≤ 2^(16 + shift)`.
+/// The largest `shift` that keeps the factor in 16 bits (`2^shift < n`) meets that for `n` up
+/// to 128; a test checks every sum.
 #[derive(Debug, Clone, Copy)]
 struct Narrow {
     half: u16,
