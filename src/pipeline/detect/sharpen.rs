@@ -209,29 +209,23 @@ trait WindowSum: Copy + Default {
     fn minus(self, other: Self) -> Self;
 }
 
-impl WindowSum for u16 {
-    fn of(v: u8) -> Self {
-        u16::from(v)
-    }
-    fn plus(self, other: Self) -> Self {
-        self.wrapping_add(other)
-    }
-    fn minus(self, other: Self) -> Self {
-        self.wrapping_sub(other)
-    }
+/// Both widths alike: wrapping sums of bytes.
+macro_rules! window_sum {
+    ($($lanes:ty),*) => {$(
+        impl WindowSum for $lanes {
+            fn of(v: u8) -> Self {
+                <$lanes>::from(v)
+            }
+            fn plus(self, other: Self) -> Self {
+                self.wrapping_add(other)
+            }
+            fn minus(self, other: Self) -> Self {
+                self.wrapping_sub(other)
+            }
+        }
+    )*};
 }
-
-impl WindowSum for u32 {
-    fn of(v: u8) -> Self {
-        u32::from(v)
-    }
-    fn plus(self, other: Self) -> Self {
-        self.wrapping_add(other)
-    }
-    fn minus(self, other: Self) -> Self {
-        self.wrapping_sub(other)
-    }
-}
+window_sum!(u16, u32);
 
 // The box blurs by hand, as sums of bytes: imageproc's `box_filter` and image's `fast_blur`
 // took 140 and 200 ms for one blur of a 10 MP photo here, where the whole unsharp mask (two
