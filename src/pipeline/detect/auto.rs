@@ -82,8 +82,8 @@ use image::GrayImage;
 use serde::Serialize;
 
 use super::{
-    AprilTagDetector, Detection, LIBRARY_CONTRAST, deblur, reduce, sharpen, sort_detections,
-    upscale,
+    AprilTagDetector, Detection, LIBRARY_CONTRAST, LIBRARY_OUTLINE_POINTS, deblur, reduce, sharpen,
+    sort_detections, upscale,
 };
 use crate::catalog::ModuleTypeSpec;
 use crate::model::Catalog;
@@ -749,6 +749,9 @@ fn read_again(
             read_again += 1;
         }
     }
+    // The outline floor is each window's own: the readings after the windows (the blur
+    // check's) look for tags of any size.
+    detector.set_min_outline_points(LIBRARY_OUTLINE_POINTS);
     let floor = floors.iter().copied().min().unwrap_or(contrast);
     passes.push(DetectionPass::timed(
         (1.0, floor),
@@ -814,7 +817,7 @@ fn window(tag: &Detection, gray: &GrayImage) -> Region {
 #[cfg(test)]
 pub(super) mod tests {
     use super::*;
-    use crate::pipeline::detect::{DetectorConfig, LIBRARY_OUTLINE_POINTS, TagDetector};
+    use crate::pipeline::detect::{DetectorConfig, TagDetector};
     use crate::tagfamily::TagFamilyCodes;
 
     /// A detector at decimate 1, the library's settings otherwise.
@@ -1266,6 +1269,34 @@ pub(super) mod tests {
             full.set_min_outline_points(8 * floor);
             assert!(full.detect(&image).is_empty(), "{side} px at 8 × {floor}");
         }
+    }
+
+    #[test]
+    fn the_windows_leave_the_outline_floor_at_the_librarys() {
+        // A large tag's window asks more edge points of an outline than a small tag's has (it
+        // has fewer than eight times its own window's floor: the test above); the reading
+        // after the windows, the blur check's, must still find small tags.
+        let (large, small) = (drawn_tag(7, 400.0, 0.2, 1.0), drawn_tag(5, 24.0, 0.0, 1.0));
+        let mut detector = full_resolution();
+        let small_tag = detector.detect(&small);
+        assert_eq!(small_tag.len(), 1);
+        let mut found: Vec<(Detection, f32)> = detector
+            .detect(&large)
+            .into_iter()
+            .map(|d| (d, 2.0))
+            .collect();
+        assert_eq!(found.len(), 1);
+        assert!(window_outline_points(&found[0].0) > 8 * window_outline_points(&small_tag[0]));
+        read_again(
+            &mut detector,
+            &large,
+            &mut found,
+            &[0],
+            CLEAR_CONTRAST,
+            &mut Vec::new(),
+        );
+        assert_eq!(found[0].1, 1.0, "the large tag read in its window");
+        assert_eq!(detector.detect(&small).len(), 1);
     }
 
     #[test]
