@@ -262,18 +262,19 @@ fn side(a: [f64; 2], b: [f64; 2]) -> f64 {
     (a[0] - b[0]).hypot(a[1] - b[1])
 }
 
+/// The four sides of a detected quad, pixels.
+fn sides(d: &Detection) -> impl Iterator<Item = f64> + '_ {
+    (0..4).map(|k| side(d.corners[k], d.corners[(k + 1) % 4]))
+}
+
 /// The longer side of a detected quad, pixels.
 fn longer_side(d: &Detection) -> f64 {
-    (0..4)
-        .map(|k| side(d.corners[k], d.corners[(k + 1) % 4]))
-        .fold(0.0, f64::max)
+    sides(d).fold(0.0, f64::max)
 }
 
 /// The shorter side of a detected quad, pixels.
 pub(super) fn shorter_side(d: &Detection) -> f64 {
-    (0..4)
-        .map(|k| side(d.corners[k], d.corners[(k + 1) % 4]))
-        .fold(f64::MAX, f64::min)
+    sides(d).fold(f64::MAX, f64::min)
 }
 
 /// A tag found and, when the inventory knows its ID, its side in metres.
@@ -786,10 +787,7 @@ const WINDOW_OUTLINE_SHARE: f64 = 0.5;
 
 /// The edge points an outline needs in the window around `tag` (see [`WINDOW_OUTLINE_SHARE`]).
 fn window_outline_points(tag: &Detection) -> u32 {
-    let perimeter: f64 = (0..4)
-        .map(|k| side(tag.corners[k], tag.corners[(k + 1) % 4]))
-        .sum();
-    (WINDOW_OUTLINE_SHARE * perimeter) as u32
+    (WINDOW_OUTLINE_SHARE * sides(tag).sum::<f64>()) as u32
 }
 
 /// Pixels a region's corner is moved up and left to, so that the detector's tiles (4 pixels
