@@ -214,17 +214,11 @@ fn against_full_resolution(found: &[[[f64; 2]; 4]], full: &[[[f64; 2]; 4]]) -> S
     format!("{shared} of {} / {worst:.3}", full.len())
 }
 
-/// Milliseconds of `f`, median of `runs`.
-fn time(runs: usize, mut f: impl FnMut()) -> f64 {
-    median(
-        (0..runs)
-            .map(|_| {
-                let start = Instant::now();
-                f();
-                start.elapsed().as_secs_f64() * 1e3
-            })
-            .collect(),
-    )
+/// Milliseconds `f` takes.
+fn time(f: impl FnOnce()) -> f64 {
+    let start = Instant::now();
+    f();
+    start.elapsed().as_secs_f64() * 1e3
 }
 
 /// The pipeline's entry on the case's photo, as a worker runs it.
@@ -283,32 +277,46 @@ fn passes_row(label: &str, passes: &[Vec<DetectionPass>]) -> String {
 }
 
 /// Runs the case and prints its row of the main table; returns its row of the passes table.
+/// Each of the `runs` rounds times everything the row compares, one after the other (the C
+/// detector at decimate 1 and 2, the pipeline on one thread and on two), so that a machine
+/// that grows busier or quieter during the row moves all of its columns alike and the ratios
+/// hold.
 fn run_case(case: &Case, catalog: &Catalog, runs: usize) -> String {
     let gray = intake(&case.jpeg, LIMITS).unwrap().gray;
     let baseline = |decimate: f32| {
-        let mut detector = AprilTagDetector::new(DetectorConfig {
+        AprilTagDetector::new(DetectorConfig {
             decimate,
             ..DetectorConfig::default()
         })
-        .unwrap();
-        let found: Vec<_> = detector.detect(&gray).iter().map(|d| d.corners).collect();
-        (time(runs, || drop(detector.detect(&gray))), found)
+        .unwrap()
     };
-    let (c1, found1) = baseline(1.0);
-    let (c2, _) = baseline(2.0);
+    let (mut c1, mut c2) = (baseline(1.0), baseline(2.0));
+    let found1: Vec<_> = c1.detect(&gray).iter().map(|d| d.corners).collect();
+    drop(c2.detect(&gray));
 
     let mut detectors = Detectors::new(FamilyLimits::only("tag36h11", 2));
+    // The same on two threads, as a worker runs it while the other is idle (its own
+    // detectors, so that neither rebuilds the C library's thread pool between rounds).
+    let mut lent_detectors = Detectors::new(FamilyLimits::only("tag36h11", 2));
+    lent_detectors.set_threads(2);
     // Not timed: the first use builds the detector's decode table, as a worker does once.
     drop(identify_once(case, catalog, &mut detectors));
+    drop(identify_once(case, catalog, &mut lent_detectors));
     let mut stages: HashMap<String, Vec<f64>> = HashMap::new();
-    let mut totals = Vec::new();
+    let (mut totals, mut lent, mut c1_ms, mut c2_ms) =
+        (Vec::new(), Vec::new(), Vec::new(), Vec::new());
     let mut found = Vec::new();
     let mut status = String::new();
     let mut passes = Vec::new();
     for _ in 0..runs {
+        c1_ms.push(time(|| drop(c1.detect(&gray))));
+        c2_ms.push(time(|| drop(c2.detect(&gray))));
         let start = Instant::now();
         let done = identify_once(case, catalog, &mut detectors);
         totals.push(start.elapsed().as_secs_f64() * 1e3);
+        lent.push(time(|| {
+            drop(identify_once(case, catalog, &mut lent_detectors))
+        }));
         let answer = serde_json::to_value(&done.answer).unwrap();
         for (stage, t) in answer["timings_ms"].as_object().unwrap() {
             stages
@@ -329,9 +337,7 @@ fn run_case(case: &Case, catalog: &Catalog, runs: usize) -> String {
             answer["chain"].as_str().unwrap_or("")
         );
     }
-    // The same with the detector on two threads, as a worker runs it when the other is idle.
-    detectors.set_threads(2);
-    let lent = time(runs, || drop(identify_once(case, catalog, &mut detectors)));
+    let (lent, c1, c2) = (median(lent), median(c1_ms), median(c2_ms));
     let stage = |name: &str| stages.get(name).map_or(0.0, |v| median(v.clone()));
     let total = median(totals);
     let (recall, mean, max) = score(&found, &case.expected);
@@ -396,7 +402,7 @@ fn main() {
     real_photos.sort();
 
     println!(
-        "one thread, medians of {runs} runs, milliseconds; C dec 1 / dec 2: the C detector alone on the decoded image, same run"
+        "one thread, medians of {runs} runs, milliseconds; C dec 1 / dec 2: the C detector alone on the decoded image; each run times every column in turn"
     );
     println!(
         "recall: of the expected tags, found by the answer's path (in brackets: by the C detector at decimate 1)"
