@@ -53,14 +53,11 @@ pub async fn prepare(settings: Settings) -> anyhow::Result<http::AppState> {
     }
     db::identifications::purge_expired_photos(&pool).await?;
     db::scans::close_idle(&pool, settings.scan_idle_s).await?;
-    let workers = Arc::new(
-        workers::WorkerPool::new(
-            settings.worker_count(),
-            settings.queue_depth,
-            &settings.tag_families,
-        )
-        .lending(settings.lend_idle_cores),
-    );
+    let workers = Arc::new(workers::WorkerPool::new(
+        settings.worker_count(),
+        settings.queue_depth,
+        &settings.tag_families,
+    ));
     let keys_made = db::keys::any(&pool).await?;
     let loopback = settings.listen.ip().is_loopback();
     let first_key = format!(

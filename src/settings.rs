@@ -71,17 +71,6 @@ pub struct Settings {
     #[arg(long, env = "CHAINSIGHT_WORKERS")]
     pub workers: Option<usize>,
 
-    /// Let a job's detection use the cores of the workers idle when it starts (the C
-    /// detector's own threads). Whether that pays depends on the host (README, *Performance*).
-    #[arg(
-        long,
-        env = "CHAINSIGHT_LEND_IDLE_CORES",
-        default_value_t = true,
-        action = clap::ArgAction::Set,
-        value_name = "BOOL"
-    )]
-    pub lend_idle_cores: bool,
-
     /// Photos that may wait for a worker; past that a request gets 503 with Retry-After.
     #[arg(long, env = "CHAINSIGHT_QUEUE_DEPTH", default_value_t = 8)]
     pub queue_depth: usize,

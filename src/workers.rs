@@ -62,8 +62,6 @@ pub struct WorkerPool {
     mean_us: Arc<AtomicU64>,
     /// Jobs a worker is running now.
     running: Arc<AtomicUsize>,
-    /// Whether idle workers lend a job their cores (see [`WorkerPool::lending`]).
-    lend: bool,
 }
 
 impl WorkerPool {
@@ -97,17 +95,7 @@ impl WorkerPool {
             capacity: workers + queue,
             mean_us: Arc::new(AtomicU64::new(500_000)),
             running: Arc::new(AtomicUsize::new(0)),
-            lend: true,
         }
-    }
-
-    /// Whether a job's detection may use the cores of the workers idle when it starts (the C
-    /// library's own threads; the default). Whether that pays depends on the host: on a busy
-    /// shared one, waking the idle core at each of the library's stages can cost a short
-    /// reading more than it saves (README, *Performance*).
-    pub fn lending(mut self, lend: bool) -> Self {
-        self.lend = lend;
-        self
     }
 
     pub fn workers(&self) -> usize {
@@ -172,7 +160,7 @@ impl WorkerPool {
             mean_us: self.mean_us.clone(),
             running: self.running.clone(),
             admitted: self.admitted.clone(),
-            lenders: if self.lend { self.workers } else { 1 },
+            workers: self.workers,
         })
     }
     /// Closes the queue and waits for the threads to finish every job already in it.
@@ -197,9 +185,7 @@ pub struct Reservation {
     mean_us: Arc<AtomicU64>,
     running: Arc<AtomicUsize>,
     admitted: Arc<AtomicUsize>,
-    /// Workers whose cores the job may use: all of them, or only its own when the pool does
-    /// not lend.
-    lenders: usize,
+    workers: usize,
 }
 
 impl Reservation {
@@ -216,7 +202,7 @@ impl Reservation {
             mean_us,
             running,
             admitted,
-            lenders,
+            workers,
         } = self;
         let cancel = Cancel::default();
         let guard = CancelOnDrop(cancel.clone());
@@ -229,7 +215,7 @@ impl Reservation {
             let start = Instant::now();
             running.fetch_add(1, Ordering::AcqRel);
             // Workers with nothing to do lend this job their cores (none when jobs wait).
-            let idle = lenders.saturating_sub(admitted.load(Ordering::Acquire));
+            let idle = workers.saturating_sub(admitted.load(Ordering::Acquire));
             worker.detectors.set_threads(1 + idle);
             let outcome = std::panic::catch_unwind(AssertUnwindSafe(|| job(worker, &cancel)));
             running.fetch_sub(1, Ordering::AcqRel);
@@ -299,17 +285,6 @@ mod tests {
             lent.iter().all(|&t| t <= 3) && lent.contains(&1),
             "{lent:?}"
         );
-        pool.shutdown();
-    }
-
-    #[tokio::test]
-    async fn a_pool_that_does_not_lend_keeps_a_lone_job_to_its_own_thread() {
-        let pool = WorkerPool::new(3, 4, &FamilyLimits::default()).lending(false);
-        let lone = pool
-            .run(Duration::from_secs(5), |w, _| w.detectors.threads())
-            .await
-            .unwrap();
-        assert_eq!(lone, 1, "the two idle workers lend nothing");
         pool.shutdown();
     }
 
