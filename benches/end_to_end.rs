@@ -278,9 +278,8 @@ fn passes_row(label: &str, passes: &[Vec<DetectionPass>]) -> String {
 
 /// Runs the case and prints its row of the main table; returns its row of the passes table.
 /// Each of the `runs` rounds times everything the row compares, one after the other (the C
-/// detector at decimate 1 and 2, the pipeline on one thread and on two), so that a machine
-/// that grows busier or quieter during the row moves all of its columns alike and the ratios
-/// hold.
+/// detector at decimate 1 and 2, then the pipeline), so that a machine that grows busier or
+/// quieter during the row moves all of its columns alike and the ratios hold.
 fn run_case(case: &Case, catalog: &Catalog, runs: usize) -> String {
     let gray = intake(&case.jpeg, LIMITS).unwrap().gray;
     let baseline = |decimate: f32| {
@@ -295,16 +294,10 @@ fn run_case(case: &Case, catalog: &Catalog, runs: usize) -> String {
     drop(c2.detect(&gray));
 
     let mut detectors = Detectors::new(FamilyLimits::only("tag36h11", 2));
-    // The same on two threads, as a worker runs it while the other is idle (its own
-    // detectors, so that neither rebuilds the C library's thread pool between rounds).
-    let mut lent_detectors = Detectors::new(FamilyLimits::only("tag36h11", 2));
-    lent_detectors.set_threads(2);
     // Not timed: the first use builds the detector's decode table, as a worker does once.
     drop(identify_once(case, catalog, &mut detectors));
-    drop(identify_once(case, catalog, &mut lent_detectors));
     let mut stages: HashMap<String, Vec<f64>> = HashMap::new();
-    let (mut totals, mut lent, mut c1_ms, mut c2_ms) =
-        (Vec::new(), Vec::new(), Vec::new(), Vec::new());
+    let (mut totals, mut c1_ms, mut c2_ms) = (Vec::new(), Vec::new(), Vec::new());
     let mut found = Vec::new();
     let mut status = String::new();
     let mut passes = Vec::new();
@@ -314,9 +307,6 @@ fn run_case(case: &Case, catalog: &Catalog, runs: usize) -> String {
         let start = Instant::now();
         let done = identify_once(case, catalog, &mut detectors);
         totals.push(start.elapsed().as_secs_f64() * 1e3);
-        lent.push(time(|| {
-            drop(identify_once(case, catalog, &mut lent_detectors))
-        }));
         let answer = serde_json::to_value(&done.answer).unwrap();
         for (stage, t) in answer["timings_ms"].as_object().unwrap() {
             stages
@@ -337,21 +327,20 @@ fn run_case(case: &Case, catalog: &Catalog, runs: usize) -> String {
             answer["chain"].as_str().unwrap_or("")
         );
     }
-    let (lent, c1, c2) = (median(lent), median(c1_ms), median(c2_ms));
+    let (c1, c2) = (median(c1_ms), median(c2_ms));
     let stage = |name: &str| stages.get(name).map_or(0.0, |v| median(v.clone()));
     let total = median(totals);
     let (recall, mean, max) = score(&found, &case.expected);
     let (recall1, ..) = score(&found1, &case.expected);
     let from_full = against_full_resolution(&found, &found1);
     println!(
-        "| {} | {:.1} | {:.1} | {:.1} | {:.1} | **{:.1}** | {:.1} | {:.1} | {:.1} | {:.2} | {:.0} % ({:.0} %) | {:.3} / {:.2} | {} | {} |",
+        "| {} | {:.1} | {:.1} | {:.1} | {:.1} | **{:.1}** | {:.1} | {:.1} | {:.2} | {:.0} % ({:.0} %) | {:.3} / {:.2} | {} | {} |",
         case.label,
         stage("decode"),
         stage("detect"),
         stage("pose"),
         stage("chain"),
         total,
-        lent,
         c1,
         c2,
         total / c2,
@@ -411,11 +400,9 @@ fn main() {
     // `--chain-only`: just the growth table below (for profiling the chain stage).
     if !std::env::args().any(|a| a == "--chain-only") {
         println!(
-            "| scene | decode | detect | pose | chain | total | total, detector on 2 threads | C dec 1 | C dec 2 | total / C dec 2 | recall | corner error mean / max px | tags of C dec 1 found / largest corner distance px | answer |"
+            "| scene | decode | detect | pose | chain | total | C dec 1 | C dec 2 | total / C dec 2 | recall | corner error mean / max px | tags of C dec 1 found / largest corner distance px | answer |"
         );
-        println!(
-            "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"
-        );
+        println!("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |");
         // Each scene built only when wanted (`--only`): a render takes a while, far longer under
         // a profiler.
         let wanted = |label: &str| only.as_ref().is_none_or(|o| label.contains(o.as_str()));

@@ -70,8 +70,6 @@ fn identify(
     let families = FamilyLimits::only(&config.family, config.max_hamming);
     families.table_bytes().map_err(|e| anyhow::anyhow!(e))?;
     let mut detectors = Detectors::new(families);
-    // Nothing else runs here: detection may use every core.
-    detectors.set_threads(std::thread::available_parallelism().map_or(1, |n| n.get()));
     let mut context = Context {
         catalog,
         inventory,

@@ -159,8 +159,6 @@ impl WorkerPool {
             sender,
             mean_us: self.mean_us.clone(),
             running: self.running.clone(),
-            admitted: self.admitted.clone(),
-            workers: self.workers,
         })
     }
     /// Closes the queue and waits for the threads to finish every job already in it.
@@ -184,8 +182,6 @@ pub struct Reservation {
     sender: crossbeam_channel::Sender<Job>,
     mean_us: Arc<AtomicU64>,
     running: Arc<AtomicUsize>,
-    admitted: Arc<AtomicUsize>,
-    workers: usize,
 }
 
 impl Reservation {
@@ -201,8 +197,6 @@ impl Reservation {
             sender,
             mean_us,
             running,
-            admitted,
-            workers,
         } = self;
         let cancel = Cancel::default();
         let guard = CancelOnDrop(cancel.clone());
@@ -214,9 +208,6 @@ impl Reservation {
             }
             let start = Instant::now();
             running.fetch_add(1, Ordering::AcqRel);
-            // Workers with nothing to do lend this job their cores (none when jobs wait).
-            let idle = workers.saturating_sub(admitted.load(Ordering::Acquire));
-            worker.detectors.set_threads(1 + idle);
             let outcome = std::panic::catch_unwind(AssertUnwindSafe(|| job(worker, &cancel)));
             running.fetch_sub(1, Ordering::AcqRel);
             if outcome.is_err() {
@@ -245,48 +236,6 @@ impl Reservation {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[tokio::test]
-    async fn a_lone_job_borrows_the_idle_workers_threads_and_a_busy_pool_lends_none() {
-        let pool = Arc::new(WorkerPool::new(3, 4, &FamilyLimits::default()));
-        let second = Duration::from_secs(5);
-        let lone = pool
-            .run(second, |w, _| w.detectors.threads())
-            .await
-            .unwrap();
-        assert_eq!(lone, 3, "two idle workers lend theirs");
-        // Three jobs that hold their workers until released: the pool is full of work.
-        let (release, hold) = crossbeam_channel::bounded::<()>(0);
-        let mut held = Vec::new();
-        for _ in 0..3 {
-            let (pool, hold) = (pool.clone(), hold.clone());
-            held.push(tokio::spawn(async move {
-                pool.run(second, move |w, _| {
-                    let threads = w.detectors.threads();
-                    let _ = hold.recv();
-                    threads
-                })
-                .await
-                .unwrap()
-            }));
-        }
-        while pool.running() < 3 {
-            tokio::time::sleep(Duration::from_millis(5)).await;
-        }
-        for _ in 0..3 {
-            release.send(()).unwrap();
-        }
-        let mut lent = Vec::new();
-        for job in held {
-            lent.push(job.await.unwrap());
-        }
-        // The first may have started before the others were admitted; the last saw them all.
-        assert!(
-            lent.iter().all(|&t| t <= 3) && lent.contains(&1),
-            "{lent:?}"
-        );
-        pool.shutdown();
-    }
 
     #[tokio::test]
     async fn a_full_pool_refuses_at_once_and_a_late_job_frees_its_slot() {

@@ -276,7 +276,6 @@ pub trait TagDetector {
 pub struct AprilTagDetector {
     detector: apriltag::Detector,
     config: DetectorConfig,
-    threads: u8,
 }
 
 impl AprilTagDetector {
@@ -293,11 +292,18 @@ impl AprilTagDetector {
             .add_family_bits(family, config.max_hamming as usize)
             .build()
             .map_err(|e| DetectorError::Invalid(e.to_string()))?;
+        // One thread, always: the C library's thread pool is not safe to use here. Its
+        // threads start on tasks as soon as they see them, and when a pool is made (at the
+        // first detection, and again whenever the thread count changes) a new thread can take
+        // a task from the list while the caller is still adding tasks, growing (and so moving)
+        // the list under it: the thread then calls through a stale pointer. A probe that
+        // changed the count between detections of a 64 × 64 image crashed the process with
+        // SIGSEGV within 100–200 changes, every time (2026-12-23). With one thread the library
+        // makes no threads and runs every task on the caller's.
         detector.set_thread_number(1);
         let mut built = AprilTagDetector {
             detector,
             config: config.clone(),
-            threads: 1,
         };
         built.configure(&config);
         Ok(built)
@@ -351,16 +357,6 @@ impl AprilTagDetector {
 
     pub fn config(&self) -> &DetectorConfig {
         &self.config
-    }
-
-    /// Threads for the next detections (the C library's own pool, rebuilt only when the
-    /// number changes).
-    pub fn set_threads(&mut self, threads: u8) {
-        let threads = threads.max(1);
-        if threads != self.threads {
-            self.detector.set_thread_number(threads);
-            self.threads = threads;
-        }
     }
 }
 
@@ -426,7 +422,7 @@ impl AprilTagDetector {
     }
 }
 
-/// One order whatever the number of threads the C library split the image over.
+/// One order, by ID and then position, whatever order the C library's clusters gave.
 fn sort_detections(found: &mut [Detection]) {
     found.sort_by(|a, b| {
         (a.id, a.center[1], a.center[0])
@@ -447,28 +443,12 @@ impl TagDetector for AprilTagDetector {
 pub struct Detectors {
     limits: FamilyLimits,
     built: Vec<Option<AprilTagDetector>>,
-    /// Threads the next detection may use (1 unless the pool has idle workers).
-    threads: u8,
 }
 
 impl Detectors {
     pub fn new(limits: FamilyLimits) -> Self {
         let built = limits.families().iter().map(|_| None).collect();
-        Detectors {
-            limits,
-            built,
-            threads: 1,
-        }
-    }
-
-    /// Lends the next detections `threads` threads: a worker sets this from the idle workers
-    /// when its job starts, so a lone photo is not held to one core while others sit idle.
-    pub fn set_threads(&mut self, threads: usize) {
-        self.threads = threads.clamp(1, u8::MAX as usize) as u8;
-    }
-
-    pub fn threads(&self) -> usize {
-        usize::from(self.threads)
+        Detectors { limits, built }
     }
 
     /// The same configuration with nothing built yet (after a panic left a detector suspect).
@@ -496,7 +476,6 @@ impl Detectors {
         }
         let detector = slot.as_mut().expect("just built");
         detector.configure(config);
-        detector.set_threads(self.threads);
         Ok(detector)
     }
 }
@@ -510,46 +489,6 @@ impl Default for Detectors {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn detection_split_over_threads_finds_the_same_tags_at_the_same_corners() {
-        let dir =
-            std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/apriltag-photos");
-        let mut one = Detectors::default();
-        let mut three = Detectors::default();
-        three.set_threads(3);
-        let config = DetectorConfig {
-            decimate: 1.0,
-            ..DetectorConfig::default()
-        };
-        let mut photos = 0;
-        for entry in std::fs::read_dir(dir).unwrap() {
-            let path = entry.unwrap().path();
-            if path.extension().is_none_or(|e| e != "jpg") {
-                continue;
-            }
-            photos += 1;
-            let gray = image::open(&path).unwrap().to_luma8();
-            let a = one.get(&config).unwrap().detect(&gray);
-            let b = three.get(&config).unwrap().detect(&gray);
-            assert!(a.len() >= 10, "{}: {} tags", path.display(), a.len());
-            assert_eq!(a.len(), b.len(), "{}", path.display());
-            for (x, y) in a.iter().zip(&b) {
-                assert_eq!(x.id, y.id);
-                for k in 0..4 {
-                    let d = (x.corners[k][0] - y.corners[k][0])
-                        .hypot(x.corners[k][1] - y.corners[k][1]);
-                    assert!(
-                        d < 0.1,
-                        "{}: corner {k} of tag {} moved {d} px",
-                        path.display(),
-                        x.id
-                    );
-                }
-            }
-        }
-        assert_eq!(photos, 3);
-    }
 
     #[test]
     fn decode_tables_are_sized_as_the_c_library_sizes_them() {
