@@ -7,6 +7,17 @@ use super::{Error, Result, module_types, modules};
 use crate::catalog::{ModuleKind, TagSlot};
 use crate::pipeline::lookup::{ModuleStatus, Resolved, TagInventory};
 
+/// The columns [`resolved_rows`] reads: each tag with its module and its module's type, in one
+/// query: the pipeline's lookup waits on it from a worker thread three times a photo, and a
+/// query per type had made 18 of an identification's 28.
+macro_rules! resolved_select {
+    () => {
+        "SELECT t.tag_id, t.slot, m.serial, m.type_code, m.status, m.bus_id, mt.geometry
+         FROM tags t JOIN modules m ON m.id = t.module_id
+         JOIN module_types mt ON mt.code = m.type_code"
+    };
+}
+
 #[derive(Debug, Clone, Serialize)]
 pub struct TypeSummary {
     pub code: String,
@@ -64,16 +75,15 @@ pub async fn resolve(
     ids: &[u32],
 ) -> Result<std::collections::HashMap<u32, Resolved>> {
     let list = serde_json::to_string(ids).expect("a list of integers serialises");
-    let rows = sqlx::query(
-        "SELECT t.tag_id, t.slot, m.serial, m.type_code, m.status, m.bus_id FROM tags t
-         JOIN modules m ON m.id = t.module_id
-         WHERE t.family = ? AND t.tag_id IN (SELECT value FROM json_each(?))",
-    )
+    let rows = sqlx::query(concat!(
+        resolved_select!(),
+        " WHERE t.family = ? AND t.tag_id IN (SELECT value FROM json_each(?))"
+    ))
     .bind(family)
     .bind(list)
     .fetch_all(pool)
     .await?;
-    resolved_rows(pool, rows).await
+    resolved_rows(rows)
 }
 
 /// Every tag of one family on the modules `serials` names, by ID.
@@ -83,21 +93,19 @@ pub async fn tags_of(
     serials: &[&str],
 ) -> Result<std::collections::HashMap<u32, Resolved>> {
     let list = serde_json::to_string(serials).expect("a list of strings serialises");
-    let rows = sqlx::query(
-        "SELECT t.tag_id, t.slot, m.serial, m.type_code, m.status, m.bus_id FROM tags t
-         JOIN modules m ON m.id = t.module_id
-         WHERE t.family = ? AND m.serial IN (SELECT value FROM json_each(?))",
-    )
+    let rows = sqlx::query(concat!(
+        resolved_select!(),
+        " WHERE t.family = ? AND m.serial IN (SELECT value FROM json_each(?))"
+    ))
     .bind(family)
     .bind(list)
     .fetch_all(pool)
     .await?;
-    resolved_rows(pool, rows).await
+    resolved_rows(rows)
 }
 
-/// Tag rows (tag_id, slot, serial, type_code, status, bus_id) with their slots' geometry.
-async fn resolved_rows(
-    pool: &SqlitePool,
+/// Tag rows ([`resolved_select`]) with their slots' geometry.
+fn resolved_rows(
     rows: Vec<sqlx::sqlite::SqliteRow>,
 ) -> Result<std::collections::HashMap<u32, Resolved>> {
     let mut types = std::collections::HashMap::new();
@@ -105,13 +113,14 @@ async fn resolved_rows(
     for row in rows {
         let type_code: String = row.try_get("type_code")?;
         if !types.contains_key(&type_code) {
+            let geometry: String = row.try_get("geometry")?;
             types.insert(
                 type_code.clone(),
-                module_types::get(pool, &type_code).await?,
+                module_types::spec_from_geometry(&geometry)?,
             );
         }
         let slot_name: String = row.try_get("slot")?;
-        let Some(slot) = types[&type_code].spec.tag_slot(&slot_name).cloned() else {
+        let Some(slot) = types[&type_code].tag_slot(&slot_name).cloned() else {
             continue;
         };
         let status: String = row.try_get("status")?;
