@@ -358,6 +358,15 @@ impl AprilTagDetector {
     pub fn config(&self) -> &DetectorConfig {
         &self.config
     }
+
+    /// The C library's thread count (`nthreads`), read as [`Self::quad_thresholds`] reads its
+    /// fields.
+    #[cfg(test)]
+    fn library_threads(&mut self) -> std::os::raw::c_int {
+        // SAFETY: as in `quad_thresholds`.
+        let raw = unsafe { std::ptr::read(&self.detector) }.into_raw();
+        unsafe { (*raw.as_ptr()).nthreads }
+    }
 }
 
 impl AprilTagDetector {
@@ -489,6 +498,24 @@ impl Default for Detectors {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_c_detector_runs_on_the_callers_thread_alone() {
+        // See `AprilTagDetector::new`: a pool with threads is not safe to make.
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("tests/data/apriltag-photos/34139872896_defdb2f8d9_c.jpg");
+        let gray = image::open(path).unwrap().to_luma8();
+        let mut detectors = Detectors::default();
+        for decimate in [1.0, 2.0] {
+            let config = DetectorConfig {
+                decimate,
+                ..DetectorConfig::default()
+            };
+            let detector = detectors.get(&config).unwrap();
+            assert!(!detector.detect(&gray).is_empty());
+            assert_eq!(detector.library_threads(), 1);
+        }
+    }
 
     #[test]
     fn decode_tables_are_sized_as_the_c_library_sizes_them() {
