@@ -348,24 +348,26 @@ impl AprilTagDetector {
     /// only all at once through `set_thresholds`, which writes its opposite-angle setting in
     /// radians where the C field holds a cosine (so it would change the corner check).
     fn quad_thresholds(&mut self) -> &mut apriltag_sys::apriltag_quad_thresh_params {
+        &mut self.library().qtp
+    }
+
+    /// The C detector itself, for the fields apriltag 0.4 does not reach.
+    fn library(&mut self) -> &mut apriltag_sys::apriltag_detector {
         // SAFETY: `ptr::read` copies the detector's handle and `into_raw` keeps that copy from
         // being dropped, so the C detector stays owned by `self.detector` alone, which `&mut
         // self` borrows exclusively for as long as the fields are borrowed.
         let raw = unsafe { std::ptr::read(&self.detector) }.into_raw();
-        unsafe { &mut (*raw.as_ptr()).qtp }
+        unsafe { &mut *raw.as_ptr() }
     }
 
     pub fn config(&self) -> &DetectorConfig {
         &self.config
     }
 
-    /// The C library's thread count (`nthreads`), read as [`Self::quad_thresholds`] reads its
-    /// fields.
+    /// The C library's thread count (`nthreads`).
     #[cfg(test)]
     fn library_threads(&mut self) -> std::os::raw::c_int {
-        // SAFETY: as in `quad_thresholds`.
-        let raw = unsafe { std::ptr::read(&self.detector) }.into_raw();
-        unsafe { (*raw.as_ptr()).nthreads }
+        self.library().nthreads
     }
 }
 
