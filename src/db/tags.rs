@@ -7,7 +7,7 @@ use super::{Error, Result, module_types, modules};
 use crate::catalog::{ModuleKind, TagSlot};
 use crate::pipeline::lookup::{ModuleStatus, Resolved, TagInventory};
 
-/// The columns [`resolved_rows`] reads: each tag with its module and its module's type, in one
+/// The columns [`resolved`] reads: each tag with its module and its module's type, in one
 /// query: the pipeline's lookup waits on it from a worker thread three times a photo, and a
 /// query per type had made 18 of an identification's 28.
 macro_rules! resolved_select {
@@ -75,15 +75,16 @@ pub async fn resolve(
     ids: &[u32],
 ) -> Result<std::collections::HashMap<u32, Resolved>> {
     let list = serde_json::to_string(ids).expect("a list of integers serialises");
-    let rows = sqlx::query(concat!(
-        resolved_select!(),
-        " WHERE t.family = ? AND t.tag_id IN (SELECT value FROM json_each(?))"
-    ))
-    .bind(family)
-    .bind(list)
-    .fetch_all(pool)
-    .await?;
-    resolved_rows(rows)
+    resolved(
+        pool,
+        concat!(
+            resolved_select!(),
+            " WHERE t.family = ? AND t.tag_id IN (SELECT value FROM json_each(?))"
+        ),
+        family,
+        list,
+    )
+    .await
 }
 
 /// Every tag of one family on the modules `serials` names, by ID.
@@ -93,21 +94,31 @@ pub async fn tags_of(
     serials: &[&str],
 ) -> Result<std::collections::HashMap<u32, Resolved>> {
     let list = serde_json::to_string(serials).expect("a list of strings serialises");
-    let rows = sqlx::query(concat!(
-        resolved_select!(),
-        " WHERE t.family = ? AND m.serial IN (SELECT value FROM json_each(?))"
-    ))
-    .bind(family)
-    .bind(list)
-    .fetch_all(pool)
-    .await?;
-    resolved_rows(rows)
+    resolved(
+        pool,
+        concat!(
+            resolved_select!(),
+            " WHERE t.family = ? AND m.serial IN (SELECT value FROM json_each(?))"
+        ),
+        family,
+        list,
+    )
+    .await
 }
 
-/// Tag rows ([`resolved_select`]) with their slots' geometry.
-fn resolved_rows(
-    rows: Vec<sqlx::sqlite::SqliteRow>,
+/// The tags `query` ([`resolved_select`] and a filter on the family and a JSON `list`) finds,
+/// with their slots' geometry.
+async fn resolved(
+    pool: &SqlitePool,
+    query: &'static str,
+    family: &str,
+    list: String,
 ) -> Result<std::collections::HashMap<u32, Resolved>> {
+    let rows = sqlx::query(query)
+        .bind(family)
+        .bind(list)
+        .fetch_all(pool)
+        .await?;
     let mut types = std::collections::HashMap::new();
     let mut out = std::collections::HashMap::new();
     for row in rows {
