@@ -1,15 +1,29 @@
 //! A bounded load generator against the live service on loopback (a real server over a fresh
-//! SQLite file, in this process): photos per second with one worker and with two, then twice
-//! the sustainable rate offered open-loop to two workers, with the latency of the admitted
-//! photos against the bound (queue depth + 1) × service time and the share refused with 503.
+//! SQLite file, in the same process as its generator): photos per second with N workers on N
+//! cores, for N = 1 and 2, then twice the sustainable rate offered open-loop to two workers on
+//! two cores, with the latency of the admitted photos against the bound (queue depth + 1) ×
+//! service time and the share refused with 503.
 //!
-//! `cargo bench --bench load` (`-- --seconds S` per phase, default 15). The photo is
-//! `examples/fig8a-manipulator.jpg` (1280 × 960), identified in full and stored each time.
+//! Each phase runs in a process of its own, pinned to its N cores before any thread starts, so
+//! that every thread of it (HTTP, SQLite, the generator, the workers) shares those N cores. One
+//! worker's rate is also measured on every core, as the service runs by default, to show how
+//! much the work outside the worker takes, and, as the machine's own scaling, decode + detect
+//! alone in one thread on one core and in two on two.
+//!
+//! `cargo bench --bench load` (`-- --seconds S` per phase, default 5; `--rounds R`, default 3;
+//! the open loop runs 3 S). The photo is `examples/fig8a-manipulator.jpg` (1280 × 960),
+//! identified in full and stored each time.
 
+use std::collections::HashMap;
 use std::sync::Arc;
 use std::time::{Duration, Instant};
 
 use chainsight::Settings;
+use chainsight::model::Catalog;
+use chainsight::pipeline::detect::{Detectors, FamilyLimits};
+use chainsight::pipeline::intake::Limits;
+use chainsight::pipeline::lookup::{Resolved, TagInventory};
+use chainsight::pipeline::{self, Cancel, Context, PhotoOptions, View};
 use tokio::sync::Semaphore;
 
 const FX: &str = "1171.5121418959693";
@@ -119,39 +133,190 @@ fn percentile(sorted: &[f64], p: f64) -> f64 {
     sorted[((sorted.len() as f64 - 1.0) * p).round() as usize]
 }
 
-#[tokio::main]
-async fn main() {
-    let seconds: f64 = std::env::args()
-        .skip_while(|a| a != "--seconds")
+/// The first `cores` CPUs this process may run on become the only ones it, and every thread
+/// it starts later, may run on. Linux only; elsewhere the phase runs unpinned and says so.
+#[cfg(target_os = "linux")]
+fn pin_to_cores(cores: usize) -> Result<String, String> {
+    // SAFETY: `set` is a plain bit set that the two calls read and write within its size.
+    unsafe {
+        let mut set: libc::cpu_set_t = std::mem::zeroed();
+        let size = std::mem::size_of::<libc::cpu_set_t>();
+        if libc::sched_getaffinity(0, size, &mut set) != 0 {
+            return Err(std::io::Error::last_os_error().to_string());
+        }
+        let allowed: Vec<usize> = (0..libc::CPU_SETSIZE as usize)
+            .filter(|&c| libc::CPU_ISSET(c, &set))
+            .collect();
+        if allowed.len() < cores {
+            return Err(format!(
+                "{cores} cores asked for, {} allowed",
+                allowed.len()
+            ));
+        }
+        let mut pinned: libc::cpu_set_t = std::mem::zeroed();
+        for &c in &allowed[..cores] {
+            libc::CPU_SET(c, &mut pinned);
+        }
+        if libc::sched_setaffinity(0, size, &pinned) != 0 {
+            return Err(std::io::Error::last_os_error().to_string());
+        }
+        Ok(format!("{:?}", &allowed[..cores]))
+    }
+}
+
+#[cfg(not(target_os = "linux"))]
+fn pin_to_cores(_cores: usize) -> Result<String, String> {
+    Ok("unpinned (not Linux)".into())
+}
+
+fn arg<T: std::str::FromStr>(name: &str) -> Option<T> {
+    std::env::args()
+        .skip_while(|a| a != name)
         .nth(1)
         .and_then(|n| n.parse().ok())
-        .unwrap_or(15.0);
-    let photo = Arc::new(
+}
+
+fn read_photo() -> Arc<Vec<u8>> {
+    Arc::new(
         std::fs::read(concat!(
             env!("CARGO_MANIFEST_DIR"),
             "/examples/fig8a-manipulator.jpg"
         ))
         .unwrap(),
-    );
-    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
-    println!("{cores} cores; {seconds} s per phase; photo 1280 × 960 JPEG, full identify, stored");
+    )
+}
 
-    let one = throughput(1, seconds, &photo).await;
-    let two = throughput(2, seconds, &photo).await;
-    println!(
-        "1 worker: {one:.2} photos/s; 2 workers: {two:.2} photos/s = {:.2} × one worker",
-        two / one
-    );
+/// One phase in this process, after pinning: prints `rate R` (closed loop) or the open loop's
+/// report lines.
+fn phase(kind: &str, cores: Option<usize>) {
+    if let Some(cores) = cores {
+        match pin_to_cores(cores) {
+            Ok(on) => eprintln!("  (phase {kind} pinned to cores {on})"),
+            Err(e) => panic!("cannot pin the phase to {cores} cores: {e}"),
+        }
+    }
+    // Built after pinning, so its threads (and every later one) keep to the pinned cores;
+    // its worker count follows the cores it may use.
+    let runtime = tokio::runtime::Builder::new_multi_thread()
+        .enable_all()
+        .build()
+        .unwrap();
+    let seconds: f64 = arg("--seconds").unwrap_or(15.0);
+    let workers: usize = arg("--workers").unwrap_or(1);
+    let photo = read_photo();
+    if kind == "compute" {
+        println!("rate {}", compute(workers, seconds, &photo));
+        return;
+    }
+    runtime.block_on(async {
+        match kind {
+            "closed" => println!("rate {}", throughput(workers, seconds, &photo).await),
+            "open" => {
+                open_loop(
+                    workers,
+                    seconds,
+                    arg("--offered").unwrap(),
+                    arg("--service-ms").unwrap(),
+                    &photo,
+                )
+                .await
+            }
+            other => panic!("no phase `{other}`"),
+        }
+    });
+}
 
-    // Open loop at twice the two-worker rate: arrivals on a fixed clock, not on answers.
-    let workers = 2;
+/// The machine's own scaling, for comparison: `threads` threads each decoding and detecting the
+/// photo through the pipeline's `detections` entry (no HTTP, no SQLite, no thread hand-offs)
+/// for `seconds`. Photos per second.
+fn compute(threads: usize, seconds: f64, photo: &Arc<Vec<u8>>) -> f64 {
+    let options = PhotoOptions {
+        fx: FX.parse().ok(),
+        ..PhotoOptions::default()
+    };
+    let until = Instant::now() + Duration::from_secs_f64(seconds);
+    let start = Instant::now();
+    let done: usize = std::thread::scope(|scope| {
+        let runs: Vec<_> = (0..threads)
+            .map(|_| {
+                let (photo, options) = (photo.clone(), options.clone());
+                scope.spawn(move || {
+                    let mut detectors = Detectors::new(FamilyLimits::only("tag36h11", 2));
+                    let (catalog, inventory) =
+                        (Catalog::new([], []), HashMap::<u32, Resolved>::new());
+                    let mut once = || {
+                        let mut context = Context {
+                            catalog: &catalog,
+                            inventory: &inventory as &dyn TagInventory,
+                            limits: Limits {
+                                max_bytes: 1 << 28,
+                                max_pixels: 1 << 28,
+                            },
+                            detectors: &mut detectors,
+                            cancel: &Cancel::default(),
+                        };
+                        let view = View::new(&photo, &options, None);
+                        pipeline::detections(&view, &options, &mut context).expect("detections")
+                    };
+                    drop(once()); // builds the decode table, as a worker does once
+                    let mut done = 0;
+                    while Instant::now() < until {
+                        drop(once());
+                        done += 1;
+                    }
+                    done
+                })
+            })
+            .collect();
+        runs.into_iter().map(|r| r.join().unwrap()).sum()
+    });
+    done as f64 / start.elapsed().as_secs_f64()
+}
+
+/// Runs a phase in a child process of this bench and returns what it printed.
+fn run_phase(args: &[String]) -> String {
+    let exe = std::env::current_exe().unwrap();
+    let out = std::process::Command::new(exe)
+        .args(args)
+        .stderr(std::process::Stdio::inherit())
+        .output()
+        .expect("the phase's process starts");
+    assert!(out.status.success(), "phase {args:?} failed");
+    String::from_utf8(out.stdout).unwrap()
+}
+
+fn phase_rate(kind: &str, workers: usize, cores: Option<usize>, seconds: f64) -> f64 {
+    let mut args = vec![
+        "--phase".to_string(),
+        kind.into(),
+        "--workers".into(),
+        workers.to_string(),
+        "--seconds".into(),
+        seconds.to_string(),
+    ];
+    if let Some(c) = cores {
+        args.extend(["--cores".into(), c.to_string()]);
+    }
+    let out = run_phase(&args);
+    out.lines()
+        .find_map(|l| l.strip_prefix("rate "))
+        .and_then(|r| r.parse().ok())
+        .expect("the phase prints its rate")
+}
+
+async fn open_loop(
+    workers: usize,
+    seconds: f64,
+    offered: f64,
+    service_ms: f64,
+    photo: &Arc<Vec<u8>>,
+) {
     let queue_depth = 8;
     let service = start(workers, queue_depth).await;
     let client = reqwest::Client::new();
     for _ in 0..2 * workers {
-        identify(&client, &service.base, &photo).await;
+        identify(&client, &service.base, photo).await;
     }
-    let offered = 2.0 * two;
     let interval = Duration::from_secs_f64(1.0 / offered);
     let count = (offered * seconds).round() as usize;
     let limit = Arc::new(Semaphore::new(MAX_IN_FLIGHT));
@@ -185,9 +350,8 @@ async fn main() {
         .filter(|o| o.status == 503 && o.retry_after)
         .count();
     let other = outcomes.len() - admitted.len() - busy;
-    // Each worker serves one photo in 1 / (one worker's rate); an admitted photo waits behind
-    // at most `queue_depth` others shared by `workers` workers, then is served.
-    let service_ms = 1e3 / one;
+    // An admitted photo waits behind at most `queue_depth` others shared by `workers`
+    // workers, then is served.
     let bound = (queue_depth as f64 + 1.0) * service_ms;
     println!(
         "offered {offered:.2} photos/s for {seconds} s to {workers} workers, queue depth {queue_depth}: \
@@ -201,4 +365,71 @@ async fn main() {
         percentile(&admitted, 0.99),
         admitted.last().copied().unwrap_or(f64::NAN)
     );
+}
+
+fn median(mut values: Vec<f64>) -> f64 {
+    values.sort_by(f64::total_cmp);
+    values[values.len() / 2]
+}
+
+fn main() {
+    if let Some(kind) = arg::<String>("--phase") {
+        return phase(&kind, arg("--cores"));
+    }
+    let seconds: f64 = arg("--seconds").unwrap_or(5.0);
+    let rounds: usize = arg("--rounds").unwrap_or(3).max(1);
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+    println!(
+        "{cores} cores; {rounds} rounds of {seconds} s phases, each phase in its own process; \
+         photo 1280 × 960 JPEG, full identify, stored"
+    );
+    // The phases of a round run one after the other, so a drift in the machine's speed over
+    // the run moves both sides of each round's ratio alike.
+    let (mut service, mut machine) = (Vec::new(), Vec::new());
+    let (mut one_on_one, mut two_on_two) = (Vec::new(), Vec::new());
+    for round in 1..=rounds {
+        let one = phase_rate("closed", 1, Some(1), seconds);
+        let two = phase_rate("closed", 2, Some(2), seconds);
+        let compute_one = phase_rate("compute", 1, Some(1), seconds);
+        let compute_two = phase_rate("compute", 2, Some(2), seconds);
+        println!(
+            "round {round}: service, 1 worker on 1 core {one:.2} photos/s, 2 workers on 2 cores \
+             {two:.2} = {:.2} ×; decode + detect alone (no HTTP, no SQLite), 1 thread on 1 core \
+             {compute_one:.2}, 2 threads on 2 cores {compute_two:.2} = {:.2} ×",
+            two / one,
+            compute_two / compute_one
+        );
+        service.push(two / one);
+        machine.push(compute_two / compute_one);
+        one_on_one.push(one);
+        two_on_two.push(two);
+    }
+    let (one, two) = (median(one_on_one), median(two_on_two));
+    println!(
+        "median of {rounds} rounds: 2 workers on 2 cores = {:.2} × one worker on one core \
+         ({one:.2} and {two:.2} photos/s); the machine's own scaling {:.2} ×",
+        median(service),
+        median(machine)
+    );
+    let one_on_all = phase_rate("closed", 1, None, seconds);
+    println!(
+        "1 worker on all {cores} cores: {one_on_all:.2} photos/s (the work outside the worker runs on the other cores)"
+    );
+    // Open loop at twice the two-worker rate, arrivals on a fixed clock, not on answers. The
+    // service time is one worker's time per photo with its core to itself.
+    let report = run_phase(&[
+        "--phase".into(),
+        "open".into(),
+        "--workers".into(),
+        "2".into(),
+        "--cores".into(),
+        "2".into(),
+        "--seconds".into(),
+        (3.0 * seconds).to_string(),
+        "--offered".into(),
+        (2.0 * two).to_string(),
+        "--service-ms".into(),
+        (1e3 / one).to_string(),
+    ]);
+    print!("{report}");
 }
