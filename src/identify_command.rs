@@ -7,7 +7,7 @@ use std::path::PathBuf;
 use anyhow::Context as _;
 
 use crate::db;
-use crate::db::tags::BlockingInventory;
+use crate::db::inventory::Inventory;
 use crate::pipeline::camera::NamedCamera;
 use crate::pipeline::detect::{Detectors, FamilyLimits};
 use crate::pipeline::intake::Limits;
@@ -43,11 +43,9 @@ pub async fn run(args: IdentifyArgs) -> anyhow::Result<IdentifyAnswer> {
         Some(name) => Some(db::cameras::named(&pool, name).await?),
         None => None,
     };
-    let catalog = db::load_catalog(&pool).await?;
-    let inventory = BlockingInventory::new(&pool);
-    // The inventory is read from this thread through the runtime, as a worker does.
+    let inventory = db::inventory::load(&pool).await?;
     let answer = tokio::task::spawn_blocking(move || {
-        identify(&images, &options, profile.as_ref(), &catalog, &inventory)
+        identify(&images, &options, profile.as_ref(), &inventory)
     })
     .await??;
     pool.close().await;
@@ -58,8 +56,7 @@ fn identify(
     images: &[Vec<u8>],
     options: &PhotoOptions,
     profile: Option<&NamedCamera>,
-    catalog: &crate::model::Catalog,
-    inventory: &BlockingInventory,
+    inventory: &Inventory,
 ) -> anyhow::Result<IdentifyAnswer> {
     let views: Vec<View> = images
         .iter()
@@ -71,8 +68,8 @@ fn identify(
     families.table_bytes().map_err(|e| anyhow::anyhow!(e))?;
     let mut detectors = Detectors::new(families);
     let mut context = Context {
-        catalog,
-        inventory,
+        catalog: &inventory.catalog,
+        inventory: &inventory.tags,
         // A file of the operator's own, on the operator's machine: no request limits.
         limits: Limits {
             max_bytes: usize::MAX,

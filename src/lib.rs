@@ -98,6 +98,7 @@ pub async fn prepare(settings: Settings) -> anyhow::Result<http::AppState> {
         .transpose()?;
     let state = http::AppState {
         pool,
+        inventory: Arc::default(),
         workers,
         settings: Arc::new(settings),
         tasks: tokio_util::task::TaskTracker::new(),

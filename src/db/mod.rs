@@ -3,6 +3,7 @@
 pub mod audit;
 pub mod cameras;
 pub mod identifications;
+pub mod inventory;
 pub mod keys;
 pub mod module_types;
 pub mod modules;
@@ -73,6 +74,7 @@ pub fn migrator() -> Migrator {
         5 "0005_several_photos",
         6 "0006_scans",
         7 "0007_api_keys",
+        8 "0008_inventory_version",
     ])
 }
 

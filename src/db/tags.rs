@@ -5,18 +5,7 @@ use sqlx::{Row, SqlitePool};
 
 use super::{Error, Result, module_types, modules};
 use crate::catalog::{ModuleKind, TagSlot};
-use crate::pipeline::lookup::{ModuleStatus, Resolved, TagInventory};
-
-/// The columns [`resolved`] reads: each tag with its module and its module's type, in one
-/// query: the pipeline's lookup waits on it from a worker thread three times a photo, and a
-/// query per type had made 18 of an identification's 28.
-macro_rules! resolved_select {
-    () => {
-        "SELECT t.tag_id, t.slot, m.serial, m.type_code, m.status, m.bus_id, mt.geometry
-         FROM tags t JOIN modules m ON m.id = t.module_id
-         JOIN module_types mt ON mt.code = m.type_code"
-    };
-}
+use crate::pipeline::lookup::{InventorySnapshot, ModuleStatus, Resolved};
 
 #[derive(Debug, Clone, Serialize)]
 pub struct TypeSummary {
@@ -68,59 +57,19 @@ pub async fn lookup(pool: &SqlitePool, family: &str, tag_id: i64) -> Result<TagL
     })
 }
 
-/// Resolves many tag IDs of one family at once; IDs not in the inventory are absent.
-pub async fn resolve(
-    pool: &SqlitePool,
-    family: &str,
-    ids: &[u32],
-) -> Result<std::collections::HashMap<u32, Resolved>> {
-    let list = serde_json::to_string(ids).expect("a list of integers serialises");
-    resolved(
-        pool,
-        concat!(
-            resolved_select!(),
-            " WHERE t.family = ? AND t.tag_id IN (SELECT value FROM json_each(?))"
-        ),
-        family,
-        list,
+/// Every tag of the inventory with its module, type and slot, as the lookup reads them.
+pub async fn snapshot(pool: &SqlitePool) -> Result<InventorySnapshot> {
+    // Each tag with its module and its module's type in one query (a query per type had made
+    // most of an identification's queries when the lookup still went to the database).
+    let rows = sqlx::query(
+        "SELECT t.family, t.tag_id, t.slot, m.serial, m.type_code, m.status, m.bus_id, mt.geometry
+         FROM tags t JOIN modules m ON m.id = t.module_id
+         JOIN module_types mt ON mt.code = m.type_code",
     )
-    .await
-}
-
-/// Every tag of one family on the modules `serials` names, by ID.
-pub async fn tags_of(
-    pool: &SqlitePool,
-    family: &str,
-    serials: &[&str],
-) -> Result<std::collections::HashMap<u32, Resolved>> {
-    let list = serde_json::to_string(serials).expect("a list of strings serialises");
-    resolved(
-        pool,
-        concat!(
-            resolved_select!(),
-            " WHERE t.family = ? AND m.serial IN (SELECT value FROM json_each(?))"
-        ),
-        family,
-        list,
-    )
-    .await
-}
-
-/// The tags `query` ([`resolved_select`] and a filter on the family and a JSON `list`) finds,
-/// with their slots' geometry.
-async fn resolved(
-    pool: &SqlitePool,
-    query: &'static str,
-    family: &str,
-    list: String,
-) -> Result<std::collections::HashMap<u32, Resolved>> {
-    let rows = sqlx::query(query)
-        .bind(family)
-        .bind(list)
-        .fetch_all(pool)
-        .await?;
+    .fetch_all(pool)
+    .await?;
     let mut types = std::collections::HashMap::new();
-    let mut out = std::collections::HashMap::new();
+    let mut out = InventorySnapshot::default();
     for row in rows {
         let type_code: String = row.try_get("type_code")?;
         if !types.contains_key(&type_code) {
@@ -136,8 +85,10 @@ async fn resolved(
         };
         let status: String = row.try_get("status")?;
         let status = ModuleStatus::parse(&status).unwrap_or(ModuleStatus::Active);
+        let family: String = row.try_get("family")?;
         let id: i64 = row.try_get("tag_id")?;
         out.insert(
+            &family,
             u32::try_from(id).unwrap_or(u32::MAX),
             Resolved {
                 serial: row.try_get("serial")?,
@@ -149,43 +100,4 @@ async fn resolved(
         );
     }
     Ok(out)
-}
-
-/// The inventory as the pipeline's lookup reads it on a worker thread: the query runs on the
-/// service's runtime while the worker (not a runtime thread) waits for it.
-pub struct BlockingInventory {
-    pool: SqlitePool,
-    runtime: tokio::runtime::Handle,
-}
-
-impl BlockingInventory {
-    /// Must be made on the runtime (it keeps a handle to it).
-    pub fn new(pool: &SqlitePool) -> Self {
-        BlockingInventory {
-            pool: pool.clone(),
-            runtime: tokio::runtime::Handle::current(),
-        }
-    }
-}
-
-impl TagInventory for BlockingInventory {
-    fn resolve(
-        &self,
-        family: &str,
-        ids: &[u32],
-    ) -> std::result::Result<std::collections::HashMap<u32, Resolved>, String> {
-        self.runtime
-            .block_on(resolve(&self.pool, family, ids))
-            .map_err(|e| e.to_string())
-    }
-
-    fn tags_of(
-        &self,
-        family: &str,
-        serials: &[&str],
-    ) -> std::result::Result<std::collections::HashMap<u32, Resolved>, String> {
-        self.runtime
-            .block_on(tags_of(&self.pool, family, serials))
-            .map_err(|e| e.to_string())
-    }
 }

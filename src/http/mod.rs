@@ -42,6 +42,9 @@ use error::ApiError;
 #[derive(Clone)]
 pub struct AppState {
     pub pool: SqlitePool,
+    /// The catalog and tags in memory, made again when the database's change
+    /// count moves.
+    pub inventory: Arc<crate::db::inventory::InventoryCache>,
     pub workers: Arc<crate::workers::WorkerPool>,
     pub settings: Arc<Settings>,
     /// Identifications running in the background; shutdown waits for them.

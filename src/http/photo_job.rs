@@ -1,7 +1,8 @@
 //! A photo job: everything a worker needs to run the pipeline on a request's photo, fetched on
 //! the runtime before the job is queued (options checked, the named camera profile, the
-//! catalog), so the worker thread only computes and reads the inventory.
+//! catalog and the inventory's tags as of now), so the worker thread only computes.
 
+use std::sync::Arc;
 use std::time::Duration;
 
 use axum::body::Bytes;
@@ -10,7 +11,7 @@ use super::AppState;
 use super::error::{ApiError, ApiResult};
 use crate::catalog::FieldError;
 use crate::db;
-use crate::db::tags::BlockingInventory;
+use crate::db::inventory::Inventory;
 use crate::model::Catalog;
 use crate::pipeline::camera::{Intrinsics, NamedCamera};
 use crate::pipeline::detect::DetectorError;
@@ -30,9 +31,10 @@ struct JobPhoto {
 pub struct PhotoJob {
     photos: Vec<JobPhoto>,
     options: PhotoOptions,
-    catalog: Catalog,
+    inventory: Arc<Inventory>,
+    /// Detections read no catalog: theirs is empty.
+    purpose: Purpose,
     limits: Limits,
-    inventory: BlockingInventory,
 }
 
 /// Which pipeline entry the job is for; detections need no catalog.
@@ -99,16 +101,12 @@ impl PhotoJob {
                 profile: profile.clone(),
             })
             .collect();
-        let catalog = match purpose {
-            Purpose::Identify => db::load_catalog(&state.pool).await?,
-            Purpose::Detections => Catalog::new([], []),
-        };
         Ok(PhotoJob {
             photos,
             options,
-            catalog,
+            inventory: state.inventory.current(&state.pool).await?,
+            purpose,
             limits,
-            inventory: BlockingInventory::new(&state.pool),
         })
     }
 
@@ -128,9 +126,14 @@ impl PhotoJob {
                 profile: p.profile.as_ref(),
             })
             .collect();
+        let no_catalog = Catalog::new([], []);
+        let catalog = match self.purpose {
+            Purpose::Identify => &self.inventory.catalog,
+            Purpose::Detections => &no_catalog,
+        };
         let mut context = Context {
-            catalog: &self.catalog,
-            inventory: &self.inventory,
+            catalog,
+            inventory: &self.inventory.tags,
             limits: self.limits,
             detectors: &mut worker.detectors,
             cancel,

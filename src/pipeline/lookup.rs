@@ -73,6 +73,47 @@ impl TagInventory for HashMap<u32, Resolved> {
     }
 }
 
+/// The whole inventory in memory: every tag by family and ID. The service keeps one between
+/// changes to its database, so a worker's lookups wait on nothing.
+#[derive(Debug, Clone, Default)]
+pub struct InventorySnapshot {
+    families: HashMap<String, HashMap<u32, Resolved>>,
+}
+
+impl InventorySnapshot {
+    pub fn insert(&mut self, family: &str, id: u32, resolved: Resolved) {
+        self.families
+            .entry(family.to_string())
+            .or_default()
+            .insert(id, resolved);
+    }
+
+    /// Tags held, every family together.
+    pub fn len(&self) -> usize {
+        self.families.values().map(HashMap::len).sum()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+}
+
+impl TagInventory for InventorySnapshot {
+    fn resolve(&self, family: &str, ids: &[u32]) -> Result<HashMap<u32, Resolved>, String> {
+        match self.families.get(family) {
+            Some(tags) => tags.resolve(family, ids),
+            None => Ok(HashMap::new()),
+        }
+    }
+
+    fn tags_of(&self, family: &str, serials: &[&str]) -> Result<HashMap<u32, Resolved>, String> {
+        match self.families.get(family) {
+            Some(tags) => tags.tags_of(family, serials),
+            None => Ok(HashMap::new()),
+        }
+    }
+}
+
 /// A detection the inventory knows.
 #[derive(Debug, Clone, Serialize)]
 pub struct LocatedTag {
@@ -206,6 +247,37 @@ mod tests {
                 (9, "the same ID was detected more than once"),
             ]
         );
+    }
+
+    #[test]
+    fn a_snapshot_answers_each_family_from_its_own_tags() {
+        let catalog = DefaultCatalog::load().unwrap();
+        let t = catalog.module_types.iter().find(|t| t.code == "T").unwrap();
+        let on = |serial: &str| Resolved {
+            serial: serial.into(),
+            type_code: "T".into(),
+            status: ModuleStatus::Active,
+            bus_id: None,
+            slot: t.tag_slots[0].clone(),
+        };
+        let mut snapshot = InventorySnapshot::default();
+        snapshot.insert("tag36h11", 5, on("T-001"));
+        snapshot.insert("tag36h11", 6, on("T-002"));
+        snapshot.insert("tag25h9", 5, on("T-003"));
+        assert_eq!(snapshot.len(), 3);
+
+        let serial = |found: HashMap<u32, Resolved>, id: u32| found[&id].serial.clone();
+        assert_eq!(
+            serial(snapshot.resolve("tag36h11", &[5, 7]).unwrap(), 5),
+            "T-001"
+        );
+        assert_eq!(
+            serial(snapshot.resolve("tag25h9", &[5]).unwrap(), 5),
+            "T-003"
+        );
+        assert!(snapshot.resolve("tag16h5", &[5]).unwrap().is_empty());
+        let of = snapshot.tags_of("tag36h11", &["T-002", "T-003"]).unwrap();
+        assert_eq!(of.keys().copied().collect::<Vec<_>>(), [6]);
     }
 
     #[test]

@@ -563,3 +563,77 @@ async fn half_a_biped_is_not_taken_for_a_whole_robot() {
         );
     }
 }
+
+/// The warnings that name a module out of service.
+fn status_warnings(reply: &Value) -> Vec<String> {
+    reply["warnings"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter_map(|w| w.as_str())
+        .filter(|w| w.contains(", which is "))
+        .map(str::to_string)
+        .collect()
+}
+
+#[tokio::test]
+async fn a_change_to_the_inventory_counts_from_the_next_photo_whoever_makes_it() {
+    let app = spawn_app().await;
+    let dir = tempfile::tempdir().unwrap();
+    let chain = "I-T'0-T'0-A0-t0-i0-g0";
+    let (png, truth) = render_scene(&app, dir.path(), Some(chain), 2, CAMERA_4MP).await;
+    let query = intrinsics_and_base(&truth);
+    let first = identify(&app, &query, png.clone()).await;
+    assert_eq!(first.status, 200, "{}", first.body);
+    let seen: Vec<&str> = first.body["tags"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter_map(|t| t["serial"].as_str())
+        .collect();
+    assert!(
+        seen.contains(&"A-001") && seen.contains(&"t-001"),
+        "{seen:?}"
+    );
+    assert_eq!(status_warnings(&first.body), Vec::<String>::new());
+
+    // Through the service: the adapter is retired.
+    let retired = app
+        .send(Method::POST, "/v1/modules/A-001/retire", None, &[])
+        .await;
+    assert_eq!(retired.status, 200, "{}", retired.body);
+    let second = identify(&app, &query, png.clone()).await;
+    let warnings = status_warnings(&second.body);
+    assert!(!warnings.is_empty(), "{}", summary(&second.body));
+    assert!(
+        warnings
+            .iter()
+            .all(|w| w.ends_with("A-001, which is retired")),
+        "{warnings:?}"
+    );
+
+    // Behind the service's back, as another process on the same file would: a small joint
+    // is marked damaged.
+    let other = sqlx::SqlitePool::connect(&format!("sqlite://{}", app.db_path.display()))
+        .await
+        .unwrap();
+    sqlx::query("UPDATE modules SET status = 'damaged' WHERE serial = 't-001'")
+        .execute(&other)
+        .await
+        .unwrap();
+    other.close().await;
+    let third = identify(&app, &query, png).await;
+    let warnings = status_warnings(&third.body);
+    assert!(
+        warnings
+            .iter()
+            .any(|w| w.ends_with("t-001, which is damaged")),
+        "{warnings:?}"
+    );
+    assert!(
+        warnings
+            .iter()
+            .any(|w| w.ends_with("A-001, which is retired")),
+        "{warnings:?}"
+    );
+}

@@ -1,0 +1,172 @@
+//! The catalog and the inventory's tags, kept in memory between changes, so that a photo's
+//! lookups wait on no query: a worker thread had made three round trips to the database a
+//! photo, and the request two more for the catalog, each a hand-off between threads.
+//!
+//! One read of `inventory_version` per request tells whether the copy still holds. Triggers
+//! move it on every change to the tables the copy is made of, whichever connection or process
+//! makes the change. The copy holds every tag, so its size and the time to make it again
+//! grow with the inventory; it is made again only after a change.
+
+use std::sync::{Arc, Mutex};
+
+use sqlx::SqlitePool;
+
+use super::Result;
+use crate::model::Catalog;
+use crate::pipeline::lookup::InventorySnapshot;
+
+/// What the pipeline reads from the database, as of one `inventory_version`.
+pub struct Inventory {
+    pub version: i64,
+    pub catalog: Catalog,
+    pub tags: InventorySnapshot,
+}
+
+/// The latest copy made; each request asks it for the current one.
+#[derive(Default)]
+pub struct InventoryCache {
+    latest: Mutex<Option<Arc<Inventory>>>,
+}
+
+impl InventoryCache {
+    /// The copy for the database as it is now: the one held, or a new one when the version
+    /// has moved since.
+    pub async fn current(&self, pool: &SqlitePool) -> Result<Arc<Inventory>> {
+        let version = version(pool).await?;
+        if let Some(held) = self.held().filter(|h| h.version == version) {
+            return Ok(held);
+        }
+        let fresh = Arc::new(load_at(pool, version).await?);
+        let mut latest = self.latest.lock().unwrap_or_else(|e| e.into_inner());
+        // Two requests may make a copy at once; the later version stays.
+        if latest.as_ref().is_none_or(|h| h.version <= fresh.version) {
+            *latest = Some(fresh.clone());
+        }
+        Ok(fresh)
+    }
+
+    fn held(&self) -> Option<Arc<Inventory>> {
+        self.latest
+            .lock()
+            .unwrap_or_else(|e| e.into_inner())
+            .clone()
+    }
+}
+
+/// A copy made now, without a cache (the `identify` command).
+pub async fn load(pool: &SqlitePool) -> Result<Inventory> {
+    let version = version(pool).await?;
+    load_at(pool, version).await
+}
+
+/// What `version` counts, read after it was: a change in between makes the copy newer than
+/// its version says, and the next request makes it again. (Read the other way round, a copy
+/// made before a change could be kept under the version after it.)
+async fn load_at(pool: &SqlitePool, version: i64) -> Result<Inventory> {
+    Ok(Inventory {
+        version,
+        catalog: super::load_catalog(pool).await?,
+        tags: super::tags::snapshot(pool).await?,
+    })
+}
+
+pub async fn version(pool: &SqlitePool) -> Result<i64> {
+    Ok(
+        sqlx::query_scalar("SELECT version FROM inventory_version WHERE id = 1")
+            .fetch_one(pool)
+            .await?,
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::pipeline::lookup::{ModuleStatus, TagInventory};
+
+    async fn seeded(path: &std::path::Path) -> SqlitePool {
+        let pool = crate::db::connect(path).await.unwrap();
+        crate::db::seed_once(&pool, true).await.unwrap();
+        pool
+    }
+
+    #[tokio::test]
+    async fn the_copy_is_kept_until_any_connection_changes_the_inventory() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("inventory.db");
+        let pool = seeded(&path).await;
+        let cache = InventoryCache::default();
+        let first = cache.current(&pool).await.unwrap();
+        assert!(!first.tags.is_empty() && !first.catalog.types.is_empty());
+        let again = cache.current(&pool).await.unwrap();
+        assert!(
+            Arc::ptr_eq(&first, &again),
+            "nothing changed: the same copy"
+        );
+
+        // A second pool on the same file stands for another process.
+        let other = crate::db::connect(&path).await.unwrap();
+        let (family, id, serial): (String, i64, String) = sqlx::query_as(
+            "SELECT t.family, t.tag_id, m.serial FROM tags t JOIN modules m ON m.id = t.module_id
+             ORDER BY t.tag_id LIMIT 1",
+        )
+        .fetch_one(&other)
+        .await
+        .unwrap();
+        let id = id as u32;
+        let status =
+            |inventory: &Inventory| inventory.tags.resolve(&family, &[id]).unwrap()[&id].status;
+        assert_eq!(status(&first), ModuleStatus::Active);
+        sqlx::query("UPDATE modules SET status = 'damaged' WHERE serial = ?")
+            .bind(&serial)
+            .execute(&other)
+            .await
+            .unwrap();
+        let after = cache.current(&pool).await.unwrap();
+        assert!(after.version > first.version);
+        assert_eq!(status(&after), ModuleStatus::Damaged, "{serial}");
+        assert!(Arc::ptr_eq(&after, &cache.current(&pool).await.unwrap()));
+    }
+
+    #[tokio::test]
+    async fn every_change_to_what_the_copy_is_made_of_moves_the_version() {
+        let dir = tempfile::tempdir().unwrap();
+        let pool = seeded(&dir.path().join("inventory.db")).await;
+        let free_id: i64 =
+            sqlx::query_scalar("SELECT MAX(tag_id) + 1 FROM tags WHERE family = 'tag36h11'")
+                .fetch_one(&pool)
+                .await
+                .unwrap();
+        let slot: String =
+            sqlx::query_scalar("SELECT name FROM tag_slots WHERE type_code = 'T' LIMIT 1")
+                .fetch_one(&pool)
+                .await
+                .unwrap();
+        let tag = format!(
+            "INSERT INTO tags (family, tag_id, module_id, type_code, slot)
+             SELECT 'tag36h11', {free_id}, id, 'T', '{slot}' FROM modules WHERE serial = 'ZZ-1'"
+        );
+        let changes = [
+            "INSERT INTO module_types (code, name, kind, geometry) VALUES ('ZZ', 'z', 'link', '{}')",
+            "UPDATE module_types SET name = 'zz' WHERE code = 'ZZ'",
+            "DELETE FROM module_types WHERE code = 'ZZ'",
+            "INSERT INTO interface_sizes (name, diameter_m) VALUES ('zz', 0.05)",
+            "UPDATE interface_sizes SET diameter_m = 0.06 WHERE name = 'zz'",
+            "DELETE FROM interface_sizes WHERE name = 'zz'",
+            "INSERT INTO modules (serial, type_code) VALUES ('ZZ-1', 'T')",
+            "UPDATE modules SET notes = 'n' WHERE serial = 'ZZ-1'",
+            &tag,
+            "UPDATE tags SET tag_id = tag_id WHERE family = 'tag36h11' AND module_id = (SELECT id FROM modules WHERE serial = 'ZZ-1')",
+            "DELETE FROM tags WHERE module_id = (SELECT id FROM modules WHERE serial = 'ZZ-1')",
+            "DELETE FROM modules WHERE serial = 'ZZ-1'",
+        ];
+        for change in changes {
+            let before = version(&pool).await.unwrap();
+            let done = sqlx::query(sqlx::AssertSqlSafe(change.to_string()))
+                .execute(&pool)
+                .await
+                .unwrap();
+            assert_eq!(done.rows_affected(), 1, "{change}");
+            assert_eq!(version(&pool).await.unwrap(), before + 1, "{change}");
+        }
+    }
+}
