@@ -10,7 +10,7 @@
 //! much the work outside the worker takes, and, as the machine's own scaling, decode + detect
 //! alone in one thread on one core and in two on two.
 //!
-//! `cargo bench --bench load` (`-- --seconds S` per phase, default 5; `--rounds R`, default 3;
+//! `cargo bench --bench load` (`-- --seconds S` per phase, default 5; `--rounds R`, default 5;
 //! the open loop runs 3 S). The photo is `examples/fig8a-manipulator.jpg` (1280 × 960),
 //! identified in full and stored each time.
 
@@ -377,7 +377,7 @@ fn main() {
         return phase(&kind, arg("--cores"));
     }
     let seconds: f64 = arg("--seconds").unwrap_or(5.0);
-    let rounds: usize = arg("--rounds").unwrap_or(3).max(1);
+    let rounds: usize = arg("--rounds").unwrap_or(5).max(1);
     let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
     println!(
         "{cores} cores; {rounds} rounds of {seconds} s phases, each phase in its own process; \

@@ -256,17 +256,23 @@ async fn run_in_background(
     reply: tokio::sync::oneshot::Sender<Result<Value, ApiError>>,
 ) {
     let submitted = Instant::now();
-    let (pool, job_id, runtime) = (
-        state.pool.clone(),
-        id.clone(),
-        tokio::runtime::Handle::current(),
-    );
+    // The record is marked running here, on the runtime, when the worker says it has begun:
+    // the worker goes on at once instead of waiting on the write (its core would sit idle).
+    let (started, has_started) = tokio::sync::oneshot::channel::<()>();
+    let marking = tokio::spawn({
+        let (pool, id) = (state.pool.clone(), id.clone());
+        async move {
+            if has_started.await.is_ok()
+                && let Err(e) = records::mark_running(&pool, &id).await
+            {
+                tracing::warn!(error = %e, "could not mark the identification running");
+            }
+        }
+    });
     let ran = reservation
         .run(deadline(&state), move |worker, cancel| {
             let queued = ms(submitted);
-            if let Err(e) = runtime.block_on(records::mark_running(&pool, &job_id)) {
-                tracing::warn!(error = %e, "could not mark the identification running");
-            }
+            let _ = started.send(());
             let start = Instant::now();
             let result = job.identify(worker, cancel);
             (queued, ms(start), result)
@@ -281,6 +287,8 @@ async fn run_in_background(
     };
     super::metrics::stages(&outcome.timings);
     super::metrics::identification(outcome.state.as_str(), outcome.status);
+    // Running is written before the end, so a record never goes back from done to running.
+    let _ = marking.await;
     if let Err(e) = records::finish(&state.pool, &id, &outcome).await {
         tracing::error!(error = %e, id, "could not store the identification's outcome");
     }

@@ -90,6 +90,11 @@ async fn async_identification_idempotency_listing_and_restart() {
     let record = app.get(&sync_location).await;
     assert_eq!(record.status, 200);
     assert_eq!(record.body["state"], "done");
+    assert!(
+        record.body["started_at"].is_string(),
+        "a worker ran it: {}",
+        record.body
+    );
     assert_eq!(record.body["async"], false);
     assert_eq!(
         record.body["result"], sync.body,
@@ -248,6 +253,7 @@ async fn a_shutdown_finishes_accepted_identifications_before_it_stops() {
     for location in &locations {
         let record = app.get(location).await;
         assert_eq!(record.body["state"], "done", "{}", record.body);
+        assert!(record.body["started_at"].is_string(), "{}", record.body);
         assert!(record.body["result"]["chain"].is_string());
         answers.push(comparable(&record.body["result"]));
     }
