@@ -63,10 +63,12 @@ pub async fn load(pool: &SqlitePool) -> Result<Inventory> {
 /// its version says, and the next request makes it again. (Read the other way round, a copy
 /// made before a change could be kept under the version after it.)
 async fn load_at(pool: &SqlitePool, version: i64) -> Result<Inventory> {
+    let catalog = super::load_catalog(pool).await?;
+    let tags = super::tags::snapshot(pool, &catalog).await?;
     Ok(Inventory {
         version,
-        catalog: super::load_catalog(pool).await?,
-        tags: super::tags::snapshot(pool).await?,
+        catalog,
+        tags,
     })
 }
 

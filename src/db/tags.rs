@@ -5,6 +5,7 @@ use sqlx::{Row, SqlitePool};
 
 use super::{Error, Result, module_types, modules};
 use crate::catalog::{ModuleKind, TagSlot};
+use crate::model::Catalog;
 use crate::pipeline::lookup::{InventorySnapshot, ModuleStatus, Resolved};
 
 #[derive(Debug, Clone, Serialize)]
@@ -57,30 +58,27 @@ pub async fn lookup(pool: &SqlitePool, family: &str, tag_id: i64) -> Result<TagL
     })
 }
 
-/// Every tag of the inventory with its module, type and slot, as the lookup reads them.
-pub async fn snapshot(pool: &SqlitePool) -> Result<InventorySnapshot> {
-    // Each tag with its module and its module's type in one query (a query per type had made
-    // most of an identification's queries when the lookup still went to the database).
+/// Every tag of the inventory with its module, type and slot, as the lookup reads them; the
+/// slots' geometry is `catalog`'s (read just before), not parsed again for every row.
+pub async fn snapshot(pool: &SqlitePool, catalog: &Catalog) -> Result<InventorySnapshot> {
     let rows = sqlx::query(
-        "SELECT t.family, t.tag_id, t.slot, m.serial, m.type_code, m.status, m.bus_id, mt.geometry
-         FROM tags t JOIN modules m ON m.id = t.module_id
-         JOIN module_types mt ON mt.code = m.type_code",
+        "SELECT t.family, t.tag_id, t.slot, m.serial, m.type_code, m.status, m.bus_id
+         FROM tags t JOIN modules m ON m.id = t.module_id",
     )
     .fetch_all(pool)
     .await?;
-    let mut types = std::collections::HashMap::new();
     let mut out = InventorySnapshot::default();
     for row in rows {
         let type_code: String = row.try_get("type_code")?;
-        if !types.contains_key(&type_code) {
-            let geometry: String = row.try_get("geometry")?;
-            types.insert(
-                type_code.clone(),
-                module_types::spec_from_geometry(&geometry)?,
-            );
-        }
         let slot_name: String = row.try_get("slot")?;
-        let Some(slot) = types[&type_code].tag_slot(&slot_name).cloned() else {
+        // A type or slot changed since the catalog was read: the change count has moved too,
+        // and the next request makes the copy again.
+        let Some(slot) = catalog
+            .types
+            .get(&type_code)
+            .and_then(|t| t.tag_slot(&slot_name))
+            .cloned()
+        else {
             continue;
         };
         let status: String = row.try_get("status")?;
