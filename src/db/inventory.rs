@@ -5,7 +5,8 @@
 //! One read of `inventory_version` per request tells whether the copy still holds. Triggers
 //! move it on every change to the tables the copy is made of, whichever connection or process
 //! makes the change. The copy holds every tag, so its size and the time to make it again
-//! grow with the inventory; it is made again only after a change.
+//! grow with the inventory (bounded by the tag families' ID counts); it is made again only
+//! after a change, by one request at a time.
 
 use std::sync::{Arc, Mutex};
 
@@ -26,43 +27,43 @@ pub struct Inventory {
 #[derive(Default)]
 pub struct InventoryCache {
     latest: Mutex<Option<Arc<Inventory>>>,
+    /// One copy is made at a time: the requests that find the copy stale together wait for
+    /// the first one's instead of each making its own (a burst of photos after a change would
+    /// otherwise hold as many copies as requests).
+    making: tokio::sync::Mutex<()>,
 }
 
 impl InventoryCache {
-    /// The copy for the database as it is now: the one held, or a new one when the version
-    /// has moved since.
+    /// A copy at least as new as the database when this is called: the one held, or a new
+    /// one when the version has moved since it was made.
     pub async fn current(&self, pool: &SqlitePool) -> Result<Arc<Inventory>> {
         let version = version(pool).await?;
-        if let Some(held) = self.held().filter(|h| h.version == version) {
+        if let Some(held) = self.held_since(version) {
             return Ok(held);
         }
-        let fresh = Arc::new(load_at(pool, version).await?);
-        let mut latest = self.latest.lock().unwrap_or_else(|e| e.into_inner());
-        // Two requests may make a copy at once; the later version stays.
-        if latest.as_ref().is_none_or(|h| h.version <= fresh.version) {
-            *latest = Some(fresh.clone());
+        let _making = self.making.lock().await;
+        if let Some(held) = self.held_since(version) {
+            return Ok(held);
         }
+        let fresh = Arc::new(load(pool).await?);
+        *self.latest.lock().unwrap_or_else(|e| e.into_inner()) = Some(fresh.clone());
         Ok(fresh)
     }
 
-    fn held(&self) -> Option<Arc<Inventory>> {
+    fn held_since(&self, version: i64) -> Option<Arc<Inventory>> {
         self.latest
             .lock()
             .unwrap_or_else(|e| e.into_inner())
             .clone()
+            .filter(|held| held.version >= version)
     }
 }
 
-/// A copy made now, without a cache (the `identify` command).
+/// A copy made now. The version is read before what it counts: a change in between makes the
+/// copy newer than its version says, and the next request makes it again. (Read the other way
+/// round, a copy made before a change could be kept under the version after it.)
 pub async fn load(pool: &SqlitePool) -> Result<Inventory> {
     let version = version(pool).await?;
-    load_at(pool, version).await
-}
-
-/// What `version` counts, read after it was: a change in between makes the copy newer than
-/// its version says, and the next request makes it again. (Read the other way round, a copy
-/// made before a change could be kept under the version after it.)
-async fn load_at(pool: &SqlitePool, version: i64) -> Result<Inventory> {
     let catalog = super::load_catalog(pool).await?;
     let tags = super::tags::snapshot(pool, &catalog).await?;
     Ok(Inventory {
@@ -127,6 +128,33 @@ mod tests {
         assert!(after.version > first.version);
         assert_eq!(status(&after), ModuleStatus::Damaged, "{serial}");
         assert!(Arc::ptr_eq(&after, &cache.current(&pool).await.unwrap()));
+    }
+
+    #[tokio::test]
+    async fn requests_that_find_the_copy_stale_together_share_one_new_copy() {
+        let dir = tempfile::tempdir().unwrap();
+        let pool = seeded(&dir.path().join("inventory.db")).await;
+        let cache = Arc::new(InventoryCache::default());
+        let old = cache.current(&pool).await.unwrap();
+        sqlx::query("UPDATE modules SET notes = 'moved' WHERE id = (SELECT MIN(id) FROM modules)")
+            .execute(&pool)
+            .await
+            .unwrap();
+        let asks: Vec<_> = (0..8)
+            .map(|_| {
+                let (cache, pool) = (cache.clone(), pool.clone());
+                tokio::spawn(async move { cache.current(&pool).await.unwrap() })
+            })
+            .collect();
+        let mut copies = Vec::new();
+        for ask in asks {
+            copies.push(ask.await.unwrap());
+        }
+        assert!(copies.iter().all(|c| c.version > old.version));
+        assert!(
+            copies.iter().all(|c| Arc::ptr_eq(c, &copies[0])),
+            "one copy made for all eight"
+        );
     }
 
     #[tokio::test]
