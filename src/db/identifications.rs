@@ -200,8 +200,7 @@ pub struct Outcome {
 /// its photos: a photo that could not be identified is nothing to draw an overlay on, and a
 /// stream of bad uploads must not fill the database.
 pub async fn finish(pool: &SqlitePool, id: &str, outcome: &Outcome) -> Result<()> {
-    let mut tx = super::begin_write(pool).await?;
-    sqlx::query(
+    let update = sqlx::query(
         "UPDATE identifications SET state = ?, status = ?, chain = ?, serials = ?, result = ?,
              problem = ?, timings = ?, urdf = ?, xacro = ?,
              finished_at = strftime('%Y-%m-%dT%H:%M:%fZ', 'now')
@@ -216,15 +215,19 @@ pub async fn finish(pool: &SqlitePool, id: &str, outcome: &Outcome) -> Result<()
     .bind(outcome.timings.to_string())
     .bind(outcome.urdf.as_deref())
     .bind(outcome.xacro.as_deref())
-    .bind(id)
-    .execute(&mut *tx)
-    .await?;
-    if outcome.state == State::Failed {
-        sqlx::query("DELETE FROM identification_photos WHERE identification_id = ?")
-            .bind(id)
-            .execute(&mut *tx)
-            .await?;
+    .bind(id);
+    if outcome.state != State::Failed {
+        // One statement is a transaction of its own; BEGIN and COMMIT would be two more round
+        // trips to the connection's thread for every photo.
+        update.execute(pool).await?;
+        return Ok(());
     }
+    let mut tx = super::begin_write(pool).await?;
+    update.execute(&mut *tx).await?;
+    sqlx::query("DELETE FROM identification_photos WHERE identification_id = ?")
+        .bind(id)
+        .execute(&mut *tx)
+        .await?;
     tx.commit().await?;
     Ok(())
 }
