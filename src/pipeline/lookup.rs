@@ -47,7 +47,7 @@ pub struct Resolved {
 }
 
 /// The inventory as the lookup sees it: tag IDs of one family to where they are. The service
-/// answers from its database, the benchmarks from a map.
+/// answers from its copy of the database ([`InventorySnapshot`]), the benchmarks from a map.
 pub trait TagInventory {
     /// Every ID of `ids` the inventory has; absent IDs are unknown.
     fn resolve(&self, family: &str, ids: &[u32]) -> Result<HashMap<u32, Resolved>, String>;
