@@ -195,19 +195,19 @@ fn phase(kind: &str, cores: Option<usize>) {
             Err(e) => panic!("cannot pin the phase to {cores} cores: {e}"),
         }
     }
-    // Built after pinning, so its threads (and every later one) keep to the pinned cores;
-    // its worker count follows the cores it may use.
-    let runtime = tokio::runtime::Builder::new_multi_thread()
-        .enable_all()
-        .build()
-        .unwrap();
-    let seconds: f64 = arg("--seconds").unwrap_or(15.0);
+    let seconds: f64 = arg("--seconds").unwrap_or(5.0);
     let workers: usize = arg("--workers").unwrap_or(1);
     let photo = read_photo();
     if kind == "compute" {
         println!("rate {}", compute(workers, seconds, &photo));
         return;
     }
+    // Built after pinning, so its threads (and every later one) keep to the pinned cores;
+    // its worker count follows the cores it may use.
+    let runtime = tokio::runtime::Builder::new_multi_thread()
+        .enable_all()
+        .build()
+        .unwrap();
     runtime.block_on(async {
         match kind {
             "closed" => println!("rate {}", throughput(workers, seconds, &photo).await),
@@ -234,12 +234,13 @@ fn compute(threads: usize, seconds: f64, photo: &Arc<Vec<u8>>) -> f64 {
         fx: FX.parse().ok(),
         ..PhotoOptions::default()
     };
-    let until = Instant::now() + Duration::from_secs_f64(seconds);
-    let start = Instant::now();
-    let done: usize = std::thread::scope(|scope| {
+    // Every thread builds its decode table first, as a worker does once; the clock starts
+    // when all have.
+    let ready = std::sync::Barrier::new(threads);
+    std::thread::scope(|scope| {
         let runs: Vec<_> = (0..threads)
             .map(|_| {
-                let (photo, options) = (photo.clone(), options.clone());
+                let (photo, options, ready) = (photo.clone(), options.clone(), &ready);
                 scope.spawn(move || {
                     let mut detectors = Detectors::new(FamilyLimits::only("tag36h11", 2));
                     let (catalog, inventory) =
@@ -258,19 +259,21 @@ fn compute(threads: usize, seconds: f64, photo: &Arc<Vec<u8>>) -> f64 {
                         let view = View::new(&photo, &options, None);
                         pipeline::detections(&view, &options, &mut context).expect("detections")
                     };
-                    drop(once()); // builds the decode table, as a worker does once
+                    drop(once());
+                    ready.wait();
+                    let start = Instant::now();
+                    let until = start + Duration::from_secs_f64(seconds);
                     let mut done = 0;
                     while Instant::now() < until {
                         drop(once());
                         done += 1;
                     }
-                    done
+                    done as f64 / start.elapsed().as_secs_f64()
                 })
             })
             .collect();
         runs.into_iter().map(|r| r.join().unwrap()).sum()
-    });
-    done as f64 / start.elapsed().as_secs_f64()
+    })
 }
 
 /// Runs a phase in a child process of this bench and returns what it printed.
