@@ -25,15 +25,12 @@ macro_rules! select {
     };
 }
 
-/// A type's document as stored in its `geometry` column.
-pub(super) fn spec_from_geometry(geometry: &str) -> Result<ModuleTypeSpec> {
-    serde_json::from_str(geometry).map_err(|e| Error::Sqlx(sqlx::Error::Decode(e.into())))
-}
-
 fn from_row(row: &sqlx::sqlite::SqliteRow) -> Result<ModuleTypeRecord> {
     let geometry: String = row.try_get("geometry")?;
+    let spec =
+        serde_json::from_str(&geometry).map_err(|e| Error::Sqlx(sqlx::Error::Decode(e.into())))?;
     Ok(ModuleTypeRecord {
-        spec: spec_from_geometry(&geometry)?,
+        spec,
         version: row.try_get("version")?,
         created_at: row.try_get("created_at")?,
         updated_at: row.try_get("updated_at")?,
