@@ -92,15 +92,20 @@ async fn identify(client: &reqwest::Client, base: &str, photo: &[u8]) -> Outcome
     }
 }
 
-/// Closed loop: `clients` clients, each sending the next photo when its last is answered, for
-/// `seconds`. Photos answered 200 per second.
-async fn throughput(workers: usize, seconds: f64, photo: &Arc<Vec<u8>>) -> f64 {
-    let service = start(workers, 2 * workers).await;
+/// A service started and sent a few photos first: every worker builds its detector on first use.
+async fn warmed_up(workers: usize, queue_depth: usize, photo: &[u8]) -> (Service, reqwest::Client) {
+    let service = start(workers, queue_depth).await;
     let client = reqwest::Client::new();
-    // Warm up: every worker builds its detector on first use.
     for _ in 0..2 * workers {
         identify(&client, &service.base, photo).await;
     }
+    (service, client)
+}
+
+/// Closed loop: `clients` clients, each sending the next photo when its last is answered, for
+/// `seconds`. Photos answered 200 per second.
+async fn throughput(workers: usize, seconds: f64, photo: &Arc<Vec<u8>>) -> f64 {
+    let (service, client) = warmed_up(workers, 2 * workers, photo).await;
     let clients = 2 * workers;
     let start = Instant::now();
     let until = start + Duration::from_secs_f64(seconds);
@@ -276,19 +281,15 @@ fn compute(threads: usize, seconds: f64, photo: &Arc<Vec<u8>>) -> f64 {
     })
 }
 
-/// Runs a phase in a child process of this bench and returns what it printed.
-fn run_phase(args: &[String]) -> String {
-    let exe = std::env::current_exe().unwrap();
-    let out = std::process::Command::new(exe)
-        .args(args)
-        .stderr(std::process::Stdio::inherit())
-        .output()
-        .expect("the phase's process starts");
-    assert!(out.status.success(), "phase {args:?} failed");
-    String::from_utf8(out.stdout).unwrap()
-}
-
-fn phase_rate(kind: &str, workers: usize, cores: Option<usize>, seconds: f64) -> f64 {
+/// Runs a phase in a child process of this bench, pinned to `cores` where given, and returns
+/// what it printed; `more` are further `--name value` arguments.
+fn run_phase(
+    kind: &str,
+    workers: usize,
+    cores: Option<usize>,
+    seconds: f64,
+    more: &[(&str, f64)],
+) -> String {
     let mut args = vec![
         "--phase".to_string(),
         kind.into(),
@@ -300,8 +301,22 @@ fn phase_rate(kind: &str, workers: usize, cores: Option<usize>, seconds: f64) ->
     if let Some(c) = cores {
         args.extend(["--cores".into(), c.to_string()]);
     }
-    let out = run_phase(&args);
-    out.lines()
+    for (name, value) in more {
+        args.extend([name.to_string(), value.to_string()]);
+    }
+    let exe = std::env::current_exe().unwrap();
+    let out = std::process::Command::new(exe)
+        .args(&args)
+        .stderr(std::process::Stdio::inherit())
+        .output()
+        .expect("the phase's process starts");
+    assert!(out.status.success(), "phase {args:?} failed");
+    String::from_utf8(out.stdout).unwrap()
+}
+
+fn phase_rate(kind: &str, workers: usize, cores: Option<usize>, seconds: f64) -> f64 {
+    run_phase(kind, workers, cores, seconds, &[])
+        .lines()
         .find_map(|l| l.strip_prefix("rate "))
         .and_then(|r| r.parse().ok())
         .expect("the phase prints its rate")
@@ -315,11 +330,7 @@ async fn open_loop(
     photo: &Arc<Vec<u8>>,
 ) {
     let queue_depth = 8;
-    let service = start(workers, queue_depth).await;
-    let client = reqwest::Client::new();
-    for _ in 0..2 * workers {
-        identify(&client, &service.base, photo).await;
-    }
+    let (service, client) = warmed_up(workers, queue_depth, photo).await;
     let interval = Duration::from_secs_f64(1.0 / offered);
     let count = (offered * seconds).round() as usize;
     let limit = Arc::new(Semaphore::new(MAX_IN_FLIGHT));
@@ -420,19 +431,12 @@ fn main() {
     );
     // Open loop at twice the two-worker rate, arrivals on a fixed clock, not on answers. The
     // service time is one worker's time per photo with its core to itself.
-    let report = run_phase(&[
-        "--phase".into(),
-        "open".into(),
-        "--workers".into(),
-        "2".into(),
-        "--cores".into(),
-        "2".into(),
-        "--seconds".into(),
-        (3.0 * seconds).to_string(),
-        "--offered".into(),
-        (2.0 * two).to_string(),
-        "--service-ms".into(),
-        (1e3 / one).to_string(),
-    ]);
+    let report = run_phase(
+        "open",
+        2,
+        Some(2),
+        3.0 * seconds,
+        &[("--offered", 2.0 * two), ("--service-ms", 1e3 / one)],
+    );
     print!("{report}");
 }
