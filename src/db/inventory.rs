@@ -73,7 +73,7 @@ pub async fn load(pool: &SqlitePool) -> Result<Inventory> {
     })
 }
 
-pub async fn version(pool: &SqlitePool) -> Result<i64> {
+async fn version(pool: &SqlitePool) -> Result<i64> {
     Ok(
         sqlx::query_scalar("SELECT version FROM inventory_version WHERE id = 1")
             .fetch_one(pool)
