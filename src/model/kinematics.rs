@@ -133,18 +133,52 @@ impl KinematicPlan {
     /// Every link's pose in the base frame, by link number.
     pub fn forward(&self, angles: &[f64]) -> Vec<Isometry3<f64>> {
         let mut poses = vec![Isometry3::identity(); self.links.len()];
-        for (index, step) in self.steps.iter().enumerate() {
-            let near = match step.parent_link {
-                None => step.mount,
-                Some(parent) => poses[parent] * step.mount,
-            };
-            poses[step.near] = near;
-            if let Some((far, axis, inverted)) = step.joint {
-                let theta = angles.get(index).copied().unwrap_or(0.0);
-                poses[far] = near * joint_turn(&axis, theta, inverted);
-            }
+        for index in 0..self.steps.len() {
+            self.place(index, angles, &mut poses);
         }
         poses
+    }
+
+    /// [`forward`](Self::forward) at `angles`, given the poses `before` it gives at angles
+    /// that differ from these only at the modules `turned`: only the links those joints move
+    /// (their modules' far links and everything mounted beyond) are computed again, as
+    /// `forward` computes them, and so the result is `forward(angles)` to the bit. The chain
+    /// refinement scans one joint at a time over dozens of angles, and a joint moves only the
+    /// links after it.
+    pub fn forward_turning(
+        &self,
+        angles: &[f64],
+        before: &[Isometry3<f64>],
+        turned: &[usize],
+    ) -> Vec<Isometry3<f64>> {
+        let mut poses = before.to_vec();
+        let mut moved = vec![false; self.links.len()];
+        for (index, step) in self.steps.iter().enumerate() {
+            if step.parent_link.is_some_and(|parent| moved[parent]) {
+                moved[step.near] = true;
+            } else if !turned.contains(&index) {
+                continue;
+            }
+            if let Some((far, _, _)) = step.joint {
+                moved[far] = true;
+            }
+            self.place(index, angles, &mut poses);
+        }
+        poses
+    }
+
+    /// Module `index`'s links at `angles`, its parent's port link already placed in `poses`.
+    fn place(&self, index: usize, angles: &[f64], poses: &mut [Isometry3<f64>]) {
+        let step = &self.steps[index];
+        let near = match step.parent_link {
+            None => step.mount,
+            Some(parent) => poses[parent] * step.mount,
+        };
+        poses[step.near] = near;
+        if let Some((far, axis, inverted)) = step.joint {
+            let theta = angles.get(index).copied().unwrap_or(0.0);
+            poses[far] = near * joint_turn(&axis, theta, inverted);
+        }
     }
 }
 

@@ -315,6 +315,31 @@ mod tests {
                 let again = Robot::from_assembly(&reparsed, &catalog).unwrap();
                 prop_assert_eq!(again.chain(), chain);
             }
+
+            #[test]
+            fn poses_after_a_turn_computed_again_in_part_are_the_whole_computations(
+                assembly in valid_chain(),
+                angles in prop::collection::vec(-3.0f64..3.0, 10),
+                turn in -3.0f64..3.0,
+            ) {
+                let robot = Robot::from_assembly(&assembly, &catalog()).unwrap();
+                let plan = crate::model::kinematics::KinematicPlan::new(&robot);
+                let before = plan.forward(&angles);
+                let n = robot.modules.len();
+                // Each joint alone, and each with the next one (a scan's partner).
+                let turns = (0..n).map(|j| vec![j]).chain((1..n).map(|j| vec![j - 1, j]));
+                for turned in turns {
+                    let mut after = angles.clone();
+                    for &j in &turned {
+                        after[j] += turn;
+                    }
+                    prop_assert_eq!(
+                        plan.forward_turning(&after, &before, &turned),
+                        plan.forward(&after),
+                        "{} turning {:?}", robot.chain(), turned
+                    );
+                }
+            }
         }
     }
 }

@@ -54,10 +54,6 @@ const OUTLIER_RMS: f64 = 3.0;
 /// Two solutions whose rotations differ by less than this are the same solution.
 const DISTINCT_ANGLE: f64 = 0.09;
 
-fn project(camera: &Camera, pose: &Isometry3<f64>, p: &Point3<f64>) -> Option<Point2<f64>> {
-    camera.project(&(pose * p))
-}
-
 /// How much a tag's corners can be trusted: 1 for a square seen face-on, falling toward 0 as
 /// it is seen edge-on (the detector's corners degrade with foreshortening).
 fn compactness(corners: &[[f64; 2]; 4]) -> f64 {
@@ -155,10 +151,19 @@ pub fn push_residuals(
     pose: &Isometry3<f64>,
     tag: &TagObservation,
 ) {
-    let model = square_corners(tag.size);
     let slot = pose * tag.slot;
-    for (k, corner) in model.iter().enumerate() {
-        match project(camera, &slot, corner) {
+    // The corners of `square_corners`, ±half the side along the slot's x and y axes: two
+    // columns of its rotation give all four (the chain's scan projects them tens of thousands
+    // of times a photo, and rotating each corner by the quaternion cost twice as much).
+    let rotation = slot.rotation.to_rotation_matrix();
+    let half = tag.size / 2.0;
+    let (x, y) = (
+        rotation.matrix().column(0) * half,
+        rotation.matrix().column(1) * half,
+    );
+    let origin = slot.translation.vector;
+    for (k, corner) in [-x - y, x - y, x + y, y - x].iter().enumerate() {
+        match camera.project(&Point3::from(origin + corner)) {
             Some(p) => {
                 out.push(p.x - tag.corners[k][0]);
                 out.push(p.y - tag.corners[k][1]);

@@ -180,6 +180,17 @@ struct ChainState {
     angles: Vec<f64>,
 }
 
+/// Which tags [`ChainProblem::residuals_reusing`] copies the residuals of.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Kept {
+    /// Those whose link is where it was (the same base, views and pose to the bit).
+    Unmoved,
+    /// Those whose link moved: a joint turned with the base moved so that a link beyond it
+    /// stays where it was, which brings back every link beyond the joint (one body), to
+    /// rounding; the others move with the base and are computed again.
+    Moved,
+}
+
 /// The whole chain as one least-squares problem: the base pose (6 parameters), the pose of
 /// every view but the one held still (6 each) and the free joint angles against every placed
 /// tag corner, through the kinematic model.
@@ -210,21 +221,23 @@ impl ChainProblem<'_> {
         out
     }
 
-    /// The weighted residuals at `state` (links at `kinematics`), copying from `earlier` the
-    /// eight of every tag whose link is where it was there: `earlier` are the weighted
-    /// residuals at links `then`, with the same base and views as `state`. A link whose pose
-    /// comes out bit for bit the same has the same residuals, so this equals
-    /// `corner_residuals(state, true)` exactly; it only skips recomputing them.
+    /// The weighted residuals at `state` (links at `links`), copying from `earlier` the eight
+    /// of every tag that `kept` says are where they were: `earlier` are the weighted residuals
+    /// at links `then`. With [`Kept::Unmoved`], `earlier` has the same base and views as
+    /// `state`, and a link whose pose comes out bit for bit the same has the same residuals,
+    /// so this equals `corner_residuals(state, true)` exactly; it only skips recomputing them.
+    /// With [`Kept::Moved`], see there.
     fn residuals_reusing(
         &self,
         state: &ChainState,
         links: &[Isometry3<f64>],
         then: &[Isometry3<f64>],
         earlier: &[f64],
+        kept: Kept,
     ) -> Vec<f64> {
         let mut out = Vec::with_capacity(self.placed.len() * 8);
         for (t, p) in self.placed.iter().enumerate() {
-            if links[p.link] == then[p.link] {
+            if (links[p.link] == then[p.link]) == (kept == Kept::Unmoved) {
                 out.extend_from_slice(&earlier[t * 8..t * 8 + 8]);
             } else {
                 self.push_tag(&mut out, state, &links[p.link], p, true);
@@ -323,11 +336,10 @@ impl least_squares::Problem for ChainProblem<'_> {
         if k < self.joints_from() || moved.base != at.base || moved.views != at.views {
             return self.residuals(moved);
         }
-        let (then, now) = (
-            self.plan.forward(&at.angles),
-            self.plan.forward(&moved.angles),
-        );
-        self.residuals_reusing(moved, &now, &then, r.as_slice())
+        let then = self.plan.forward(&at.angles);
+        let joint = self.free[k - self.joints_from()];
+        let now = self.plan.forward_turning(&moved.angles, &then, &[joint]);
+        self.residuals_reusing(moved, &now, &then, r.as_slice(), Kept::Unmoved)
     }
 
     fn difference_step(&self, at: &ChainState, k: usize) -> f64 {
@@ -769,6 +781,7 @@ fn scan_joint(
 ) -> Vec<(ChainState, f64)> {
     let current = problem.plan.forward(&here.angles);
     let at_here = problem.corner_residuals(here, true);
+    let turned: Vec<usize> = std::iter::once(j).chain(partner.map(|(k, _)| k)).collect();
     let sum_of_squares = |r: Vec<f64>| r.iter().map(|v| v * v).sum::<f64>();
     let samples: Vec<(ChainState, f64)> = (0..SCAN_SAMPLES)
         .map(|k| joint.lower + (joint.upper - joint.lower) * k as f64 / (SCAN_SAMPLES - 1) as f64)
@@ -786,14 +799,20 @@ fn scan_joint(
                 };
                 angles[k] = within;
             }
-            let links = problem.plan.forward(&angles);
+            let links = problem.plan.forward_turning(&angles, &current, &turned);
             // The base held: the links before the joint keep their residuals.
             let held = ChainState {
                 base: here.base,
                 views: here.views.clone(),
                 angles: angles.clone(),
             };
-            let cost = sum_of_squares(problem.residuals_reusing(&held, &links, &current, &at_here));
+            let cost = sum_of_squares(problem.residuals_reusing(
+                &held,
+                &links,
+                &current,
+                &at_here,
+                Kept::Unmoved,
+            ));
             let mut best = (held, cost);
             // Or the anchor link held, where turning the joint moves it (and the base with it).
             if let Some(anchor) = anchor
@@ -805,7 +824,20 @@ fn scan_joint(
                     views: here.views.clone(),
                     angles,
                 };
-                let c = problem.cost(&state);
+                // One joint turned moves everything beyond it as one body, the anchor with
+                // it: held where the anchor was, those links are back where they were (to
+                // rounding), and only the ones before the joint move, with the base. A
+                // partner turned too moves the links between the two otherwise than the rest.
+                let c = match partner {
+                    None => sum_of_squares(problem.residuals_reusing(
+                        &state,
+                        &links,
+                        &current,
+                        &at_here,
+                        Kept::Moved,
+                    )),
+                    Some(_) => problem.cost(&state),
+                };
                 if c < best.1 {
                     best = (state, c);
                 }
