@@ -153,8 +153,8 @@ pub fn push_residuals(
 ) {
     let slot = pose * tag.slot;
     // The corners of `square_corners`, ±half the side along the slot's x and y axes: two
-    // columns of its rotation give all four (the chain's scan projects them tens of thousands
-    // of times a photo, and rotating each corner by the quaternion cost twice as much).
+    // columns of its rotation give all four (the chain's scans project them tens of thousands
+    // of times a photo, and rotating each corner by the quaternion costs more).
     let rotation = slot.rotation.to_rotation_matrix();
     let half = tag.size / 2.0;
     let (x, y) = (

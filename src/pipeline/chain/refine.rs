@@ -838,6 +838,12 @@ fn scan_joint(
                     )),
                     Some(_) => problem.cost(&state),
                 };
+                // Every test that refines a chain checks that the bodies were one (to rounding).
+                debug_assert!(
+                    (c - problem.cost(&state)).abs() <= 1e-9 * (1.0 + c),
+                    "module {j}'s scan, the anchor held: {c} against {}",
+                    problem.cost(&state)
+                );
                 if c < best.1 {
                     best = (state, c);
                 }
