@@ -152,18 +152,14 @@ pub fn push_residuals(
     tag: &TagObservation,
 ) {
     let slot = pose * tag.slot;
-    // The corners of `square_corners`, ±half the side along the slot's x and y axes: two
-    // columns of its rotation give all four (the chain's scans project them tens of thousands
-    // of times a photo, and rotating each corner by the quaternion costs more).
+    // Each corner of `square_corners` (in the slot's plane) from two columns of the slot's
+    // rotation: the chain's scans project them tens of thousands of times a photo, and a
+    // rotation of each corner by the quaternion costs more.
     let rotation = slot.rotation.to_rotation_matrix();
-    let half = tag.size / 2.0;
-    let (x, y) = (
-        rotation.matrix().column(0) * half,
-        rotation.matrix().column(1) * half,
-    );
+    let (x, y) = (rotation.matrix().column(0), rotation.matrix().column(1));
     let origin = slot.translation.vector;
-    for (k, corner) in [-x - y, x - y, x + y, y - x].iter().enumerate() {
-        match camera.project(&Point3::from(origin + corner)) {
+    for (k, c) in square_corners(tag.size).iter().enumerate() {
+        match camera.project(&Point3::from(origin + (x * c.x + y * c.y))) {
             Some(p) => {
                 out.push(p.x - tag.corners[k][0]);
                 out.push(p.y - tag.corners[k][1]);
