@@ -39,8 +39,9 @@ fn median(mut values: Vec<f64>) -> f64 {
 #[tokio::main(flavor = "current_thread")]
 async fn main() {
     let dir = tempfile::tempdir().unwrap();
-    let pool = db::connect(&dir.path().join("inventory.db")).await.unwrap();
-    db::seed_once(&pool, true).await.unwrap();
+    let database = db::connect(&dir.path().join("inventory.db")).await.unwrap();
+    let pool = database.pool.clone();
+    db::seed_once(&database.writer, true).await.unwrap();
     // Modules of the large joint until no family has an ID left.
     let families: Vec<(String, i64)> =
         sqlx::query_as("SELECT name, id_count FROM tag_families ORDER BY name")
@@ -59,7 +60,7 @@ async fn main() {
                 family: Some(family.clone()),
                 tags: Vec::new(),
             };
-            if db::modules::create(&pool, &new).await.is_err() {
+            if db::modules::create(&database.writer, &new).await.is_err() {
                 break;
             }
         }

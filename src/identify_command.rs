@@ -37,18 +37,18 @@ pub async fn run(args: IdentifyArgs) -> anyhow::Result<IdentifyAnswer> {
         .iter()
         .map(|p| std::fs::read(p).with_context(|| format!("reading {}", p.display())))
         .collect::<anyhow::Result<Vec<Vec<u8>>>>()?;
-    let pool = db::connect(&args.database).await?;
-    db::seed_once(&pool, true).await?;
+    let database = db::connect(&args.database).await?;
+    db::seed_once(&database.writer, true).await?;
     let profile = match options.profile_name() {
-        Some(name) => Some(db::cameras::named(&pool, name).await?),
+        Some(name) => Some(db::cameras::named(&database.pool, name).await?),
         None => None,
     };
-    let inventory = db::inventory::load(&pool).await?;
+    let inventory = db::inventory::load(&database.pool).await?;
     let answer = tokio::task::spawn_blocking(move || {
         identify(&images, &options, profile.as_ref(), &inventory)
     })
     .await??;
-    pool.close().await;
+    database.close().await;
     Ok(answer)
 }
 

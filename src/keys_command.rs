@@ -57,19 +57,20 @@ fn said(err: db::Error) -> anyhow::Error {
 
 /// Runs the command; returns what to print.
 pub async fn run(args: KeysArgs) -> anyhow::Result<String> {
-    let pool = db::connect(&args.database).await?;
+    let database = db::connect(&args.database).await?;
+    let (pool, writer) = (&database.pool, &database.writer);
     // The CLI writes as no key: the audit says so.
     let audit = |action: &'static str, name: String, detail: serde_json::Value| {
-        let pool = pool.clone();
+        let writer = writer.clone();
         async move {
             let resource = format!("/v1/keys/{name}");
-            db::audit::record(&pool, None, action, &resource, &detail).await
+            db::audit::record(&writer, None, action, &resource, &detail).await
         }
     };
     let out = match args.action {
         KeysAction::Create { name, role } => {
             let role = Role::parse(&role).ok_or_else(|| anyhow::anyhow!("unknown role {role}"))?;
-            let (record, secret) = db::keys::create(&pool, &name, role).await.map_err(said)?;
+            let (record, secret) = db::keys::create(writer, &name, role).await.map_err(said)?;
             let detail = serde_json::json!({"role": record.role, "by": "chainsight keys"});
             audit("key.create", name, detail).await.map_err(said)?;
             format!(
@@ -79,15 +80,15 @@ pub async fn run(args: KeysArgs) -> anyhow::Result<String> {
             )
         }
         KeysAction::List => {
-            serde_json::to_string_pretty(&db::keys::list(&pool).await.map_err(said)?)?
+            serde_json::to_string_pretty(&db::keys::list(pool).await.map_err(said)?)?
         }
         KeysAction::Revoke { name } => {
-            let record = db::keys::revoke(&pool, &name).await.map_err(said)?;
+            let record = db::keys::revoke(writer, &name).await.map_err(said)?;
             let detail = serde_json::json!({"by": "chainsight keys"});
             audit("key.revoke", name, detail).await.map_err(said)?;
             format!("revoked key `{}`", record.name)
         }
     };
-    pool.close().await;
+    database.close().await;
     Ok(out)
 }

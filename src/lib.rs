@@ -35,8 +35,8 @@ pub use settings::Settings;
 /// Opens, migrates and (once) seeds the database, giving the state the handlers share.
 pub async fn prepare(settings: Settings) -> anyhow::Result<http::AppState> {
     settings.check()?;
-    let pool = db::connect(&settings.database).await?;
-    if db::seed_once(&pool, settings.seed_demo).await? {
+    let db::Database { pool, writer } = db::connect(&settings.database).await?;
+    if db::seed_once(&writer, settings.seed_demo).await? {
         tracing::info!(database = %settings.database.display(), "seeded the default catalog");
     }
     let interrupted = http::error::ApiError::Unavailable(
@@ -44,15 +44,15 @@ pub async fn prepare(settings: Settings) -> anyhow::Result<http::AppState> {
     )
     .problem()
     .1;
-    let failed = db::identifications::fail_unfinished(&pool, &interrupted).await?;
+    let failed = db::identifications::fail_unfinished(&writer, &interrupted).await?;
     if failed > 0 {
         tracing::warn!(
             failed,
             "identifications left unfinished by the last run marked failed"
         );
     }
-    db::identifications::purge_expired_photos(&pool).await?;
-    db::scans::close_idle(&pool, settings.scan_idle_s).await?;
+    db::identifications::purge_expired_photos(&writer).await?;
+    db::scans::close_idle(&writer, settings.scan_idle_s).await?;
     let workers = Arc::new(workers::WorkerPool::new(
         settings.worker_count(),
         settings.queue_depth,
@@ -98,6 +98,7 @@ pub async fn prepare(settings: Settings) -> anyhow::Result<http::AppState> {
         .transpose()?;
     let state = http::AppState {
         pool,
+        writer,
         inventory: Arc::default(),
         workers,
         settings: Arc::new(settings),
@@ -135,7 +136,10 @@ pub async fn serve(
     use hyper_util::rt::{TokioIo, TokioTimer};
     use hyper_util::service::TowerToHyperService;
 
-    let pool = state.pool.clone();
+    let database = db::Database {
+        pool: state.pool.clone(),
+        writer: state.writer.clone(),
+    };
     let workers = state.workers.clone();
     let tasks = state.tasks.clone();
     let stopped = state.stopped.clone();
@@ -183,6 +187,6 @@ pub async fn serve(
     tasks.wait().await;
     tokio::task::spawn_blocking(move || workers.shutdown()).await?;
     stopped.cancel();
-    pool.close().await;
+    database.close().await;
     Ok(())
 }

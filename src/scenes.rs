@@ -94,10 +94,10 @@ struct CameraArg {
 
 /// Renders per the arguments and writes the image and its ground truth.
 pub async fn run(args: RenderArgs) -> anyhow::Result<(PathBuf, PathBuf)> {
-    let pool = db::connect(&args.database).await?;
-    db::seed_once(&pool, true).await?;
-    let result = render_to_files(&pool, &args).await;
-    pool.close().await;
+    let database = db::connect(&args.database).await?;
+    db::seed_once(&database.writer, true).await?;
+    let result = render_to_files(&database.pool, &args).await;
+    database.close().await;
     result
 }
 

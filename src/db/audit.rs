@@ -5,6 +5,7 @@ use serde_json::Value;
 use sqlx::{Row, SqlitePool};
 
 use super::Result;
+use super::Writer;
 
 #[derive(Debug, Serialize)]
 pub struct Entry {
@@ -18,12 +19,13 @@ pub struct Entry {
 }
 
 pub async fn record(
-    pool: &SqlitePool,
+    writer: &Writer,
     key: Option<&str>,
     action: &str,
     resource: &str,
     detail: &Value,
 ) -> Result<()> {
+    let pool = writer.pool();
     sqlx::query("INSERT INTO audit (key_name, action, resource, detail) VALUES (?, ?, ?, ?)")
         .bind(key)
         .bind(action)

@@ -3,6 +3,7 @@
 use serde::{Deserialize, Serialize};
 use sqlx::{Row, SqlitePool};
 
+use super::Writer;
 use super::{Error, Result, conflict_on};
 use crate::camera::Camera;
 use crate::catalog::FieldError;
@@ -112,7 +113,8 @@ fn bind_intrinsics<'q>(query: Query<'q>, c: &Camera) -> Query<'q> {
         .bind(serde_json::to_string(&c.distortion).expect("numbers serialise"))
 }
 
-pub async fn create(pool: &SqlitePool, p: &CameraProfile) -> Result<CameraRecord> {
+pub async fn create(writer: &Writer, p: &CameraProfile) -> Result<CameraRecord> {
+    let pool = writer.pool();
     validate(p)?;
     let c = &p.camera;
     let insert = sqlx::query(
@@ -131,11 +133,12 @@ pub async fn create(pool: &SqlitePool, p: &CameraProfile) -> Result<CameraRecord
 }
 
 pub async fn replace(
-    pool: &SqlitePool,
+    writer: &Writer,
     name: &str,
     p: &CameraProfile,
     expected: i64,
 ) -> Result<CameraRecord> {
+    let pool = writer.pool();
     if p.name != name {
         return Err(Error::Invalid(vec![FieldError::new(
             "/name",
@@ -163,7 +166,8 @@ pub async fn replace(
     get(pool, name).await
 }
 
-pub async fn delete(pool: &SqlitePool, name: &str, expected: Option<i64>) -> Result<()> {
+pub async fn delete(writer: &Writer, name: &str, expected: Option<i64>) -> Result<()> {
+    let pool = writer.pool();
     let done = sqlx::query("DELETE FROM cameras WHERE name = ?1 AND (?2 IS NULL OR version = ?2)")
         .bind(name)
         .bind(expected)

@@ -6,6 +6,7 @@ use serde::Serialize;
 use serde_json::Value;
 use sqlx::{Row, SqlitePool, sqlite::SqliteRow};
 
+use super::Writer;
 use super::{Error, Result, conflict_on};
 
 /// Where an identification stands.
@@ -72,8 +73,8 @@ pub struct NewIdentification<'a> {
 
 /// Stores a new identification in the `queued` state (with its photos, if kept). A second
 /// identification with the same idempotency key is a conflict on `Idempotency-Key`.
-pub async fn insert(pool: &SqlitePool, new: &NewIdentification<'_>) -> Result<()> {
-    let mut tx = super::begin_write(pool).await?;
+pub async fn insert(writer: &Writer, new: &NewIdentification<'_>) -> Result<()> {
+    let mut tx = writer.begin().await?;
     sqlx::query(
         "INSERT INTO identifications (id, state, photo_sha256, photo_bytes, photo_count,
              photo_format, options, async, service_version, idempotency_key, request_hash,
@@ -123,7 +124,8 @@ pub async fn insert(pool: &SqlitePool, new: &NewIdentification<'_>) -> Result<()
 }
 
 /// Forgets an identification that never reached a worker (the pool refused it).
-pub async fn delete(pool: &SqlitePool, id: &str) -> Result<()> {
+pub async fn delete(writer: &Writer, id: &str) -> Result<()> {
+    let pool = writer.pool();
     sqlx::query("DELETE FROM identifications WHERE id = ?")
         .bind(id)
         .execute(pool)
@@ -135,11 +137,8 @@ pub async fn delete(pool: &SqlitePool, id: &str) -> Result<()> {
 /// deadline, a restart, the database busy) with this same request, so that the retry runs
 /// again rather than getting that failure forever. The failed record stays, without the key.
 /// True if the key was freed.
-pub async fn release_transient_key(
-    pool: &SqlitePool,
-    key: &str,
-    request_hash: &str,
-) -> Result<bool> {
+pub async fn release_transient_key(writer: &Writer, key: &str, request_hash: &str) -> Result<bool> {
+    let pool = writer.pool();
     let done = sqlx::query(
         "UPDATE identifications SET idempotency_key = NULL
          WHERE idempotency_key = ? AND request_hash = ? AND state = 'failed'
@@ -171,7 +170,8 @@ pub async fn by_idempotency_key(pool: &SqlitePool, key: &str) -> Result<Option<(
     )
 }
 
-pub async fn mark_running(pool: &SqlitePool, id: &str) -> Result<()> {
+pub async fn mark_running(writer: &Writer, id: &str) -> Result<()> {
+    let pool = writer.pool();
     sqlx::query(
         "UPDATE identifications SET state = 'running',
              started_at = strftime('%Y-%m-%dT%H:%M:%fZ', 'now')
@@ -199,7 +199,8 @@ pub struct Outcome {
 /// Stores how an identification ended. A failed one keeps its record (and problem) but not
 /// its photos: a photo that could not be identified is nothing to draw an overlay on, and a
 /// stream of bad uploads must not fill the database.
-pub async fn finish(pool: &SqlitePool, id: &str, outcome: &Outcome) -> Result<()> {
+pub async fn finish(writer: &Writer, id: &str, outcome: &Outcome) -> Result<()> {
+    let pool = writer.pool();
     let update = sqlx::query(
         "UPDATE identifications SET state = ?, status = ?, chain = ?, serials = ?, result = ?,
              problem = ?, timings = ?, urdf = ?, xacro = ?,
@@ -222,7 +223,7 @@ pub async fn finish(pool: &SqlitePool, id: &str, outcome: &Outcome) -> Result<()
         update.execute(pool).await?;
         return Ok(());
     }
-    let mut tx = super::begin_write(pool).await?;
+    let mut tx = writer.begin().await?;
     update.execute(&mut *tx).await?;
     sqlx::query("DELETE FROM identification_photos WHERE identification_id = ?")
         .bind(id)
@@ -234,7 +235,8 @@ pub async fn finish(pool: &SqlitePool, id: &str, outcome: &Outcome) -> Result<()
 
 /// At start: identifications a previous run accepted but never finished (it was killed) are
 /// marked failed with `problem`, so no client polls forever.
-pub async fn fail_unfinished(pool: &SqlitePool, problem: &Value) -> Result<u64> {
+pub async fn fail_unfinished(writer: &Writer, problem: &Value) -> Result<u64> {
+    let pool = writer.pool();
     let done = sqlx::query(
         "UPDATE identifications SET state = 'failed', problem = ?,
              finished_at = strftime('%Y-%m-%dT%H:%M:%fZ', 'now')
@@ -247,7 +249,8 @@ pub async fn fail_unfinished(pool: &SqlitePool, problem: &Value) -> Result<u64> 
 }
 
 /// Deletes the photos whose retention has run out.
-pub async fn purge_expired_photos(pool: &SqlitePool) -> Result<u64> {
+pub async fn purge_expired_photos(writer: &Writer) -> Result<u64> {
+    let pool = writer.pool();
     let done = sqlx::query(
         "DELETE FROM identification_photos
          WHERE expires_at <= strftime('%Y-%m-%dT%H:%M:%fZ', 'now')",

@@ -86,17 +86,17 @@ mod tests {
     use super::*;
     use crate::pipeline::lookup::{ModuleStatus, TagInventory};
 
-    async fn seeded(path: &std::path::Path) -> SqlitePool {
-        let pool = crate::db::connect(path).await.unwrap();
-        crate::db::seed_once(&pool, true).await.unwrap();
-        pool
+    async fn seeded(path: &std::path::Path) -> crate::db::Database {
+        let database = crate::db::connect(path).await.unwrap();
+        crate::db::seed_once(&database.writer, true).await.unwrap();
+        database
     }
 
     #[tokio::test]
     async fn the_copy_is_kept_until_any_connection_changes_the_inventory() {
         let dir = tempfile::tempdir().unwrap();
         let path = dir.path().join("inventory.db");
-        let pool = seeded(&path).await;
+        let pool = seeded(&path).await.pool;
         let cache = InventoryCache::default();
         let first = cache.current(&pool).await.unwrap();
         assert!(!first.tags.is_empty() && !first.catalog.types.is_empty());
@@ -112,7 +112,7 @@ mod tests {
             "SELECT t.family, t.tag_id, m.serial FROM tags t JOIN modules m ON m.id = t.module_id
              ORDER BY t.tag_id LIMIT 1",
         )
-        .fetch_one(&other)
+        .fetch_one(&other.pool)
         .await
         .unwrap();
         let id = id as u32;
@@ -121,7 +121,7 @@ mod tests {
         assert_eq!(status(&first), ModuleStatus::Active);
         sqlx::query("UPDATE modules SET status = 'damaged' WHERE serial = ?")
             .bind(&serial)
-            .execute(&other)
+            .execute(other.writer.pool())
             .await
             .unwrap();
         let after = cache.current(&pool).await.unwrap();
@@ -133,11 +133,12 @@ mod tests {
     #[tokio::test]
     async fn requests_that_find_the_copy_stale_together_share_one_new_copy() {
         let dir = tempfile::tempdir().unwrap();
-        let pool = seeded(&dir.path().join("inventory.db")).await;
+        let database = seeded(&dir.path().join("inventory.db")).await;
+        let pool = database.pool;
         let cache = Arc::new(InventoryCache::default());
         let old = cache.current(&pool).await.unwrap();
         sqlx::query("UPDATE modules SET notes = 'moved' WHERE id = (SELECT MIN(id) FROM modules)")
-            .execute(&pool)
+            .execute(database.writer.pool())
             .await
             .unwrap();
         let asks: Vec<_> = (0..8)
@@ -160,15 +161,16 @@ mod tests {
     #[tokio::test]
     async fn every_change_to_what_the_copy_is_made_of_moves_the_version() {
         let dir = tempfile::tempdir().unwrap();
-        let pool = seeded(&dir.path().join("inventory.db")).await;
+        let database = seeded(&dir.path().join("inventory.db")).await;
+        let pool = &database.pool;
         let free_id: i64 =
             sqlx::query_scalar("SELECT MAX(tag_id) + 1 FROM tags WHERE family = 'tag36h11'")
-                .fetch_one(&pool)
+                .fetch_one(pool)
                 .await
                 .unwrap();
         let slot: String =
             sqlx::query_scalar("SELECT name FROM tag_slots WHERE type_code = 'T' LIMIT 1")
-                .fetch_one(&pool)
+                .fetch_one(pool)
                 .await
                 .unwrap();
         let tag = format!(
@@ -190,13 +192,13 @@ mod tests {
             "DELETE FROM modules WHERE serial = 'ZZ-1'",
         ];
         for change in changes {
-            let before = version(&pool).await.unwrap();
+            let before = version(pool).await.unwrap();
             let done = sqlx::query(sqlx::AssertSqlSafe(change.to_string()))
-                .execute(&pool)
+                .execute(database.writer.pool())
                 .await
                 .unwrap();
             assert_eq!(done.rows_affected(), 1, "{change}");
-            assert_eq!(version(&pool).await.unwrap(), before + 1, "{change}");
+            assert_eq!(version(pool).await.unwrap(), before + 1, "{change}");
         }
     }
 }

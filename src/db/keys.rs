@@ -7,6 +7,7 @@ use serde::Serialize;
 use sha2::{Digest, Sha256};
 use sqlx::{Row, SqlitePool};
 
+use super::Writer;
 use super::{Error, Result, conflict_on};
 use crate::catalog::FieldError;
 
@@ -85,7 +86,8 @@ fn from_row(row: &sqlx::sqlite::SqliteRow) -> Result<KeyRecord> {
 }
 
 /// Makes a key; the secret is returned here and never again.
-pub async fn create(pool: &SqlitePool, name: &str, role: Role) -> Result<(KeyRecord, String)> {
+pub async fn create(writer: &Writer, name: &str, role: Role) -> Result<(KeyRecord, String)> {
+    let pool = writer.pool();
     if !super::is_plain_name(name) {
         return Err(Error::Invalid(vec![FieldError::new(
             "/name",
@@ -125,7 +127,8 @@ pub async fn list(pool: &SqlitePool) -> Result<Vec<KeyRecord>> {
 }
 
 /// Revokes a key (it stays listed, with `revoked_at`). Revoking a revoked key changes nothing.
-pub async fn revoke(pool: &SqlitePool, name: &str) -> Result<KeyRecord> {
+pub async fn revoke(writer: &Writer, name: &str) -> Result<KeyRecord> {
+    let pool = writer.pool();
     sqlx::query(
         "UPDATE api_keys SET revoked_at = strftime('%Y-%m-%dT%H:%M:%fZ', 'now')
          WHERE name = ? AND revoked_at IS NULL",

@@ -39,11 +39,52 @@ pub enum Error {
 
 pub type Result<T> = std::result::Result<T, Error>;
 
-/// Begins a write transaction. `BEGIN IMMEDIATE` takes the write lock at once, waiting up to
-/// the busy timeout: a deferred transaction that reads first cannot upgrade to a writer while
-/// another writer holds the lock (SQLite answers SQLITE_BUSY at once, whatever the timeout).
-pub async fn begin_write(pool: &SqlitePool) -> sqlx::Result<Transaction<'static, Sqlite>> {
-    pool.begin_with("BEGIN IMMEDIATE").await
+/// The one connection every write of the service goes through (reads have a pool of their
+/// own, [`Database::pool`]).
+///
+/// SQLite lets one connection write at a time. Writers on several connections that meet on the
+/// lock wait in SQLite's busy handler, which sleeps 1, 2, 5, 10, 15 … ms between tries however
+/// soon the lock is free: with two workers under the load bench (four writes a photo) that was
+/// about 850 sleeps in 5 s, some 4 ms a photo. On one connection writes wait for each other in
+/// the pool's queue instead, in turn, each starting as the last ends. (A write from another
+/// process on the file, the `keys` command's, still waits in the busy handler.)
+#[derive(Clone, Debug)]
+pub struct Writer(SqlitePool);
+
+impl Writer {
+    /// Begins a write transaction. `BEGIN IMMEDIATE` takes the write lock at once, waiting up
+    /// to the busy timeout for another process's writer: a deferred transaction that reads
+    /// first cannot upgrade to a writer while another writer holds the lock (SQLite answers
+    /// SQLITE_BUSY at once, whatever the timeout).
+    pub async fn begin(&self) -> sqlx::Result<Transaction<'static, Sqlite>> {
+        self.0.begin_with("BEGIN IMMEDIATE").await
+    }
+
+    /// The writing connection, for a write of one statement (its own transaction).
+    pub fn pool(&self) -> &SqlitePool {
+        &self.0
+    }
+
+    /// The writer over any pool (tests and tools that open a database file themselves).
+    pub fn over(pool: SqlitePool) -> Self {
+        Writer(pool)
+    }
+}
+
+/// The service's database: connections that read, and the one that writes.
+#[derive(Clone, Debug)]
+pub struct Database {
+    /// Reads only: SQLite's `query_only` is on, so a write through one of them is an error.
+    /// In WAL mode a reader never waits for the writer.
+    pub pool: SqlitePool,
+    pub writer: Writer,
+}
+
+impl Database {
+    pub async fn close(&self) {
+        self.pool.close().await;
+        self.writer.0.close().await;
+    }
 }
 
 /// Files of `migrations/` (version, file name without `.sql`) as migrations, with the
@@ -78,29 +119,52 @@ pub fn migrator() -> Migrator {
     ])
 }
 
-/// Opens (creating if missing) and migrates the database at `path`.
-pub async fn connect(path: &Path) -> anyhow::Result<SqlitePool> {
+/// How long a write waits for the lock (another process's writer) or for its turn on the
+/// writing connection, and a read for a connection, before the request is answered 503.
+const BUSY_TIMEOUT: Duration = Duration::from_secs(5);
+
+/// Connections that read at once; more readers wait for one.
+const READERS: u32 = 8;
+
+/// Opens (creating if missing) and migrates the database at `path`: the writing connection
+/// first (it sets WAL mode, which the file keeps), then the readers.
+pub async fn connect(path: &Path) -> anyhow::Result<Database> {
     let options = SqliteConnectOptions::from_str("sqlite://")?
         .filename(path)
-        .create_if_missing(true)
-        .journal_mode(SqliteJournalMode::Wal)
-        .synchronous(SqliteSynchronous::Normal)
         .foreign_keys(true)
-        .busy_timeout(Duration::from_secs(5));
-    let pool = SqlitePoolOptions::new()
-        .max_connections(8)
-        .connect_with(options)
+        .busy_timeout(BUSY_TIMEOUT);
+    let writer = SqlitePoolOptions::new()
+        .max_connections(1)
+        .min_connections(1)
+        .idle_timeout(None)
+        .max_lifetime(None)
+        .acquire_timeout(BUSY_TIMEOUT)
+        .connect_with(
+            options
+                .clone()
+                .create_if_missing(true)
+                .journal_mode(SqliteJournalMode::Wal)
+                .synchronous(SqliteSynchronous::Normal),
+        )
         .await?;
-    migrator().run(&pool).await?;
-    Ok(pool)
+    migrator().run(&writer).await?;
+    let pool = SqlitePoolOptions::new()
+        .max_connections(READERS)
+        .acquire_timeout(BUSY_TIMEOUT)
+        .connect_with(options.pragma("query_only", "ON"))
+        .await?;
+    Ok(Database {
+        pool,
+        writer: Writer(writer),
+    })
 }
 
 const SEEDED_KEY: &str = "default_catalog_seeded_at";
 
 /// Seeds the default catalog (and, if asked, the demo inventory) once, on a new database.
 /// A database that was seeded before is left alone, whatever the user has done to it since.
-pub async fn seed_once(pool: &SqlitePool, with_demo: bool) -> anyhow::Result<bool> {
-    let mut tx = begin_write(pool).await?;
+pub async fn seed_once(writer: &Writer, with_demo: bool) -> anyhow::Result<bool> {
+    let mut tx = writer.begin().await?;
     let seeded: Option<String> = sqlx::query_scalar("SELECT value FROM meta WHERE key = ?")
         .bind(SEEDED_KEY)
         .fetch_optional(&mut *tx)
@@ -195,12 +259,15 @@ pub(crate) fn split_page<T>(
     }
 }
 
-/// Whether SQLite gave up waiting for a lock (SQLITE_BUSY or SQLITE_LOCKED, any extended code).
+/// Whether SQLite gave up waiting for a lock (SQLITE_BUSY or SQLITE_LOCKED, any extended code),
+/// or the pool for a connection (the writing one, busy for as long).
 pub fn is_busy(err: &sqlx::Error) -> bool {
-    err.as_database_error()
-        .and_then(|db| db.code())
-        .and_then(|code| code.parse::<i32>().ok())
-        .is_some_and(|code| matches!(code & 0xff, 5 | 6))
+    matches!(err, sqlx::Error::PoolTimedOut)
+        || err
+            .as_database_error()
+            .and_then(|db| db.code())
+            .and_then(|code| code.parse::<i32>().ok())
+            .is_some_and(|code| matches!(code & 0xff, 5 | 6))
 }
 
 /// Maps a constraint violation to a conflict naming `field`; other errors pass through.
@@ -260,5 +327,54 @@ mod tests {
         let listed: Vec<_> = listed.iter().map(key).collect();
         assert!(!read.is_empty());
         assert_eq!(listed, read);
+    }
+
+    /// Every write goes through the one writing connection: the readers refuse a write, and
+    /// transactions begun at once from many tasks, each reading and then writing, all land, in
+    /// turn (each sees all the ones before it), on that one connection.
+    #[tokio::test]
+    async fn writes_go_through_one_connection_and_the_readers_refuse_them() {
+        let dir = tempfile::tempdir().unwrap();
+        let database = connect(&dir.path().join("writes.db")).await.unwrap();
+        let refused = sqlx::query("INSERT INTO meta (key, value) VALUES ('by', 'a reader')")
+            .execute(&database.pool)
+            .await
+            .expect_err("a reader wrote");
+        assert!(refused.to_string().contains("readonly"), "{refused}");
+
+        let count = "SELECT COUNT(*) FROM meta";
+        let before: i64 = sqlx::query_scalar(count)
+            .fetch_one(&database.pool)
+            .await
+            .unwrap();
+        let writes: Vec<_> = (0..32)
+            .map(|k| {
+                let writer = database.writer.clone();
+                tokio::spawn(async move {
+                    let mut tx = writer.begin().await.unwrap();
+                    let seen: i64 = sqlx::query_scalar(count).fetch_one(&mut *tx).await.unwrap();
+                    sqlx::query("INSERT INTO meta (key, value) VALUES (?, ?)")
+                        .bind(format!("write {k}"))
+                        .bind(seen.to_string())
+                        .execute(&mut *tx)
+                        .await
+                        .unwrap();
+                    tx.commit().await.unwrap();
+                })
+            })
+            .collect();
+        for write in writes {
+            write.await.unwrap();
+        }
+        assert_eq!(database.writer.pool().size(), 1);
+        let seen: Vec<i64> = sqlx::query_scalar(
+            "SELECT CAST(value AS INTEGER) FROM meta WHERE key LIKE 'write %' ORDER BY 1",
+        )
+        .fetch_all(&database.pool)
+        .await
+        .unwrap();
+        assert_eq!(seen, (before..before + 32).collect::<Vec<_>>());
+        // A write that waited its turn past the timeout is answered as a busy database.
+        assert!(is_busy(&sqlx::Error::PoolTimedOut));
     }
 }

@@ -3,6 +3,7 @@
 use serde::Serialize;
 use sqlx::{Row, Sqlite, SqlitePool, Transaction};
 
+use super::Writer;
 use super::{Error, Result, conflict_on, interface_sizes};
 use crate::catalog::{FieldError, ModuleTypeSpec, validate_module_type};
 
@@ -83,8 +84,9 @@ pub async fn insert(tx: &mut Transaction<'_, Sqlite>, spec: &ModuleTypeSpec) -> 
     upsert_slots(tx, spec).await
 }
 
-pub async fn create(pool: &SqlitePool, spec: &ModuleTypeSpec) -> Result<ModuleTypeRecord> {
-    let mut tx = super::begin_write(pool).await?;
+pub async fn create(writer: &Writer, spec: &ModuleTypeSpec) -> Result<ModuleTypeRecord> {
+    let pool = writer.pool();
+    let mut tx = writer.begin().await?;
     insert(&mut tx, spec).await?;
     tx.commit().await?;
     get(pool, &spec.code).await
@@ -129,11 +131,12 @@ async fn upsert_slots(tx: &mut Transaction<'_, Sqlite>, spec: &ModuleTypeSpec) -
 
 /// Replaces a module type's document if the stored version is `expected_version`.
 pub async fn replace(
-    pool: &SqlitePool,
+    writer: &Writer,
     code: &str,
     spec: &ModuleTypeSpec,
     expected_version: i64,
 ) -> Result<ModuleTypeRecord> {
+    let pool = writer.pool();
     if spec.code != code {
         return Err(Error::Invalid(vec![FieldError::new(
             "/code",
@@ -143,7 +146,7 @@ pub async fn replace(
             ),
         )]));
     }
-    let mut tx = super::begin_write(pool).await?;
+    let mut tx = writer.begin().await?;
     let current: i64 = sqlx::query_scalar("SELECT version FROM module_types WHERE code = ?")
         .bind(code)
         .fetch_optional(&mut *tx)
@@ -172,8 +175,8 @@ pub async fn replace(
 }
 
 /// Deletes a module type that no serial uses.
-pub async fn delete(pool: &SqlitePool, code: &str, expected_version: Option<i64>) -> Result<()> {
-    let mut tx = super::begin_write(pool).await?;
+pub async fn delete(writer: &Writer, code: &str, expected_version: Option<i64>) -> Result<()> {
+    let mut tx = writer.begin().await?;
     let current: i64 = sqlx::query_scalar("SELECT version FROM module_types WHERE code = ?")
         .bind(code)
         .fetch_optional(&mut *tx)

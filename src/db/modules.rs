@@ -5,6 +5,7 @@ use std::collections::{BTreeSet, HashMap};
 use serde::{Deserialize, Serialize};
 use sqlx::{Row, Sqlite, SqlitePool, Transaction};
 
+use super::Writer;
 use super::{Error, Result, conflict_on};
 use crate::catalog::{FieldError, ModuleTypeSpec};
 
@@ -247,8 +248,9 @@ pub async fn insert(tx: &mut Transaction<'_, Sqlite>, new: &NewModule) -> Result
     Ok(id)
 }
 
-pub async fn create(pool: &SqlitePool, new: &NewModule) -> Result<Module> {
-    let mut tx = super::begin_write(pool).await?;
+pub async fn create(writer: &Writer, new: &NewModule) -> Result<Module> {
+    let pool = writer.pool();
+    let mut tx = writer.begin().await?;
     insert(&mut tx, new).await?;
     tx.commit().await?;
     get(pool, &new.serial).await
@@ -363,11 +365,12 @@ async fn explain_no_row(pool: &SqlitePool, serial: &str, expected: i64) -> Error
 
 /// Applies `patch` if the stored version is `expected_version`.
 pub async fn update(
-    pool: &SqlitePool,
+    writer: &Writer,
     serial: &str,
     patch: &ModulePatch,
     expected_version: i64,
 ) -> Result<Module> {
+    let pool = writer.pool();
     let mut invalid = Vec::new();
     if let Some(Some(bus)) = patch.bus_id.filter(|b| b.is_some_and(|b| b < 0)) {
         invalid.push(FieldError::new(
@@ -419,17 +422,18 @@ pub async fn update(
 
 /// Marks a module retired; its tags stay assigned so old photos still resolve.
 pub async fn retire(
-    pool: &SqlitePool,
+    writer: &Writer,
     serial: &str,
     expected_version: Option<i64>,
 ) -> Result<Module> {
+    let pool = writer.pool();
     let current = get(pool, serial).await?;
     let patch = ModulePatch {
         status: Some(Status::Retired),
         ..Default::default()
     };
     update(
-        pool,
+        writer,
         serial,
         &patch,
         expected_version.unwrap_or(current.version),
@@ -438,7 +442,8 @@ pub async fn retire(
 }
 
 /// Deletes a module and its tags, freeing the tag IDs.
-pub async fn delete(pool: &SqlitePool, serial: &str, expected_version: Option<i64>) -> Result<()> {
+pub async fn delete(writer: &Writer, serial: &str, expected_version: Option<i64>) -> Result<()> {
+    let pool = writer.pool();
     let result =
         sqlx::query("DELETE FROM modules WHERE serial = ?1 AND (?2 IS NULL OR version = ?2)")
             .bind(serial)

@@ -4,6 +4,7 @@
 use serde_json::Value;
 use sqlx::{Row, SqlitePool};
 
+use super::Writer;
 use super::{Error, Result};
 
 #[derive(Debug, Clone)]
@@ -42,12 +43,8 @@ pub async fn owner(pool: &SqlitePool, id: &str) -> Result<Option<String>> {
         .ok_or_else(|| Error::NotFound(format!("scan `{id}`")))
 }
 
-pub async fn create(
-    pool: &SqlitePool,
-    id: &str,
-    options: &Value,
-    owner: Option<&str>,
-) -> Result<()> {
+pub async fn create(writer: &Writer, id: &str, options: &Value, owner: Option<&str>) -> Result<()> {
+    let pool = writer.pool();
     sqlx::query("INSERT INTO scans (id, state, options, key_name) VALUES (?, 'open', ?, ?)")
         .bind(id)
         .bind(options.to_string())
@@ -124,8 +121,8 @@ pub struct Added<'a> {
 /// the new answer. A write transaction from the start (`BEGIN IMMEDIATE`), so two uploads
 /// at once cannot both read the count and then fail to upgrade; the one that finds the count
 /// moved on, or the scan closed, is a conflict and stores nothing.
-pub async fn add_photo(pool: &SqlitePool, id: &str, index: i64, added: &Added<'_>) -> Result<()> {
-    let mut tx = super::begin_write(pool).await?;
+pub async fn add_photo(writer: &Writer, id: &str, index: i64, added: &Added<'_>) -> Result<()> {
+    let mut tx = writer.begin().await?;
     add_photo_in(&mut tx, id, index, added).await?;
     tx.commit().await?;
     Ok(())
@@ -194,7 +191,8 @@ pub async fn documents(pool: &SqlitePool, id: &str) -> Result<(Option<String>, O
 
 /// Claims the scan for closing: open → closed, or a conflict when it is closed already (so
 /// two closes at once make one identification).
-pub async fn claim_close(pool: &SqlitePool, id: &str) -> Result<()> {
+pub async fn claim_close(writer: &Writer, id: &str) -> Result<()> {
+    let pool = writer.pool();
     let done = sqlx::query(
         "UPDATE scans SET state = 'closed',
              closed_at = strftime('%Y-%m-%dT%H:%M:%fZ', 'now'),
@@ -216,12 +214,8 @@ pub async fn claim_close(pool: &SqlitePool, id: &str) -> Result<()> {
 
 /// Links a closed scan to the identification made of it and drops its own copy of the photos
 /// (the identification keeps them for its retention).
-pub async fn link_identification(
-    pool: &SqlitePool,
-    id: &str,
-    identification_id: &str,
-) -> Result<()> {
-    let mut tx = super::begin_write(pool).await?;
+pub async fn link_identification(writer: &Writer, id: &str, identification_id: &str) -> Result<()> {
+    let mut tx = writer.begin().await?;
     sqlx::query("UPDATE scans SET identification_id = ? WHERE id = ?")
         .bind(identification_id)
         .bind(id)
@@ -237,8 +231,8 @@ pub async fn link_identification(
 
 /// Closes every open scan not changed for `idle_s` seconds and deletes its photos; the number
 /// closed. Such a scan keeps its last answer but makes no identification.
-pub async fn close_idle(pool: &SqlitePool, idle_s: u64) -> Result<u64> {
-    let mut tx = super::begin_write(pool).await?;
+pub async fn close_idle(writer: &Writer, idle_s: u64) -> Result<u64> {
+    let mut tx = writer.begin().await?;
     let closed = sqlx::query(
         "UPDATE scans SET state = 'closed',
              closed_at = strftime('%Y-%m-%dT%H:%M:%fZ', 'now'),

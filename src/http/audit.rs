@@ -66,7 +66,7 @@ pub async fn written(
     detail: serde_json::Value,
 ) {
     if let Err(e) = audit::record(
-        &state.pool,
+        &state.writer,
         caller.key.as_deref(),
         action,
         resource,

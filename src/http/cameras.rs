@@ -46,7 +46,7 @@ pub async fn create(
     caller: Caller,
     ApiJson(body): ApiJson<CameraProfile>,
 ) -> ApiResult<Response> {
-    let record = cameras::create(&state.pool, &body).await?;
+    let record = cameras::create(&state.writer, &body).await?;
     let resource = format!("/v1/cameras/{}", body.name);
     let detail = json!({"version": record.version, "camera": body});
     written(&state, &caller, "camera.create", &resource, detail).await;
@@ -61,7 +61,7 @@ pub async fn replace(
     ApiJson(body): ApiJson<CameraProfile>,
 ) -> ApiResult<Response> {
     let expected = if_match(&headers)?.ok_or(ApiError::PreconditionRequired)?;
-    let record = cameras::replace(&state.pool, &name, &body, expected).await?;
+    let record = cameras::replace(&state.writer, &name, &body, expected).await?;
     let detail = json!({"from_version": expected, "version": record.version, "camera": body});
     written(
         &state,
@@ -81,7 +81,7 @@ pub async fn delete(
     headers: HeaderMap,
 ) -> ApiResult<StatusCode> {
     let expected = if_match(&headers)?;
-    cameras::delete(&state.pool, &name, expected).await?;
+    cameras::delete(&state.writer, &name, expected).await?;
     let resource = format!("/v1/cameras/{name}");
     written(
         &state,

@@ -187,8 +187,8 @@ pub async fn submit(
         photo_retention_s: state.settings.photo_retention_s,
         owner: caller.key.as_deref(),
     };
-    records::purge_expired_photos(&state.pool).await?;
-    if let Err(err) = records::insert(&state.pool, &new).await {
+    records::purge_expired_photos(&state.writer).await?;
+    if let Err(err) = records::insert(&state.writer, &new).await {
         // Two requests with one key at once: the loser answers like a repeat.
         if let (Some(key), crate::db::Error::Conflict { .. }) = (&key, &err)
             && let Some(response) =
@@ -227,7 +227,7 @@ async fn repeated(
     request_hash: &str,
     respond_async: bool,
 ) -> ApiResult<Option<Response>> {
-    if records::release_transient_key(&state.pool, key, request_hash).await? {
+    if records::release_transient_key(&state.writer, key, request_hash).await? {
         tracing::info!(
             key,
             "an idempotency key whose request failed transiently runs again"
@@ -260,10 +260,10 @@ async fn run_in_background(
     // the worker goes on at once instead of waiting on the write (its core would sit idle).
     let (started, has_started) = tokio::sync::oneshot::channel::<()>();
     let marking = tokio::spawn({
-        let (pool, id) = (state.pool.clone(), id.clone());
+        let (writer, id) = (state.writer.clone(), id.clone());
         async move {
             if has_started.await.is_ok()
-                && let Err(e) = records::mark_running(&pool, &id).await
+                && let Err(e) = records::mark_running(&writer, &id).await
             {
                 tracing::warn!(error = %e, "could not mark the identification running");
             }
@@ -289,7 +289,7 @@ async fn run_in_background(
     super::metrics::identification(outcome.state.as_str(), outcome.status);
     // Running is written before the end, so a record never goes back from done to running.
     let _ = marking.await;
-    if let Err(e) = records::finish(&state.pool, &id, &outcome).await {
+    if let Err(e) = records::finish(&state.writer, &id, &outcome).await {
         tracing::error!(error = %e, id, "could not store the identification's outcome");
     }
     let _ = reply.send(reply_value);

@@ -30,7 +30,7 @@ pub async fn create(
     caller: Caller,
     ApiJson(body): ApiJson<NewKey>,
 ) -> ApiResult<Response> {
-    let (record, secret) = db::keys::create(&state.pool, &body.name, body.role).await?;
+    let (record, secret) = db::keys::create(&state.writer, &body.name, body.role).await?;
     state.gate.close();
     let resource = format!("/v1/keys/{}", record.name);
     super::audit::written(
@@ -51,7 +51,7 @@ pub async fn revoke(
     caller: Caller,
     ApiPath(name): ApiPath<String>,
 ) -> ApiResult<StatusCode> {
-    db::keys::revoke(&state.pool, &name).await?;
+    db::keys::revoke(&state.writer, &name).await?;
     super::audit::written(
         &state,
         &caller,

@@ -41,7 +41,9 @@ use error::ApiError;
 
 #[derive(Clone)]
 pub struct AppState {
+    /// Reads; every write goes through `writer`.
     pub pool: SqlitePool,
+    pub writer: crate::db::Writer,
     /// The catalog and tags in memory, made again when the database's change
     /// count moves.
     pub inventory: Arc<crate::db::inventory::InventoryCache>,

@@ -43,7 +43,7 @@ pub async fn create(
     caller: Caller,
     ApiJson(spec): ApiJson<ModuleTypeSpec>,
 ) -> ApiResult<Response> {
-    let record = module_types::create(&state.pool, &spec).await?;
+    let record = module_types::create(&state.writer, &spec).await?;
     let resource = format!("/v1/module-types/{}", spec.code);
     let detail = json!({"version": record.version, "type": spec});
     written(&state, &caller, "module_type.create", &resource, detail).await;
@@ -58,7 +58,7 @@ pub async fn replace(
     ApiJson(spec): ApiJson<ModuleTypeSpec>,
 ) -> ApiResult<Response> {
     let expected = if_match(&headers)?.ok_or(ApiError::PreconditionRequired)?;
-    let record = module_types::replace(&state.pool, &code, &spec, expected).await?;
+    let record = module_types::replace(&state.writer, &code, &spec, expected).await?;
     let detail = json!({"from_version": expected, "version": record.version, "type": spec});
     let resource = format!("/v1/module-types/{code}");
     written(&state, &caller, "module_type.replace", &resource, detail).await;
@@ -72,7 +72,7 @@ pub async fn delete(
     headers: HeaderMap,
 ) -> ApiResult<StatusCode> {
     let expected = if_match(&headers)?;
-    module_types::delete(&state.pool, &code, expected).await?;
+    module_types::delete(&state.writer, &code, expected).await?;
     let resource = format!("/v1/module-types/{code}");
     written(
         &state,

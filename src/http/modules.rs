@@ -52,7 +52,7 @@ pub async fn create(
         family: body.family,
         tags: body.tags,
     };
-    let module = modules::create(&state.pool, &new).await?;
+    let module = modules::create(&state.writer, &new).await?;
     let resource = format!("/v1/modules/{}", module.serial);
     let detail = serde_json::to_value(&module).unwrap_or_default();
     written(&state, &caller, "module.create", &resource, detail).await;
@@ -151,7 +151,7 @@ pub async fn update(
         status: body.status,
         notes: body.notes,
     };
-    let module = modules::update(&state.pool, &serial, &patch, expected).await?;
+    let module = modules::update(&state.writer, &serial, &patch, expected).await?;
     let mut changes = serde_json::Map::new();
     if let Some(bus_id) = patch.bus_id {
         changes.insert("bus_id".into(), json!(bus_id));
@@ -180,7 +180,7 @@ pub async fn retire(
     ApiPath(serial): ApiPath<String>,
     headers: HeaderMap,
 ) -> ApiResult<Response> {
-    let module = modules::retire(&state.pool, &serial, if_match(&headers)?).await?;
+    let module = modules::retire(&state.writer, &serial, if_match(&headers)?).await?;
     let detail = json!({"version": module.version, "changes": {"status": "retired"}});
     written(
         &state,
@@ -200,7 +200,7 @@ pub async fn delete(
     headers: HeaderMap,
 ) -> ApiResult<StatusCode> {
     let expected = if_match(&headers)?;
-    modules::delete(&state.pool, &serial, expected).await?;
+    modules::delete(&state.writer, &serial, expected).await?;
     let detail = json!({"version": expected});
     written(
         &state,

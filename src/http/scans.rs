@@ -117,13 +117,13 @@ pub async fn create(
         ));
     }
     // Scans left idle are closed as each new one starts (and at start-up).
-    let idle = scans::close_idle(&state.pool, state.settings.scan_idle_s).await?;
+    let idle = scans::close_idle(&state.writer, state.settings.scan_idle_s).await?;
     if idle > 0 {
         tracing::info!(closed = idle, "idle scans closed and their photos deleted");
     }
     let id = uuid::Uuid::now_v7().to_string();
     let owner = caller.key.as_deref();
-    scans::create(&state.pool, &id, &stored_options(&options), owner).await?;
+    scans::create(&state.writer, &id, &stored_options(&options), owner).await?;
     let Json(body) = answer(&state, &id).await?;
     let mut response = (StatusCode::CREATED, Json(body)).into_response();
     if let Ok(value) = HeaderValue::from_str(&url(&id)) {
@@ -264,7 +264,7 @@ pub async fn add_photo(
         urdf: identified.urdf.as_deref(),
         xacro: identified.xacro.as_deref(),
     };
-    scans::add_photo(&state.pool, &id, index as i64, &added).await?;
+    scans::add_photo(&state.writer, &id, index as i64, &added).await?;
     answer(&state, &id).await
 }
 
@@ -282,7 +282,7 @@ pub async fn close(
         )));
     }
     let photos = scans::photos(&state.pool, &id).await?;
-    scans::claim_close(&state.pool, &id).await?;
+    scans::claim_close(&state.writer, &id).await?;
     let identification = uuid::Uuid::now_v7().to_string();
     let bytes: Vec<Bytes> = photos
         .iter()
@@ -296,7 +296,7 @@ pub async fn close(
         .map_or("unknown", |f| f.content_type());
     let refs: Vec<&[u8]> = bytes.iter().map(|b| b.as_ref()).collect();
     records::insert(
-        &state.pool,
+        &state.writer,
         &NewIdentification {
             id: &identification,
             photos: &refs,
@@ -330,8 +330,8 @@ pub async fn close(
         urdf,
         xacro,
     };
-    records::finish(&state.pool, &identification, &outcome).await?;
-    scans::link_identification(&state.pool, &id, &identification).await?;
+    records::finish(&state.writer, &identification, &outcome).await?;
+    scans::link_identification(&state.writer, &id, &identification).await?;
     answer(&state, &id).await
 }
 

@@ -30,9 +30,11 @@ fn args(database: &Path, out: &Path) -> RenderArgs {
 
 async fn inventory(dir: &Path) -> (sqlx::SqlitePool, std::path::PathBuf) {
     let path = dir.join("chainsight.db");
-    let pool = chainsight::db::connect(&path).await.unwrap();
-    chainsight::db::seed_once(&pool, true).await.unwrap();
-    (pool, path)
+    let database = chainsight::db::connect(&path).await.unwrap();
+    chainsight::db::seed_once(&database.writer, true)
+        .await
+        .unwrap();
+    (database.pool, path)
 }
 
 fn iso(pose: &Value) -> Isometry3<f64> {
