@@ -71,10 +71,13 @@ pub struct NewIdentification<'a> {
     pub owner: Option<&'a str>,
 }
 
-/// Stores a new identification in the `queued` state (with its photos, if kept). A second
-/// identification with the same idempotency key is a conflict on `Idempotency-Key`.
+/// Stores a new identification in the `queued` state (with its photos, if kept), and deletes
+/// the photos whose retention has run out in the same transaction (one write a request, not
+/// two). A second identification with the same idempotency key is a conflict on
+/// `Idempotency-Key`.
 pub async fn insert(writer: &Writer, new: &NewIdentification<'_>) -> Result<()> {
     let mut tx = writer.begin().await?;
+    sqlx::query(DELETE_EXPIRED_PHOTOS).execute(&mut *tx).await?;
     sqlx::query(
         "INSERT INTO identifications (id, state, photo_sha256, photo_bytes, photo_count,
              photo_format, options, async, service_version, idempotency_key, request_hash,
@@ -248,15 +251,15 @@ pub async fn fail_unfinished(writer: &Writer, problem: &Value) -> Result<u64> {
     Ok(done.rows_affected())
 }
 
-/// Deletes the photos whose retention has run out.
+const DELETE_EXPIRED_PHOTOS: &str = "DELETE FROM identification_photos
+     WHERE expires_at <= strftime('%Y-%m-%dT%H:%M:%fZ', 'now')";
+
+/// Deletes the photos whose retention has run out (at start; then with every new
+/// identification, see [`insert`]). Reads never see an expired photo, deleted or not.
 pub async fn purge_expired_photos(writer: &Writer) -> Result<u64> {
-    let pool = writer.pool();
-    let done = sqlx::query(
-        "DELETE FROM identification_photos
-         WHERE expires_at <= strftime('%Y-%m-%dT%H:%M:%fZ', 'now')",
-    )
-    .execute(pool)
-    .await?;
+    let done = sqlx::query(DELETE_EXPIRED_PHOTOS)
+        .execute(writer.pool())
+        .await?;
     Ok(done.rows_affected())
 }
 
@@ -451,4 +454,52 @@ pub async fn list(
         .map(summary_from_row)
         .collect::<Result<Vec<_>>>()?;
     Ok(super::split_page(items, limit, |s| s.seq))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[tokio::test]
+    async fn a_new_identification_deletes_the_photos_past_their_retention() {
+        let dir = tempfile::tempdir().unwrap();
+        let database = crate::db::connect(&dir.path().join("photos.db"))
+            .await
+            .unwrap();
+        let options = serde_json::json!({});
+        let photo: &[u8] = b"photo bytes";
+        let new = |id| NewIdentification {
+            id,
+            photos: std::slice::from_ref(&photo),
+            photo_sha256: "sha",
+            photo_format: "image/jpeg",
+            options: &options,
+            is_async: false,
+            service_version: "test",
+            idempotency_key: None,
+            request_hash: "hash",
+            photo_retention_s: 3600,
+            owner: None,
+        };
+        insert(&database.writer, &new("first")).await.unwrap();
+        insert(&database.writer, &new("second")).await.unwrap();
+        sqlx::query(
+            "UPDATE identification_photos SET expires_at = '2000-01-01T00:00:00.000Z'
+             WHERE identification_id = 'first'",
+        )
+        .execute(database.writer.pool())
+        .await
+        .unwrap();
+        let kept = || async {
+            sqlx::query_scalar::<_, String>(
+                "SELECT identification_id FROM identification_photos ORDER BY 1",
+            )
+            .fetch_all(&database.pool)
+            .await
+            .unwrap()
+        };
+        assert_eq!(kept().await, ["first", "second"]);
+        insert(&database.writer, &new("third")).await.unwrap();
+        assert_eq!(kept().await, ["second", "third"]);
+    }
 }

@@ -187,7 +187,6 @@ pub async fn submit(
         photo_retention_s: state.settings.photo_retention_s,
         owner: caller.key.as_deref(),
     };
-    records::purge_expired_photos(&state.writer).await?;
     if let Err(err) = records::insert(&state.writer, &new).await {
         // Two requests with one key at once: the loser answers like a repeat.
         if let (Some(key), crate::db::Error::Conflict { .. }) = (&key, &err)
