@@ -599,7 +599,7 @@ pub fn identify_discerning(
         for (other, forest) in
             alternative_trees(observed, &candidates, &forests, t, base, catalog, params)
         {
-            let ties = (other.cost - t.cost).abs() <= 1e-9 * t.cost.abs().max(1.0);
+            let ties = search::ties(other.cost, t.cost);
             let own = (!ties && same_tags(t, &other))
                 .then(|| refine_tree(views, &other, observed, &candidates, forest, params));
             if own

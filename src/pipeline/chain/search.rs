@@ -138,7 +138,47 @@ pub fn best_forests(
     let roots: Vec<usize> = (0..modules.len()).collect();
     search.visit(0, &mut Vec::new(), &mut BTreeSet::new(), &roots, 0.0);
     let finished = search.visited <= budget;
-    (search.best, finished)
+    let mut best = search.best;
+    order_ties(&mut best, matings);
+    (best, finished)
+}
+
+/// Costs within this share of each other tie: readings the photos fit equally, told apart only
+/// by rounding.
+pub const TIE: f64 = 1e-9;
+
+/// Whether two forests' costs tie (see [`TIE`]).
+pub fn ties(a: f64, b: f64) -> bool {
+    (a - b).abs() <= TIE * a.abs().max(b.abs()).max(1.0)
+}
+
+/// The forests that tie the best one (as many connections, the cost within [`TIE`]) put in the
+/// order of their connections: modules, flanges and connection angles. They are readings the
+/// photos fit equally (a symmetry the photos cannot break: an I joint's angle traded against
+/// the next connection angle, say), and the search meets them in the candidates' order by
+/// cost, which among equal costs is the arithmetic's last bits: so the same photos got another
+/// of them first after any change to how a cost is computed.
+fn order_ties(forests: &mut [Forest], matings: &[Mating]) {
+    let Some(best) = forests.first() else {
+        return;
+    };
+    let (connections, cost) = (best.edges.len(), best.cost);
+    let tied = forests
+        .iter()
+        .take_while(|f| f.edges.len() == connections && ties(f.cost, cost))
+        .count();
+    forests[..tied].sort_by_cached_key(|f| {
+        let mut key: Vec<(usize, usize, usize, usize, i32)> = f
+            .edges
+            .iter()
+            .map(|&e| {
+                let m = &matings[e];
+                (m.a, m.flange_a, m.b, m.flange_b, m.angle)
+            })
+            .collect();
+        key.sort_unstable();
+        key
+    });
 }
 
 /// The modules of each connected component, smallest index first.
@@ -295,5 +335,53 @@ pub fn port_name(module: &ObservedModule, flange: usize, inverted: bool) -> Stri
         crate::model::robot::INVERTED_PORT.to_string()
     } else {
         flanges(&module.spec)[flange].name.clone()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn mating(a: usize, b: usize, angle: i32, cost: f64) -> Mating {
+        Mating {
+            a,
+            flange_a: 1,
+            b,
+            flange_b: 0,
+            angle,
+            cost,
+            theta_a: None,
+            theta_b: None,
+        }
+    }
+
+    #[test]
+    fn forests_that_tie_come_in_the_order_of_their_connections_whichever_was_met_first() {
+        // Two readings of the first connection that the photos fit equally (their costs apart
+        // by rounding), one dearer, and one with a connection fewer.
+        let matings = [
+            mating(0, 1, 90, 1.0),
+            mating(0, 1, -90, 1.0 + 1e-13),
+            mating(1, 2, 0, 2.0),
+            mating(0, 1, 0, 1.5),
+        ];
+        let forest = |edges: &[usize]| Forest {
+            cost: edges.iter().map(|&e| matings[e].cost).sum(),
+            edges: edges.to_vec(),
+        };
+        let tied = [forest(&[0, 2]), forest(&[1, 2])];
+        assert!(ties(tied[0].cost, tied[1].cost) && tied[0].cost < tied[1].cost);
+        for met_first in [0, 1] {
+            let mut forests = vec![
+                tied[met_first].clone(),
+                tied[1 - met_first].clone(),
+                forest(&[3, 2]),
+                forest(&[0]),
+            ];
+            order_ties(&mut forests, &matings);
+            let edges: Vec<&[usize]> = forests.iter().map(|f| f.edges.as_slice()).collect();
+            assert_eq!(edges, [&[1, 2][..], &[0, 2], &[3, 2], &[0]], "{met_first}");
+        }
+        assert!(!ties(1.0, 1.0 + 1e-6));
     }
 }
