@@ -12,11 +12,16 @@ pub mod tags;
 
 use std::path::Path;
 use std::str::FromStr;
+use std::sync::Arc;
 use std::time::Duration;
 
 use sqlx::migrate::{Migration, MigrationType, Migrator};
-use sqlx::sqlite::{SqliteConnectOptions, SqliteJournalMode, SqlitePoolOptions, SqliteSynchronous};
-use sqlx::{SqlSafeStr, Sqlite, SqlitePool, Transaction};
+use sqlx::sqlite::{
+    SqliteConnectOptions, SqliteConnection, SqliteJournalMode, SqlitePoolOptions, SqliteSynchronous,
+};
+use sqlx::{ConnectOptions, Connection, SqlSafeStr, Sqlite, SqlitePool, Transaction};
+use tokio::sync::Notify;
+use tokio_util::sync::CancellationToken;
 
 use crate::catalog::{DefaultCatalog, DemoInventory, FieldError};
 
@@ -48,8 +53,21 @@ pub type Result<T> = std::result::Result<T, Error>;
 /// about 850 sleeps in 5 s, some 4 ms a photo. On one connection writes wait for each other in
 /// the pool's queue instead, in turn, each starting as the last ends. (A write from another
 /// process on the file, the `keys` command's, still waits in the busy handler.)
+///
+/// The write-ahead log is copied into the database file (checkpointed) by a connection of its
+/// own (see [`checkpointer`]), not by the writer at a commit, where it held up every write
+/// queued behind it: the photos make the log grow by 200 kB or more a request. At 80
+/// identifications a second (`cargo bench --bench writes -- --tasks 4 --rate 80`) the
+/// slowest 1 % of writes took 29–32 ms with the writer checkpointing, 2.7–6.7 ms with the
+/// checkpointer, and 17–19 ms on eight connections that each wrote when they could.
 #[derive(Clone, Debug)]
-pub struct Writer(SqlitePool);
+pub struct Writer {
+    pool: SqlitePool,
+    /// Told of every write, for the checkpointer.
+    wrote: Arc<Notify>,
+    /// Ends the checkpointer.
+    stop: CancellationToken,
+}
 
 impl Writer {
     /// Begins a write transaction. `BEGIN IMMEDIATE` takes the write lock at once, waiting up
@@ -57,17 +75,31 @@ impl Writer {
     /// first cannot upgrade to a writer while another writer holds the lock (SQLite answers
     /// SQLITE_BUSY at once, whatever the timeout).
     pub async fn begin(&self) -> sqlx::Result<Transaction<'static, Sqlite>> {
-        self.0.begin_with("BEGIN IMMEDIATE").await
+        self.wrote.notify_one();
+        self.pool.begin_with("BEGIN IMMEDIATE").await
     }
 
     /// The writing connection, for a write of one statement (its own transaction).
     pub fn pool(&self) -> &SqlitePool {
-        &self.0
+        self.wrote.notify_one();
+        &self.pool
     }
 
-    /// The writer over any pool (tests and tools that open a database file themselves).
+    /// The writer over any pool, with no checkpointer (tests and benchmarks that open a
+    /// database file themselves; [`connect`] starts one for its writer).
     pub fn over(pool: SqlitePool) -> Self {
-        Writer(pool)
+        Writer {
+            pool,
+            wrote: Arc::default(),
+            stop: CancellationToken::new(),
+        }
+    }
+
+    /// Ends the checkpointer and closes the connection (SQLite checkpoints at the close of
+    /// the file's last connection).
+    pub async fn close(&self) {
+        self.stop.cancel();
+        self.pool.close().await;
     }
 }
 
@@ -83,8 +115,44 @@ pub struct Database {
 impl Database {
     pub async fn close(&self) {
         self.pool.close().await;
-        self.writer.0.close().await;
+        self.writer.close().await;
     }
+}
+
+/// How long the checkpointer waits after a write before it checkpoints, so that a burst of
+/// writes is copied in one checkpoint.
+const CHECKPOINT_DELAY: Duration = Duration::from_millis(100);
+
+/// Pages of log past which the writer checkpoints at a commit after all (SQLite's own
+/// auto-checkpoint, at 1000 pages by default): a bound on the log should the checkpointer fall
+/// behind (some 40 MB).
+const WRITER_CHECKPOINT_PAGES: u32 = 10_000;
+
+/// Copies the log into the database file a while after each write, on `connection`, until
+/// `stop`. A passive checkpoint waits for no one: the writer goes on appending to the log and
+/// the readers reading while it copies what is there.
+async fn checkpointer(
+    mut connection: SqliteConnection,
+    wrote: Arc<Notify>,
+    stop: CancellationToken,
+) {
+    loop {
+        tokio::select! {
+            () = wrote.notified() => {}
+            () = stop.cancelled() => break,
+        }
+        tokio::select! {
+            () = tokio::time::sleep(CHECKPOINT_DELAY) => {}
+            () = stop.cancelled() => break,
+        }
+        if let Err(e) = sqlx::query("PRAGMA wal_checkpoint(PASSIVE)")
+            .execute(&mut connection)
+            .await
+        {
+            tracing::warn!(error = %e, "checkpointing the database's log failed");
+        }
+    }
+    let _ = connection.close().await;
 }
 
 /// Files of `migrations/` (version, file name without `.sql`) as migrations, with the
@@ -144,19 +212,28 @@ pub async fn connect(path: &Path) -> anyhow::Result<Database> {
                 .clone()
                 .create_if_missing(true)
                 .journal_mode(SqliteJournalMode::Wal)
-                .synchronous(SqliteSynchronous::Normal),
+                .synchronous(SqliteSynchronous::Normal)
+                .pragma("wal_autocheckpoint", WRITER_CHECKPOINT_PAGES.to_string()),
         )
         .await?;
     migrator().run(&writer).await?;
+    let checkpointing = options
+        .clone()
+        .synchronous(SqliteSynchronous::Normal)
+        .connect()
+        .await?;
     let pool = SqlitePoolOptions::new()
         .max_connections(READERS)
         .acquire_timeout(BUSY_TIMEOUT)
         .connect_with(options.pragma("query_only", "ON"))
         .await?;
-    Ok(Database {
-        pool,
-        writer: Writer(writer),
-    })
+    let writer = Writer::over(writer);
+    tokio::spawn(checkpointer(
+        checkpointing,
+        writer.wrote.clone(),
+        writer.stop.clone(),
+    ));
+    Ok(Database { pool, writer })
 }
 
 const SEEDED_KEY: &str = "default_catalog_seeded_at";
@@ -376,5 +453,31 @@ mod tests {
         assert_eq!(seen, (before..before + 32).collect::<Vec<_>>());
         // A write that waited its turn past the timeout is answered as a busy database.
         assert!(is_busy(&sqlx::Error::PoolTimedOut));
+    }
+
+    /// The log is copied into the database file soon after a write, by the checkpointer: a
+    /// megabyte written (a quarter of SQLite's own threshold, a fortieth of the writer's) is in
+    /// the file while the writer and readers stay open.
+    #[tokio::test]
+    async fn the_checkpointer_copies_the_log_into_the_file_soon_after_a_write() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("checkpoint.db");
+        let database = connect(&path).await.unwrap();
+        let before = std::fs::metadata(&path).unwrap().len();
+        let megabyte = "x".repeat(1 << 20);
+        sqlx::query("INSERT INTO meta (key, value) VALUES ('blob', ?)")
+            .bind(&megabyte)
+            .execute(database.writer.pool())
+            .await
+            .unwrap();
+        let deadline = std::time::Instant::now() + Duration::from_secs(20);
+        while std::fs::metadata(&path).unwrap().len() < before + (1 << 20) {
+            assert!(
+                std::time::Instant::now() < deadline,
+                "the log was not checkpointed"
+            );
+            tokio::time::sleep(Duration::from_millis(20)).await;
+        }
+        database.close().await;
     }
 }
