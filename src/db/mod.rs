@@ -49,7 +49,7 @@ pub type Result<T> = std::result::Result<T, Error>;
 ///
 /// SQLite lets one connection write at a time. Writers on several connections that meet on the
 /// lock wait in SQLite's busy handler, which sleeps 1, 2, 5, 10, 15 … ms between tries however
-/// soon the lock is free: with two workers under the load bench (four writes a photo) that was
+/// soon the lock is free: with two workers under the load bench (then four writes a photo) that was
 /// about 850 sleeps in 5 s, some 4 ms a photo. On one connection writes wait for each other in
 /// the pool's queue instead, in turn, each starting as the last ends. (A write from another
 /// process on the file, the `keys` command's, still waits in the busy handler.)
