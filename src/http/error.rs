@@ -259,7 +259,7 @@ impl From<db::Error> for ApiError {
             }
             db::Error::Invalid(errors) => ApiError::Validation(errors),
             db::Error::Sqlx(e) if db::is_busy(&e) => ApiError::Unavailable(
-                "the database stayed locked by other writers past its busy timeout; try again"
+                "the database stayed busy past its timeout (its lock, or its connections, held by other requests); try again"
                     .into(),
             ),
             db::Error::Sqlx(e) => ApiError::Internal(e.into()),
