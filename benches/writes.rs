@@ -31,6 +31,7 @@ async fn eight_writers(path: &std::path::Path) -> Writer {
     let options = SqliteConnectOptions::from_str("sqlite://")
         .unwrap()
         .filename(path)
+        .create_if_missing(true)
         .journal_mode(SqliteJournalMode::Wal)
         .synchronous(SqliteSynchronous::Normal)
         .foreign_keys(true)
@@ -129,9 +130,11 @@ fn main() {
         .unwrap();
     runtime.block_on(async {
         let dir = tempfile::tempdir().unwrap();
-        let path = dir.path().join("writes.db");
-        let database = db::connect(&path).await.unwrap();
-        let eight = eight_writers(&path).await;
+        // A file each, so that each log's size is its own design's.
+        let (one_path, eight_path) = (dir.path().join("one.db"), dir.path().join("eight.db"));
+        let database = db::connect(&one_path).await.unwrap();
+        let eight = eight_writers(&eight_path).await;
+        db::migrator().run(eight.pool()).await.unwrap();
         let offered = match rate {
             0 => "as fast as they go".to_string(),
             r => format!("{r} a second in all"),
@@ -141,20 +144,26 @@ fn main() {
             PHOTO_BYTES / 1000
         );
         println!();
-        println!("| round | writes through | identifications/s | p50 | p99 | max |");
-        println!("| --- | --- | --- | --- | --- | --- |");
+        println!(
+            "| round | writes through | identifications/s | p50 | p99 | max | largest log so far, MB |"
+        );
+        println!("| --- | --- | --- | --- | --- | --- | --- |");
         for round in 1..=rounds {
-            for (name, writer) in [
-                ("the one writer", &database.writer),
-                ("eight connections", &eight),
+            for (name, writer, path) in [
+                ("the one writer", &database.writer, &one_path),
+                ("eight connections", &eight, &eight_path),
             ] {
                 let tag = round * 2 + usize::from(name.starts_with("eight"));
                 let (stored, latencies) = run(writer, (tasks, photos, rate), tag).await;
+                // SQLite reuses the log's file from its start, so its size is the largest the log
+                // has been.
+                let log = std::fs::metadata(path.with_extension("db-wal")).map_or(0, |m| m.len());
                 println!(
-                    "| {round} | {name} | {stored:.0} | {:.2} | {:.2} | {:.2} |",
+                    "| {round} | {name} | {stored:.0} | {:.2} | {:.2} | {:.2} | {:.1} |",
                     percentile(&latencies, 0.5),
                     percentile(&latencies, 0.99),
-                    latencies.last().copied().unwrap_or(f64::NAN)
+                    latencies.last().copied().unwrap_or(f64::NAN),
+                    log as f64 / 1e6
                 );
             }
         }

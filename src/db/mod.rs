@@ -128,11 +128,23 @@ const CHECKPOINT_DELAY: Duration = Duration::from_millis(100);
 /// behind (some 40 MB).
 const WRITER_CHECKPOINT_PAGES: u32 = 10_000;
 
+/// Pages of log (SQLite's own auto-checkpoint threshold, some 4 MB) past which the checkpointer
+/// holds the writer for the end of a checkpoint, so that the log starts again from its
+/// beginning.
+///
+/// Why: SQLite starts the log again only at a write that finds all of it copied into the file.
+/// Writes come every few milliseconds at the service's rate, and a passive checkpoint takes
+/// longer (it syncs the file), so a write always landed during it and the log grew to
+/// [`WRITER_CHECKPOINT_PAGES`], where the writer's own checkpoint held the writes behind it for
+/// 16–114 ms (`cargo bench --bench writes -- --tasks 4 --rate 80`, the log at 41 MB). With
+/// the writer held at the end, the slowest write there took 3–9 ms and the log stayed at 5 MB.
+const RESTART_PAGES: i64 = 1000;
+
 /// Copies the log into the database file a while after each write, on `connection`, until
-/// `stop`. A passive checkpoint waits for no one: the writer goes on appending to the log and
-/// the readers reading while it copies what is there.
+/// `stop` (see [`checkpoint`]).
 async fn checkpointer(
     mut connection: SqliteConnection,
+    writer: SqlitePool,
     wrote: Arc<Notify>,
     stop: CancellationToken,
 ) {
@@ -145,14 +157,34 @@ async fn checkpointer(
             () = tokio::time::sleep(CHECKPOINT_DELAY) => {}
             () = stop.cancelled() => break,
         }
-        if let Err(e) = sqlx::query("PRAGMA wal_checkpoint(PASSIVE)")
-            .execute(&mut connection)
-            .await
+        // (At shutdown the writer's pool may close under it.)
+        if let Err(e) = checkpoint(&mut connection, &writer).await
+            && !stop.is_cancelled()
         {
             tracing::warn!(error = %e, "checkpointing the database's log failed");
         }
     }
     let _ = connection.close().await;
+}
+
+/// A passive checkpoint, which waits for no one: the writer goes on appending to the log and
+/// the readers reading while it copies what is there. When the log is past [`RESTART_PAGES`]
+/// after it, another copies what was written meanwhile, and a last one, with `writer` held,
+/// copies the last few writes' pages (a few milliseconds), so that the next write starts the
+/// log again (unless a reader is still reading its old pages: the next round tries again; a
+/// restarting checkpoint would wait for that reader with the writer held).
+async fn checkpoint(connection: &mut SqliteConnection, writer: &SqlitePool) -> sqlx::Result<()> {
+    const PASSIVE: &str = "PRAGMA wal_checkpoint(PASSIVE)";
+    // (busy, pages in the log, pages of it copied)
+    let (_, log, _): (i64, i64, i64) = sqlx::query_as(PASSIVE).fetch_one(&mut *connection).await?;
+    if log < RESTART_PAGES {
+        return Ok(());
+    }
+    sqlx::query(PASSIVE).execute(&mut *connection).await?;
+    // Held from the pool's queue like any write: the writes meanwhile queue there, in turn.
+    let _held = writer.acquire().await?;
+    sqlx::query(PASSIVE).execute(&mut *connection).await?;
+    Ok(())
 }
 
 /// Files of `migrations/` (version, file name without `.sql`) as migrations, with the
@@ -230,6 +262,7 @@ pub async fn connect(path: &Path) -> anyhow::Result<Database> {
     let writer = Writer::over(writer);
     tokio::spawn(checkpointer(
         checkpointing,
+        writer.pool.clone(),
         writer.wrote.clone(),
         writer.stop.clone(),
     ));
@@ -478,6 +511,33 @@ mod tests {
             );
             tokio::time::sleep(Duration::from_millis(20)).await;
         }
+        database.close().await;
+    }
+
+    /// Under a steady stream of writes the log starts again from its beginning every few
+    /// megabytes: 40 MB written, 100 kB every 2.5 ms, leave a log file (as large as the log has
+    /// been: SQLite reuses it from its start) far under the writer's own threshold of some 40 MB,
+    /// which is what it reached before.
+    #[tokio::test]
+    async fn a_steady_stream_of_writes_keeps_the_log_small() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("stream.db");
+        let database = connect(&path).await.unwrap();
+        let value = "x".repeat(100_000);
+        let mut every = tokio::time::interval(Duration::from_micros(2500));
+        for k in 0..400 {
+            every.tick().await;
+            sqlx::query("INSERT INTO meta (key, value) VALUES (?, ?)")
+                .bind(format!("stream-{k}"))
+                .bind(&value)
+                .execute(database.writer.pool())
+                .await
+                .unwrap();
+        }
+        let log = std::fs::metadata(path.with_extension("db-wal"))
+            .unwrap()
+            .len();
+        assert!(log < 20_000_000, "the log grew to {log} bytes");
         database.close().await;
     }
 }
