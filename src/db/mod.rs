@@ -58,8 +58,9 @@ pub type Result<T> = std::result::Result<T, Error>;
 /// own (see [`checkpointer`]), not by the writer at a commit, where it held up every write
 /// queued behind it: the photos make the log grow by 200 kB or more a request. At 80
 /// identifications a second (`cargo bench --bench writes -- --tasks 4 --rate 80`) the
-/// slowest 1 % of writes took 29–32 ms with the writer checkpointing, 2.7–6.7 ms with the
-/// checkpointer, and 17–19 ms on eight connections that each wrote when they could.
+/// slowest 1 % of writes took 29–32 ms with the writer checkpointing, 2.0–2.9 ms with the
+/// checkpointer (see [`RESTART_PAGES`]), and 18 ms on eight connections that each wrote when
+/// they could.
 #[derive(Clone, Debug)]
 pub struct Writer {
     pool: SqlitePool,
@@ -140,14 +141,10 @@ const WRITER_CHECKPOINT_PAGES: u32 = 10_000;
 /// the writer held at the end, the slowest write there took 3–9 ms and the log stayed at 5 MB.
 const RESTART_PAGES: i64 = 1000;
 
-/// Copies the log into the database file a while after each write, on `connection`, until
-/// `stop` (see [`checkpoint`]).
-async fn checkpointer(
-    mut connection: SqliteConnection,
-    writer: SqlitePool,
-    wrote: Arc<Notify>,
-    stop: CancellationToken,
-) {
+/// Copies `writer`'s log into the database file a while after each of its writes, on
+/// `connection`, until the writer is closed (see [`checkpoint`]).
+async fn checkpointer(mut connection: SqliteConnection, writer: Writer) {
+    let Writer { pool, wrote, stop } = writer;
     loop {
         tokio::select! {
             () = wrote.notified() => {}
@@ -158,7 +155,7 @@ async fn checkpointer(
             () = stop.cancelled() => break,
         }
         // (At shutdown the writer's pool may close under it.)
-        if let Err(e) = checkpoint(&mut connection, &writer).await
+        if let Err(e) = checkpoint(&mut connection, &pool).await
             && !stop.is_cancelled()
         {
             tracing::warn!(error = %e, "checkpointing the database's log failed");
@@ -260,12 +257,7 @@ pub async fn connect(path: &Path) -> anyhow::Result<Database> {
         .connect_with(options.pragma("query_only", "ON"))
         .await?;
     let writer = Writer::over(writer);
-    tokio::spawn(checkpointer(
-        checkpointing,
-        writer.pool.clone(),
-        writer.wrote.clone(),
-        writer.stop.clone(),
-    ));
+    tokio::spawn(checkpointer(checkpointing, writer.clone()));
     Ok(Database { pool, writer })
 }
 
