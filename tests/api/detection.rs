@@ -77,3 +77,42 @@ fn every_expected_tag_of_the_real_photos_is_found_within_a_fifth_of_a_pixel() {
     assert_eq!(photos, 3);
     assert_eq!(tags, 47);
 }
+
+include!("library_readings.rs");
+
+#[test]
+fn the_c_library_built_here_reads_the_photos_as_its_bundled_source_did() {
+    // third_party/apriltag changes how the quad search finds its components and outlines,
+    // not what it finds: every reading must give the same tags with the same corners as the
+    // source apriltag-sys bundles (the file was written by `library_readings` built on it,
+    // at commit 43bb653; see third_party/apriltag/CHAINSIGHT.md).
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/apriltag-photos");
+    let now = library_readings(&dir);
+    let then = std::fs::read_to_string(dir.join("library-readings.txt")).unwrap();
+    let (now, then): (Vec<&str>, Vec<&str>) = (now.lines().collect(), then.lines().collect());
+    let cases = then.iter().filter(|l| l.contains("decimate")).count();
+    assert_eq!(
+        (cases, then.len() - cases),
+        (36, 532),
+        "the file's readings"
+    );
+    assert_eq!(now.len(), then.len(), "as many readings and tags");
+    let mut case = "";
+    for (a, b) in now.iter().zip(&then) {
+        if b.contains("decimate") {
+            assert_eq!(a, b);
+            case = b;
+            continue;
+        }
+        let numbers =
+            |l: &str| -> Vec<f64> { l.split_whitespace().map(|t| t.parse().unwrap()).collect() };
+        let (a, b) = (numbers(a), numbers(b));
+        assert_eq!(a[..2], b[..2], "{case}: the same ID and bits corrected");
+        for (x, y) in a[2..].iter().zip(&b[2..]) {
+            assert!(
+                (x - y).abs() < 1e-6,
+                "{case}: a corner at {x} where it was {y}"
+            );
+        }
+    }
+}
