@@ -398,25 +398,47 @@ impl AprilTagDetector {
         if w < MIN_SIDE || h < MIN_SIDE {
             return Vec::new();
         }
-        let Ok(mut image) = apriltag::Image::zeros_with_alignment(w, h, 96) else {
-            return Vec::new();
-        };
-        let stride = image.stride();
-        let buffer = image.as_slice_mut();
         let full = gray.width() as usize;
-        for (row, pixels) in gray
-            .as_raw()
-            .chunks_exact(full)
-            .skip(y0)
-            .take(h)
-            .enumerate()
-        {
-            buffer[row * stride..row * stride + w].copy_from_slice(&pixels[x0..x1]);
-        }
+        // Whole rows are read where they are, through a view of the image (its stride the
+        // image's width), with no copy and no zeroed buffer to copy into (12 MB each on a 12 MP
+        // photo). A narrower region is copied: the library makes its thresholded image with
+        // the stride of the one it reads, so a view of a window of a wide photo would cost it a
+        // photo-wide buffer. So is any region when a blur is asked (`sigma`): at
+        // decimate 1 the library applies it in place, to the image it is given.
+        let detected = if w == full && self.config.sigma == 0.0 {
+            let rows = &gray.as_raw()[y0 * full..(y0 + h) * full];
+            let mut view = apriltag_sys::image_u8_t {
+                width: w as i32,
+                height: h as i32,
+                stride: full as i32,
+                // With no `sigma` the library only reads the image it is given (it decimates
+                // and thresholds into buffers of its own): the pointer is never written through.
+                buf: rows.as_ptr().cast_mut(),
+            };
+            // SAFETY: `view` describes `rows`, which outlives the detection, and `ManuallyDrop`
+            // keeps the wrapper from ever passing memory it does not own to `image_u8_destroy`.
+            let image =
+                std::mem::ManuallyDrop::new(unsafe { apriltag::Image::from_raw(&mut view) });
+            self.detector.detect(&image)
+        } else {
+            let Ok(mut image) = apriltag::Image::zeros_with_alignment(w, h, 96) else {
+                return Vec::new();
+            };
+            let stride = image.stride();
+            let buffer = image.as_slice_mut();
+            for (row, pixels) in gray
+                .as_raw()
+                .chunks_exact(full)
+                .skip(y0)
+                .take(h)
+                .enumerate()
+            {
+                buffer[row * stride..row * stride + w].copy_from_slice(&pixels[x0..x1]);
+            }
+            self.detector.detect(&image)
+        };
         let shift = |p: [f64; 2]| [p[0] + x0 as f64, p[1] + y0 as f64];
-        let mut found: Vec<Detection> = self
-            .detector
-            .detect(&image)
+        let mut found: Vec<Detection> = detected
             .into_iter()
             .filter(|d| d.hamming() as u32 <= self.config.max_hamming)
             .map(|d| Detection {
@@ -516,6 +538,27 @@ mod tests {
             let detector = detectors.get(&config).unwrap();
             assert!(!detector.detect(&gray).is_empty());
             assert_eq!(detector.library_threads(), 1);
+        }
+    }
+
+    #[test]
+    fn a_detection_leaves_the_callers_image_as_it_was() {
+        // Whole rows are read in place; the C library blurs (`sigma`) the image it
+        // is given at decimate 1, so those readings must get a copy.
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("tests/data/apriltag-photos/34139872896_defdb2f8d9_c.jpg");
+        let gray = image::open(path).unwrap().to_luma8();
+        let before = gray.clone();
+        for sigma in [0.0, 0.8, 1.6] {
+            let mut detector = AprilTagDetector::new(DetectorConfig {
+                decimate: 1.0,
+                sigma,
+                ..DetectorConfig::default()
+            })
+            .unwrap();
+            let found = detector.detect(&gray);
+            assert!(!found.is_empty(), "sigma {sigma}: tags found");
+            assert!(gray == before, "sigma {sigma}: the image is unchanged");
         }
     }
 
