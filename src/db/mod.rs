@@ -235,6 +235,10 @@ pub async fn connect(path: &Path) -> anyhow::Result<Database> {
         .min_connections(1)
         .idle_timeout(None)
         .max_lifetime(None)
+        // sqlx pings a connection before handing it out unless told not to: a round trip to
+        // the connection's thread and back for every statement, to test a file that cannot
+        // hang up. (It pings again when the connection goes back to the pool.)
+        .test_before_acquire(false)
         .acquire_timeout(BUSY_TIMEOUT)
         .connect_with(
             options
@@ -253,6 +257,7 @@ pub async fn connect(path: &Path) -> anyhow::Result<Database> {
         .await?;
     let pool = SqlitePoolOptions::new()
         .max_connections(READERS)
+        .test_before_acquire(false) // (as the writer's)
         .acquire_timeout(BUSY_TIMEOUT)
         .connect_with(options.pragma("query_only", "ON"))
         .await?;
