@@ -71,19 +71,32 @@ pub struct NewIdentification<'a> {
     pub owner: Option<&'a str>,
 }
 
+/// The statement that deletes the expired photos, as a literal for `concat!` (see [`insert`]).
+macro_rules! delete_expired_photos {
+    () => {
+        "DELETE FROM identification_photos
+         WHERE expires_at <= strftime('%Y-%m-%dT%H:%M:%fZ', 'now')"
+    };
+}
+
 /// Stores a new identification in the `queued` state (with its photos, if kept), and deletes
 /// the photos whose retention has run out in the same transaction (one write a request, not
 /// two). A second identification with the same idempotency key is a conflict on
 /// `Idempotency-Key`.
+///
+/// The delete and the insert go to SQLite's thread as one batch of two statements (sqlx binds
+/// the arguments in order across them): each statement sent alone is a round trip to that
+/// thread and back, and the service makes few enough writes a photo that one more shows.
 pub async fn insert(writer: &Writer, new: &NewIdentification<'_>) -> Result<()> {
     let mut tx = writer.begin().await?;
-    sqlx::query(DELETE_EXPIRED_PHOTOS).execute(&mut *tx).await?;
-    sqlx::query(
-        "INSERT INTO identifications (id, state, photo_sha256, photo_bytes, photo_count,
+    sqlx::query(concat!(
+        delete_expired_photos!(),
+        ";
+         INSERT INTO identifications (id, state, photo_sha256, photo_bytes, photo_count,
              photo_format, options, async, service_version, idempotency_key, request_hash,
              key_name)
-         VALUES (?, 'queued', ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
-    )
+         VALUES (?, 'queued', ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"
+    ))
     .bind(new.id)
     .bind(new.photo_sha256)
     .bind(new.photos.iter().map(|p| p.len() as i64).sum::<i64>())
@@ -251,13 +264,10 @@ pub async fn fail_unfinished(writer: &Writer, problem: &Value) -> Result<u64> {
     Ok(done.rows_affected())
 }
 
-const DELETE_EXPIRED_PHOTOS: &str = "DELETE FROM identification_photos
-     WHERE expires_at <= strftime('%Y-%m-%dT%H:%M:%fZ', 'now')";
-
 /// Deletes the photos whose retention has run out (at start; then with every new
 /// identification, see [`insert`]). Reads never see an expired photo, deleted or not.
 pub async fn purge_expired_photos(writer: &Writer) -> Result<u64> {
-    let done = sqlx::query(DELETE_EXPIRED_PHOTOS)
+    let done = sqlx::query(delete_expired_photos!())
         .execute(writer.pool())
         .await?;
     Ok(done.rows_affected())
