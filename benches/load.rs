@@ -10,6 +10,9 @@
 //! much the work outside the worker takes, and, as the machine's own scaling, decode + detect
 //! alone in one thread on one core and in two on two.
 //!
+//! A round runs each of its four phases (the service with 1 and 2 workers, decode + detect alone
+//! with 1 and 2 threads) twice, in the order 1 2 3 4 4 3 2 1, and takes the mean of the two.
+//!
 //! `cargo bench --bench load` (`-- --seconds S` per phase, default 5; `--rounds R`, default 5;
 //! the open loop runs 3 S). The photo is `examples/fig8a-manipulator.jpg` (1280 × 960),
 //! identified in full and stored each time.
@@ -397,15 +400,27 @@ fn main() {
         "{cores} cores; {rounds} rounds of {seconds} s phases, each phase in its own process; \
          photo 1280 × 960 JPEG, full identify, stored"
     );
-    // The phases of a round run one after the other, so a drift in the machine's speed over
-    // the run moves both sides of each round's ratio alike.
+    // A round runs its four phases and then the same four backwards, and each rate is the mean
+    // of its two runs: both runs of every phase sit at the same mean time within the round, so
+    // a steady drift in the machine's speed over the round (this host's load moves by tens of
+    // per cent from minute to minute) moves every rate alike and leaves the ratios as they are.
+    // (Run once each, in order, the second phase of a pair ran later than the first, and a
+    // drift counted against it.)
     let (mut service, mut machine) = (Vec::new(), Vec::new());
     let (mut one_on_one, mut two_on_two) = (Vec::new(), Vec::new());
+    let phases = [
+        ("closed", 1, Some(1)),
+        ("closed", 2, Some(2)),
+        ("compute", 1, Some(1)),
+        ("compute", 2, Some(2)),
+    ];
     for round in 1..=rounds {
-        let one = phase_rate("closed", 1, Some(1), seconds);
-        let two = phase_rate("closed", 2, Some(2), seconds);
-        let compute_one = phase_rate("compute", 1, Some(1), seconds);
-        let compute_two = phase_rate("compute", 2, Some(2), seconds);
+        let mut rates = [0.0; 4];
+        for k in (0..4).chain((0..4).rev()) {
+            let (kind, workers, cores) = phases[k];
+            rates[k] += phase_rate(kind, workers, cores, seconds) / 2.0;
+        }
+        let [one, two, compute_one, compute_two] = rates;
         println!(
             "round {round}: service, 1 worker on 1 core {one:.2} photos/s, 2 workers on 2 cores \
              {two:.2} = {:.2} ×; decode + detect alone (no HTTP, no SQLite), 1 thread on 1 core \
