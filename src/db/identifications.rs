@@ -512,4 +512,64 @@ mod tests {
         insert(&database.writer, &new("third")).await.unwrap();
         assert_eq!(kept().await, ["second", "third"]);
     }
+
+    /// The delete and the insert are sent as one batch: when the insert fails, the delete that
+    /// ran before it in the batch is undone with it.
+    #[tokio::test]
+    async fn a_refused_identification_deletes_nothing() {
+        let dir = tempfile::tempdir().unwrap();
+        let database = crate::db::connect(&dir.path().join("photos.db"))
+            .await
+            .unwrap();
+        let options = serde_json::json!({});
+        let photo: &[u8] = b"photo bytes";
+        let new = |id| NewIdentification {
+            id,
+            photos: std::slice::from_ref(&photo),
+            photo_sha256: "sha",
+            photo_format: "image/jpeg",
+            options: &options,
+            is_async: false,
+            service_version: "test",
+            idempotency_key: Some("key"),
+            request_hash: "hash",
+            photo_retention_s: 3600,
+            owner: None,
+        };
+        insert(&database.writer, &new("first")).await.unwrap();
+        sqlx::query("UPDATE identification_photos SET expires_at = '2000-01-01T00:00:00.000Z'")
+            .execute(database.writer.pool())
+            .await
+            .unwrap();
+        let refused = insert(&database.writer, &new("second")).await;
+        match refused {
+            Err(crate::db::Error::Conflict { field, .. }) => assert_eq!(field, "Idempotency-Key"),
+            other => panic!("expected a conflict on the key, got {other:?}"),
+        }
+        let photos: i64 = sqlx::query_scalar("SELECT count(*) FROM identification_photos")
+            .fetch_one(&database.pool)
+            .await
+            .unwrap();
+        let records: Vec<String> = sqlx::query_scalar("SELECT id FROM identifications")
+            .fetch_all(&database.pool)
+            .await
+            .unwrap();
+        assert_eq!((photos, records), (1, vec!["first".to_string()]));
+        // The writer is free again: the next identification is stored, and deletes the photo.
+        insert(
+            &database.writer,
+            &NewIdentification {
+                idempotency_key: None,
+                ..new("third")
+            },
+        )
+        .await
+        .unwrap();
+        let photos: Vec<String> =
+            sqlx::query_scalar("SELECT identification_id FROM identification_photos")
+                .fetch_all(&database.pool)
+                .await
+                .unwrap();
+        assert_eq!(photos, ["third"]);
+    }
 }
