@@ -470,27 +470,32 @@ pub async fn list(
 mod tests {
     use super::*;
 
-    #[tokio::test]
-    async fn a_new_identification_deletes_the_photos_past_their_retention() {
-        let dir = tempfile::tempdir().unwrap();
-        let database = crate::db::connect(&dir.path().join("photos.db"))
-            .await
-            .unwrap();
-        let options = serde_json::json!({});
-        let photo: &[u8] = b"photo bytes";
-        let new = |id| NewIdentification {
+    const OPTIONS: &Value = &Value::Null;
+    const PHOTOS: &[&[u8]] = &[b"photo bytes"];
+
+    /// An identification of one photo kept for an hour.
+    fn new(id: &str) -> NewIdentification<'_> {
+        NewIdentification {
             id,
-            photos: std::slice::from_ref(&photo),
+            photos: PHOTOS,
             photo_sha256: "sha",
             photo_format: "image/jpeg",
-            options: &options,
+            options: OPTIONS,
             is_async: false,
             service_version: "test",
             idempotency_key: None,
             request_hash: "hash",
             photo_retention_s: 3600,
             owner: None,
-        };
+        }
+    }
+
+    #[tokio::test]
+    async fn a_new_identification_deletes_the_photos_past_their_retention() {
+        let dir = tempfile::tempdir().unwrap();
+        let database = crate::db::connect(&dir.path().join("photos.db"))
+            .await
+            .unwrap();
         insert(&database.writer, &new("first")).await.unwrap();
         insert(&database.writer, &new("second")).await.unwrap();
         sqlx::query(
@@ -521,27 +526,16 @@ mod tests {
         let database = crate::db::connect(&dir.path().join("photos.db"))
             .await
             .unwrap();
-        let options = serde_json::json!({});
-        let photo: &[u8] = b"photo bytes";
-        let new = |id| NewIdentification {
-            id,
-            photos: std::slice::from_ref(&photo),
-            photo_sha256: "sha",
-            photo_format: "image/jpeg",
-            options: &options,
-            is_async: false,
-            service_version: "test",
+        let keyed = |id| NewIdentification {
             idempotency_key: Some("key"),
-            request_hash: "hash",
-            photo_retention_s: 3600,
-            owner: None,
+            ..new(id)
         };
-        insert(&database.writer, &new("first")).await.unwrap();
+        insert(&database.writer, &keyed("first")).await.unwrap();
         sqlx::query("UPDATE identification_photos SET expires_at = '2000-01-01T00:00:00.000Z'")
             .execute(database.writer.pool())
             .await
             .unwrap();
-        let refused = insert(&database.writer, &new("second")).await;
+        let refused = insert(&database.writer, &keyed("second")).await;
         match refused {
             Err(crate::db::Error::Conflict { field, .. }) => assert_eq!(field, "Idempotency-Key"),
             other => panic!("expected a conflict on the key, got {other:?}"),
