@@ -490,12 +490,18 @@ mod tests {
         }
     }
 
-    #[tokio::test]
-    async fn a_new_identification_deletes_the_photos_past_their_retention() {
+    /// A new database in a directory of its own (kept while the database is used).
+    async fn database() -> (tempfile::TempDir, crate::db::Database) {
         let dir = tempfile::tempdir().unwrap();
         let database = crate::db::connect(&dir.path().join("photos.db"))
             .await
             .unwrap();
+        (dir, database)
+    }
+
+    #[tokio::test]
+    async fn a_new_identification_deletes_the_photos_past_their_retention() {
+        let (_dir, database) = database().await;
         insert(&database.writer, &new("first")).await.unwrap();
         insert(&database.writer, &new("second")).await.unwrap();
         sqlx::query(
@@ -522,10 +528,7 @@ mod tests {
     /// ran before it in the batch is undone with it.
     #[tokio::test]
     async fn a_refused_identification_deletes_nothing() {
-        let dir = tempfile::tempdir().unwrap();
-        let database = crate::db::connect(&dir.path().join("photos.db"))
-            .await
-            .unwrap();
+        let (_dir, database) = database().await;
         let keyed = |id| NewIdentification {
             idempotency_key: Some("key"),
             ..new(id)
